@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T04:46:54.528825+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T04:48:50.254331+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -39,7 +39,7 @@
 
 <net version="1.20" junctionCornerDetail="5" walkingareas="true" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,-40.00" convBoundary="0.00,0.00,900.00,840.00" origBoundary="0.00,40.00,900.00,880.00" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="0.00,0.00,900.00,840.00" origBoundary="0.00,0.00,900.00,840.00" projParameter="!"/>
 
     <type id="arm" priority="2" numLanes="1" speed="11.11" width="3.25"/>
     <type id="crescent" priority="1" numLanes="1" speed="8.33" width="3.00"/>

@@ -1,0 +1,32 @@
+"""The interface every agent implements."""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from typing import TYPE_CHECKING
+
+from ..control.command import Command
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ..world.observation import Observation
+    from ..world.route import PlannedRoute
+
+
+class Agent(ABC):
+    """Acts at 10 Hz on an Observation; returns a Command."""
+
+    name: str = "agent"
+
+    def reset(self, route: "PlannedRoute", seed: int) -> None:
+        """Called once before the route starts."""
+
+    @abstractmethod
+    def act(self, obs: "Observation") -> Command:
+        """One agent step (every 0.1 s of simulation time)."""
+
+    def debug_info(self) -> dict:
+        """Optional per-step diagnostics recorded in the trace."""
+        return {}
+
+    def close(self) -> None:
+        """Release resources at the end of a route."""

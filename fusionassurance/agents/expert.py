@@ -1,0 +1,268 @@
+"""The expert: a privileged rule-based driver on ground truth. It follows
+the route (pure pursuit), keeps its distance (car following), obeys lights
+and stop signs, and yields to pedestrians, cyclists and crossing traffic.
+It is the data-collection policy and the privileged row in every table."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..control.command import Command
+from ..control.vehicle_model import VehicleParams
+from ..world import geometry
+from ..world.observation import PEDESTRIAN, VEHICLE, Observation
+from .base import Agent
+
+
+@dataclass
+class ExpertConfig:
+    cruise_mps: float = 10.0
+    """top speed on open road [m/s] (also capped by the lane limit)"""
+    lat_accel_mps2: float = 2.0
+    """comfortable lateral acceleration in curves [m/s^2]"""
+    decel_mps2: float = 3.0
+    """comfortable planning deceleration [m/s^2]"""
+    accel_max_mps2: float = 2.0
+    speed_gain: float = 1.2
+    """accel = gain * (v_des - v) [1/s]"""
+    lookahead_min_m: float = 4.0
+    lookahead_gain_s: float = 0.6
+    """pure-pursuit lookahead = max(min, gain * v) [m]"""
+    corridor_margin_m: float = 0.4
+    """extra half-width of the driving corridor [m]"""
+    standing_margin_m: float = 0.15
+    """half-width margin for actors standing still (a walker at the kerb) [m]"""
+    follow_gap_m: float = 4.0
+    """standstill gap to a leader [m]"""
+    time_gap_s: float = 1.2
+    stop_margin_m: float = 1.0
+    """stop this far before a stop line [m]"""
+    stop_hold_s: float = 1.0
+    """stand still this long at a stop sign [s]"""
+    yield_eta_s: float = 5.0
+    """on a minor link, wait for foes arriving within this time [s]"""
+    predict_s: tuple[float, ...] = (0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0)
+    """times at which walkers and crossing vehicles are extrapolated [s]"""
+    horizon_m: float = 50.0
+
+
+@dataclass
+class _Constraint:
+    name: str
+    distance_m: float
+    """distance from the front bumper to the point where speed must be target"""
+    target_mps: float = 0.0
+    actor: str = ""
+
+
+class ExpertAgent(Agent):
+    name = "expert"
+
+    def __init__(self, config: ExpertConfig | None = None, vehicle: VehicleParams | None = None):
+        self.cfg = config or ExpertConfig()
+        self.veh = vehicle or VehicleParams()
+        self._stopped_at: dict[str, float] = {}
+        self._still_since: float | None = None
+        self.last: dict = {}
+
+    def reset(self, route, seed: int) -> None:
+        self._stopped_at = {}
+        self._still_since = None
+
+    # ------------------------------------------------------------------
+    def act(self, obs: Observation) -> Command:
+        if obs.ego.vx < 0.1:
+            self._still_since = obs.t if self._still_since is None else self._still_since
+        else:
+            self._still_since = None
+        steer = self._steer(obs)
+        v_des, why = self._desired_speed(obs)
+        v = obs.ego.vx
+        if v_des < 0.05 and v < 0.5:
+            accel = -4.0  # hold the brake while waiting
+        else:
+            accel = self.cfg.speed_gain * (v_des - v)
+            accel = min(max(accel, self.veh.accel_min_mps2), self.cfg.accel_max_mps2)
+        self.last = {"v_des": round(v_des, 3), "reason": why}
+        return Command(accel, steer)
+
+    def _waited_s(self, obs: Observation) -> float:
+        return 0.0 if self._still_since is None else obs.t - self._still_since
+
+    def debug_info(self) -> dict:
+        return dict(self.last)
+
+    # ----------------------------------------------------------- lateral
+    def _steer(self, obs: Observation) -> float:
+        ego, route = obs.ego, obs.route
+        ld = max(self.cfg.lookahead_min_m, self.cfg.lookahead_gain_s * ego.vx)
+        rear = np.array([ego.x - self.veh.lr_m * math.cos(ego.yaw), ego.y - self.veh.lr_m * math.sin(ego.yaw)])
+        s_rear = obs.route_s - self.veh.cog_to_centre_m - self.veh.lr_m
+        target = route.points[route.index_at(s_rear + ld)]
+        d = target - rear
+        alpha = math.atan2(d[1], d[0]) - ego.yaw
+        dist = max(float(np.hypot(*d)), 1.0)
+        return float(math.atan2(2.0 * self.veh.wheelbase_m * math.sin(alpha), dist))
+
+    # ------------------------------------------------------ longitudinal
+    def _desired_speed(self, obs: Observation) -> tuple[float, str]:
+        cfg = self.cfg
+        v_free = min(cfg.cruise_mps, obs.speed_limit_mps)
+        cons = [_Constraint("cruise", 0.0, v_free)]
+        cons += self._curve_constraints(obs)
+        cons.append(_Constraint("route_end", obs.route_length_m - obs.route_s - obs.ego.length / 2.0))
+        cons += self._sign_constraints(obs)
+        cons += self._actor_constraints(obs)
+        best, why = math.inf, "cruise"
+        for c in cons:
+            v = self._speed_for(c)
+            if v < best:
+                best, why = v, c.name + (f":{c.actor}" if c.actor else "")
+        return max(0.0, best), why
+
+    def _speed_for(self, c: _Constraint) -> float:
+        """Largest speed now from which target is reachable at distance d
+        with the planning deceleration."""
+        d = max(0.0, c.distance_m)
+        return math.sqrt(c.target_mps**2 + 2.0 * self.cfg.decel_mps2 * d) if d > 0 else c.target_mps
+
+    def _curve_constraints(self, obs: Observation) -> list[_Constraint]:
+        pts = obs.route_ahead[:: 3][: 15]  # every 3 m, 45 m ahead
+        if len(pts) < 3:
+            return []
+        d1 = np.diff(pts, axis=0)
+        h = np.arctan2(d1[:, 1], d1[:, 0])
+        dh = np.abs(geometry.wrap_angle(np.diff(h)))
+        kappa = dh / 3.0
+        out = []
+        for i, k in enumerate(kappa):
+            if k > 1e-3:
+                out.append(_Constraint("curve", 3.0 * (i + 1) - 2.0, math.sqrt(self.cfg.lat_accel_mps2 / k)))
+        return out
+
+    def _sign_constraints(self, obs: Observation) -> list[_Constraint]:
+        cfg = self.cfg
+        out = []
+        v = obs.ego.vx
+        for light in obs.lights:
+            d = light.distance_m - cfg.stop_margin_m
+            if light.distance_m < -0.5:
+                continue
+            if light.is_red or (light.is_yellow and d > v * v / (2 * 4.0)):
+                out.append(_Constraint("red_light", d, 0.0, light.tls_id))
+        for stop in obs.stops:
+            if stop.distance_m < -0.5:
+                continue
+            t_stop = self._stopped_at.get(stop.junction_id)
+            if t_stop is None:
+                if stop.distance_m < cfg.stop_margin_m + 2.5 and v < 0.1:
+                    self._stopped_at[stop.junction_id] = obs.t
+                    t_stop = obs.t
+            if t_stop is None or obs.t - t_stop < cfg.stop_hold_s:
+                out.append(_Constraint("stop_sign", stop.distance_m - cfg.stop_margin_m, 0.0, stop.junction_id))
+        return out
+
+    def _actor_constraints(self, obs: Observation) -> list[_Constraint]:
+        """Sweep the ego's box along the route ahead against each actor's box
+        (now, and extrapolated at constant velocity for moving actors)."""
+        cfg = self.cfg
+        ego = obs.ego
+        ahead = obs.route_ahead[: int(cfg.horizon_m) + 1]
+        out: list[_Constraint] = []
+        junction = next((j for j in obs.junctions if j.exit_m > -ego.length), None)
+        minor = junction is not None and (junction.link_state in ("m", "s", "w", "=")
+                                          or (junction.tls and any(l.state == "g" for l in obs.lights[:1])))
+        if len(ahead) >= 2 and obs.actors:
+            sweep = _Sweep(ahead, ego.length, ego.width + 2 * cfg.corridor_margin_m)
+            tight = _Sweep(ahead, ego.length, ego.width + 2 * cfg.standing_margin_m)
+            for a in obs.actors:
+                c = self._actor_constraint(obs, a, sweep if a.speed > 0.3 else tight, minor)
+                if c is not None:
+                    out.append(c)
+        if minor and junction is not None and junction.entry_m > -1.0:
+            out += self._junction_yield(obs, junction)
+        return out
+
+    def _actor_constraint(self, obs: Observation, a, sweep: "_Sweep", minor: bool) -> _Constraint | None:
+        cfg = self.cfg
+        ego = obs.ego
+        moving = a.speed > 0.3
+        times = cfg.predict_s if moving else (0.0,)
+        ca, sa = math.cos(a.yaw), math.sin(a.yaw)
+        for t in times:
+            k = sweep.first_hit(a.x + a.speed * t * ca, a.y + a.speed * t * sa, a.yaw, a.length, a.width)
+            if k is None:
+                continue
+            if k == 0:
+                px = a.x + a.speed * t * ca - ego.cx
+                py = a.y + a.speed * t * sa - ego.cy
+                if px * math.cos(ego.yaw) + py * math.sin(ego.yaw) < ego.length / 2.0 - 0.3:
+                    continue  # beside or behind us: braking cannot help
+            gap = max(0.0, sweep.s[k] - 1.0)
+            rel = abs(geometry.wrap_angle(a.yaw - sweep.yaw[k]))
+            if t == 0.0:
+                if rel < math.radians(40):  # a leader: keep a speed-dependent gap
+                    along = max(0.0, a.speed * math.cos(rel))
+                    want = cfg.follow_gap_m + cfg.time_gap_s * along
+                    return _Constraint("leader", gap - want + along**2 / (2 * cfg.decel_mps2), 0.0, a.id)
+                return _Constraint("obstacle", gap - cfg.stop_margin_m, 0.0, a.id)
+            if a.cls == VEHICLE and not minor and not a.lane_id.startswith(":"):
+                return None  # we have the right of way; SUMO's foe yields to us
+            if rel < math.radians(40):
+                return None  # moving the same way: the t=0 check handles it
+            if gap / max(ego.vx, 1.0) < t + 2.0:  # we would meet it there
+                return _Constraint("yield", gap - cfg.follow_gap_m, 0.0, a.id)
+            return None
+        return None
+
+    def _junction_yield(self, obs: Observation, junction) -> list[_Constraint]:
+        """On a minor link: wait at the entry while a foe vehicle is inside the
+        junction or will arrive within yield_eta_s."""
+        net = obs.network
+        if net is None or junction.entry_m > 25.0:
+            return []
+        centre = net.junction_shape(junction.junction_id).mean(axis=0)
+        radius = float(np.max(np.hypot(*(net.junction_shape(junction.junction_id) - centre).T)))
+        my_lane = obs.lane_id
+        for a in obs.actors:
+            if a.cls != VEHICLE and a.cls != "bicycle":
+                continue
+            d = math.hypot(a.x - centre[0], a.y - centre[1]) - radius
+            if a.lane_id == my_lane:
+                continue
+            inside = a.lane_id.startswith(":" + junction.junction_id + "_")
+            to_centre = math.atan2(centre[1] - a.y, centre[0] - a.x)
+            approaching = abs(geometry.wrap_angle(to_centre - a.yaw)) < math.radians(60)
+            if not inside and a.speed < 0.3 and self._waited_s(obs) > 2.0:
+                continue  # a foe standing at its line is giving way to us
+            if inside or (approaching and d < 40.0 and d / max(a.speed, 0.1) < self.cfg.yield_eta_s):
+                return [_Constraint("give_way", junction.entry_m - self.cfg.stop_margin_m, 0.0, a.id)]
+        return []
+
+
+class _Sweep:
+    """The ego's box placed at each route point ahead (route frame)."""
+
+    def __init__(self, pts: np.ndarray, length: float, width: float):
+        self.pts = pts
+        self.s = geometry.polyline_length(pts)
+        d = np.diff(pts, axis=0)
+        yaw = np.arctan2(d[:, 1], d[:, 0])
+        self.yaw = np.append(yaw, yaw[-1])
+        self.length, self.width = length, width
+        self.reach = math.hypot(length, width) / 2.0
+
+    def first_hit(self, x: float, y: float, yaw: float, length: float, width: float) -> int | None:
+        near = np.hypot(self.pts[:, 0] - x, self.pts[:, 1] - y) < self.reach + math.hypot(length, width) / 2.0
+        idx = np.nonzero(near)[0]
+        if len(idx) == 0:
+            return None
+        theirs = geometry.box_corners(x, y, yaw, length, width)
+        for k in idx:
+            mine = geometry.box_corners(self.pts[k, 0], self.pts[k, 1], self.yaw[k], self.length, self.width)
+            if geometry.boxes_overlap(mine, theirs):
+                return int(k)
+        return None

@@ -1,0 +1,18 @@
+"""One error type for bad user input, so the CLI can print one clear line."""
+
+from __future__ import annotations
+
+
+class ConfigError(ValueError):
+    """Bad input: names the file and the field that is wrong.
+
+    Raised before any simulation starts (malformed route file, unknown agent,
+    missing network, ...). ``str(err)`` is the whole message a user sees.
+    """
+
+    def __init__(self, source: str, field: str | None, message: str):
+        self.source = str(source)
+        self.field = field
+        self.message = message
+        where = f"{self.source}: field '{field}'" if field else self.source
+        super().__init__(f"{where}: {message}")

@@ -1,0 +1,2 @@
+"""Evaluation: route monitoring and scoring, records, the batch runner and
+summaries."""

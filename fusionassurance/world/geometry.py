@@ -1,0 +1,85 @@
+"""Plain 2-D geometry on numpy arrays: polylines and oriented boxes.
+Pure functions, no SUMO."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def wrap_angle(a: float | np.ndarray) -> float | np.ndarray:
+    """Wrap to [-pi, pi)."""
+    return (np.asarray(a) + np.pi) % (2.0 * np.pi) - np.pi if isinstance(a, np.ndarray) else (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def polyline_length(points: np.ndarray) -> np.ndarray:
+    """Cumulative arc length (N,) of an (N, 2) polyline, starting at 0."""
+    if len(points) < 2:
+        return np.zeros(len(points))
+    seg = np.hypot(*np.diff(points, axis=0).T)
+    return np.concatenate([[0.0], np.cumsum(seg)])
+
+
+def dedupe(points: np.ndarray, eps: float = 1e-3) -> np.ndarray:
+    """Drop consecutive points closer than eps."""
+    if len(points) < 2:
+        return points
+    keep = [0]
+    for i in range(1, len(points)):
+        if np.hypot(*(points[i] - points[keep[-1]])) > eps:
+            keep.append(i)
+    return points[keep]
+
+
+def resample(points: np.ndarray, spacing: float) -> tuple[np.ndarray, np.ndarray]:
+    """Resample a polyline at a fixed spacing; returns (points, s)."""
+    s = polyline_length(points)
+    n = max(2, int(math.floor(s[-1] / spacing)) + 1)
+    s_new = np.linspace(0.0, (n - 1) * spacing, n)
+    if s_new[-1] < s[-1] - 1e-6:
+        s_new = np.append(s_new, s[-1])
+    x = np.interp(s_new, s, points[:, 0])
+    y = np.interp(s_new, s, points[:, 1])
+    return np.stack([x, y], axis=1), s_new
+
+
+def project(points: np.ndarray, s: np.ndarray, p: np.ndarray, lo: int = 0, hi: int | None = None) -> tuple[float, float, int]:
+    """Project p onto the polyline segments [lo, hi). Returns
+    (arc length s, signed lateral offset (left +), segment index)."""
+    hi = len(points) - 1 if hi is None else min(hi, len(points) - 1)
+    lo = max(0, min(lo, hi - 1))
+    a = points[lo:hi]
+    b = points[lo + 1:hi + 1]
+    ab = b - a
+    l2 = np.maximum((ab**2).sum(axis=1), 1e-12)
+    t = np.clip(((p - a) * ab).sum(axis=1) / l2, 0.0, 1.0)
+    q = a + ab * t[:, None]
+    d2 = ((p - q) ** 2).sum(axis=1)
+    k = int(np.argmin(d2))
+    cross = ab[k, 0] * (p[1] - a[k, 1]) - ab[k, 1] * (p[0] - a[k, 0])
+    lat = math.copysign(math.sqrt(d2[k]), cross)
+    seg = lo + k
+    return float(s[seg] + t[k] * (s[seg + 1] - s[seg])), lat, seg
+
+
+def box_corners(x: float, y: float, yaw: float, length: float, width: float) -> np.ndarray:
+    """(4, 2) corners of an oriented box centred at (x, y)."""
+    c, s_ = math.cos(yaw), math.sin(yaw)
+    hl, hw = length / 2.0, width / 2.0
+    local = np.array([[hl, hw], [-hl, hw], [-hl, -hw], [hl, -hw]])
+    rot = np.array([[c, -s_], [s_, c]])
+    return local @ rot.T + np.array([x, y])
+
+
+def boxes_overlap(a: np.ndarray, b: np.ndarray) -> bool:
+    """Separating-axis test for two convex quads given as (4, 2) corners."""
+    for poly in (a, b):
+        for i in range(4):
+            edge = poly[(i + 1) % 4] - poly[i]
+            axis = np.array([-edge[1], edge[0]])
+            pa = a @ axis
+            pb = b @ axis
+            if pa.max() < pb.min() or pb.max() < pa.min():
+                return False
+    return True

@@ -1,0 +1,118 @@
+"""Static road geometry of one SUMO network, read once with sumolib and
+shared read-only by the world, agents, sensors and the scorer."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+
+from ..errors import ConfigError
+
+#: vehicle class the ego and its routes use
+EGO_VCLASS = "passenger"
+
+
+@dataclass(frozen=True)
+class LaneInfo:
+    id: str
+    edge_id: str
+    index: int
+    shape: np.ndarray
+    """(N, 2) centreline"""
+    width_m: float
+    speed_mps: float
+    internal: bool
+    allows_cars: bool
+    sidewalk: bool
+
+
+class RoadNetwork:
+    """A SUMO .net.xml, with internal (junction) lanes."""
+
+    def __init__(self, net_path: str | Path):
+        import sumolib
+
+        self.path = Path(net_path)
+        if not self.path.is_file():
+            raise ConfigError(self.path, None, "network file not found")
+        try:
+            self.net = sumolib.net.readNet(str(self.path), withInternal=True)
+        except Exception as exc:  # sumolib raises assorted parse errors
+            raise ConfigError(self.path, None, f"cannot read SUMO network: {exc}") from exc
+        self.lanes: dict[str, LaneInfo] = {}
+        for edge in self.net.getEdges(withInternal=True):
+            internal = edge.getFunction() == "internal"
+            for lane in edge.getLanes():
+                self.lanes[lane.getID()] = LaneInfo(
+                    id=lane.getID(),
+                    edge_id=edge.getID(),
+                    index=lane.getIndex(),
+                    shape=np.asarray(lane.getShape(), dtype=np.float64),
+                    width_m=float(lane.getWidth()),
+                    speed_mps=float(lane.getSpeed()),
+                    internal=internal,
+                    allows_cars=lane.allows(EGO_VCLASS),
+                    sidewalk=lane.allows("pedestrian") and not lane.allows(EGO_VCLASS) and not lane.allows("bicycle"),
+                )
+
+    # ----------------------------------------------------------- edges
+    def has_edge(self, edge_id: str) -> bool:
+        return self.net.hasEdge(edge_id)
+
+    def edge(self, edge_id: str):
+        return self.net.getEdge(edge_id)
+
+    @cached_property
+    def drivable_edges(self) -> list[str]:
+        """Normal (non-internal) edges a passenger car may use, sorted."""
+        out = []
+        for e in self.net.getEdges(withInternal=False):
+            if e.getFunction() == "" and e.allows(EGO_VCLASS):
+                out.append(e.getID())
+        return sorted(out)
+
+    @cached_property
+    def sidewalk_edges(self) -> list[str]:
+        """Normal edges with a lane pedestrians can walk on, sorted."""
+        out = []
+        for e in self.net.getEdges(withInternal=False):
+            if e.getFunction() == "" and any(l.allows("pedestrian") for l in e.getLanes()):
+                out.append(e.getID())
+        return sorted(out)
+
+    def shortest_path(self, from_edge: str, to_edge: str) -> list[str] | None:
+        path, _ = self.net.getShortestPath(self.edge(from_edge), self.edge(to_edge), vClass=EGO_VCLASS)
+        return [e.getID() for e in path] if path else None
+
+    # -------------------------------------------------------- geometry
+    @cached_property
+    def bounds(self) -> tuple[float, float, float, float]:
+        (xmin, ymin), (xmax, ymax) = self.net.getBBoxXY()
+        return float(xmin), float(ymin), float(xmax), float(ymax)
+
+    @cached_property
+    def _lane_index(self) -> tuple[np.ndarray, np.ndarray, list[str]]:
+        """Segment arrays of every lane for nearest-lane queries."""
+        a, b, ids = [], [], []
+        for lane in self.lanes.values():
+            if len(lane.shape) < 2:
+                continue
+            a.append(lane.shape[:-1])
+            b.append(lane.shape[1:])
+            ids.extend([lane.id] * (len(lane.shape) - 1))
+        return np.concatenate(a), np.concatenate(b), ids
+
+    def lanes_near(self, x: float, y: float, radius: float) -> list[str]:
+        """Ids of lanes with a segment within radius of (x, y)."""
+        a, b, ids = self._lane_index
+        p = np.array([x, y])
+        ab = b - a
+        t = np.clip(((p - a) * ab).sum(1) / np.maximum((ab**2).sum(1), 1e-12), 0, 1)
+        d = np.hypot(*(a + ab * t[:, None] - p).T)
+        return sorted({ids[i] for i in np.nonzero(d <= radius)[0]})
+
+    def junction_shape(self, junction_id: str) -> np.ndarray:
+        return np.asarray(self.net.getNode(junction_id).getShape(), dtype=np.float64)

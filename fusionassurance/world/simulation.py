@@ -1,0 +1,288 @@
+"""The closed-loop world: one SUMO simulation (libsumo, or TraCI for the
+GUI) with background traffic and an ego whose motion comes from our plant,
+pushed into SUMO with moveToXY every 0.05 s step."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..control.command import Command
+from ..control.vehicle_model import StateIndex as S
+from ..control.vehicle_model import VehicleParams
+from ..paths import sumo_binary
+from . import coupling, geometry
+from .network import RoadNetwork
+from .observation import (BICYCLE, PEDESTRIAN, VEHICLE, Actor, EgoState, JunctionAhead, LightAhead,
+                          Observation, StopAhead)
+from .plant import EgoPlant
+from .route import PlannedRoute
+from .town import TownInfo
+from .traffic import TrafficManager, counts_for
+
+EGO_ID = "ego"
+STEP_S = 0.05
+"""SUMO step, 20 Hz as the leaderboard"""
+AGENT_PERIOD_STEPS = 2
+"""the agent acts every 2 steps = 10 Hz"""
+SENSE_RADIUS_M = 60.0
+"""actors further than this from the ego are not observed"""
+LOOKAHEAD_M = 100.0
+"""route, lights, stops and junctions reported this far ahead"""
+
+
+class SumoError(RuntimeError):
+    """SUMO failed mid-route; the route ends with this error recorded."""
+
+
+@dataclass(frozen=True)
+class WorldConfig:
+    step_s: float = STEP_S
+    agent_period_steps: int = AGENT_PERIOD_STEPS
+    sense_radius_m: float = SENSE_RADIUS_M
+    lookahead_m: float = LOOKAHEAD_M
+    gui: bool = False
+    vehicle: VehicleParams = VehicleParams()
+
+
+def _load_sim(gui: bool):
+    if gui:
+        import traci
+
+        return traci
+    import libsumo
+
+    return libsumo
+
+
+class World:
+    """Owns one SUMO run. Use as a context manager."""
+
+    def __init__(self, route: PlannedRoute, network: RoadNetwork, town: TownInfo, seed: int,
+                 density: float, config: WorldConfig = WorldConfig()):
+        self.route = route
+        self.net = network
+        self.town = town
+        self.seed = int(seed)
+        self.density = float(density)
+        self.cfg = config
+        self.sim = _load_sim(config.gui)
+        self.plant = EgoPlant(config.vehicle)
+        self.rng = np.random.default_rng(self.seed)
+        self.t = 0.0
+        self.step_count = 0
+        self.route_s = 0.0
+        self.lateral_m = 0.0
+        self._route_idx = 0  # route point index of the last projection
+        self._edge_idx = 0  # index into route.edges SUMO has the ego on
+        self.actors: list[Actor] = []
+        self._person_dims: dict[str, tuple[float, float, float]] = {}
+        self.traffic: TrafficManager | None = None
+        self._started = False
+
+    # ------------------------------------------------------------ setup
+    def sumo_command(self) -> list[str]:
+        cmd = [
+            sumo_binary("sumo-gui" if self.cfg.gui else "sumo"),
+            "-n", str(self.net.path),
+            "--seed", str(self.seed),
+            "--step-length", f"{self.cfg.step_s}",
+            "--default.action-step-length", f"{self.cfg.step_s}",
+            "--time-to-teleport", "-1",
+            "--collision.action", "warn",
+            "--collision.mingap-factor", "0",
+            "--collision.check-junctions", "true",
+            "--device.rerouting.threads", "0",
+            "--pedestrian.model", "striping",
+            "--no-step-log", "true",
+            "--no-warnings", "true",
+            "--duration-log.disable", "true",
+        ]
+        if self.town.additional is not None:
+            cmd += ["-a", str(self.town.additional)]
+        if self.cfg.gui:
+            cmd += ["--start", "--quit-on-end", "--delay", "50"]
+        return cmd
+
+    def start(self) -> Observation:
+        try:
+            if self.cfg.gui:
+                self.sim.start(self.sumo_command(), label=f"fa_{id(self)}")
+            else:
+                self.sim.start(self.sumo_command())
+        except Exception as exc:
+            raise SumoError(f"SUMO failed to start: {exc}") from exc
+        self._started = True
+        p = self.cfg.vehicle
+        self.traffic = TrafficManager(self.sim, self.net, counts_for(self.town, self.density), self.rng)
+        self.traffic.add_types()
+        vt = self.sim.vehicletype
+        vt.setLength("ego", p.length_m)
+        vt.setWidth("ego", p.width_m)
+        vt.setHeight("ego", p.height_m)
+        vt.setColor("ego", (220, 30, 30, 255))
+        # ego: at the route start, centre of mass placed so the box sits on the route
+        x0, y0 = self.route.points[0]
+        yaw0 = float(math.atan2(*(self.route.points[1] - self.route.points[0])[::-1]))
+        back = p.cog_to_centre_m
+        self.plant.reset(x0 - back * math.cos(yaw0), y0 - back * math.sin(yaw0), yaw0, 0.0)
+        self.sim.route.add("ego_route", self.route.edges)
+        self.sim.vehicle.add(EGO_ID, "ego_route", typeID="ego", depart="now", departPos="0")
+        self.sim.vehicle.setSpeedMode(EGO_ID, 0)
+        self.sim.vehicle.setLaneChangeMode(EGO_ID, 0)
+        self._push_ego()
+        self.traffic.populate(np.array([x0, y0]))
+        self._subscribe()
+        self._sumo_step()
+        return self.observe()
+
+    def _subscribe(self) -> None:
+        s = self.sim
+        vvars = [s.VAR_POSITION, s.VAR_ANGLE, s.VAR_SPEED, s.VAR_LENGTH, s.VAR_WIDTH, s.VAR_HEIGHT,
+                 s.VAR_VEHICLECLASS, s.VAR_TYPE, s.VAR_LANE_ID]
+        s.vehicle.subscribeContext(EGO_ID, s.CMD_GET_VEHICLE_VARIABLE, self.cfg.sense_radius_m, vvars)
+        pvars = [s.VAR_POSITION, s.VAR_ANGLE, s.VAR_SPEED, s.VAR_LENGTH, s.VAR_WIDTH, s.VAR_HEIGHT, s.VAR_TYPE]
+        s.vehicle.subscribeContext(EGO_ID, s.CMD_GET_PERSON_VARIABLE, self.cfg.sense_radius_m, pvars)
+
+    def close(self) -> None:
+        if self._started:
+            try:
+                self.sim.close()
+            except Exception:
+                pass
+            self._started = False
+
+    def __enter__(self) -> "World":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # ------------------------------------------------------------- step
+    def _push_ego(self) -> None:
+        """Plant -> SUMO: front bumper + navigational angle, every step."""
+        x = self.plant.state.x
+        fx, fy, angle = coupling.ego_cog_to_sumo(x[S.PX], x[S.PY], x[S.PHI], self.cfg.vehicle.cog_to_front_m)
+        self.sim.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, angle, keepRoute=2)
+        self.sim.vehicle.setSpeed(EGO_ID, max(0.0, float(x[S.VX])))
+
+    def _sumo_step(self) -> None:
+        try:
+            self.sim.simulationStep()
+        except Exception as exc:
+            raise SumoError(f"SUMO step failed at t={self.t:.2f}s: {exc}") from exc
+        self.step_count += 1
+        self.t = round(self.step_count * self.cfg.step_s, 6)
+        if EGO_ID not in self.sim.vehicle.getIDList():
+            raise SumoError(f"the ego left the SUMO simulation at t={self.t:.2f}s")
+        self._sync_route()
+        self._read_actors()
+        self._update_progress()
+
+    def step(self, cmd: Command) -> None:
+        """One SUMO step (0.05 s): plant, moveToXY, traffic, SUMO."""
+        self.plant.step(cmd, self.cfg.step_s)
+        self._push_ego()
+        x0, y0 = self.plant.box_centre()
+        self.traffic.topup(self.t, np.array([x0, y0]))
+        self._sumo_step()
+
+    def _sync_route(self) -> None:
+        """Keep SUMO's ego route = remaining route edges, so junction foes see
+        where the ego goes (moveToXY re-maps it onto whatever edge is nearest)."""
+        road = self.sim.vehicle.getRoadID(EGO_ID)
+        if not road or road.startswith(":"):
+            return
+        edges = self.route.edges
+        if road == edges[self._edge_idx]:
+            return
+        try:
+            idx = edges.index(road, self._edge_idx)
+        except ValueError:
+            return  # off route: keep the plan; the scorer sees the deviation
+        self._edge_idx = idx
+        if tuple(self.sim.vehicle.getRoute(EGO_ID)[self.sim.vehicle.getRouteIndex(EGO_ID):]) != tuple(edges[idx:]):
+            try:
+                self.sim.vehicle.setRoute(EGO_ID, edges[idx:])
+            except self.sim.TraCIException:
+                pass  # SUMO still holds the ego on the previous edge; retried on the next change
+
+    def _read_actors(self) -> None:
+        """Actors near the ego from the context subscription (vehicles and
+        persons come back in one map)."""
+        s = self.sim
+        out: list[Actor] = []
+        res = s.vehicle.getContextSubscriptionResults(EGO_ID) or {}
+        for aid in sorted(res):
+            if aid == EGO_ID:
+                continue
+            r = res[aid]
+            if s.VAR_POSITION not in r:
+                continue  # announced but not yet on the network
+            (px, py) = r[s.VAR_POSITION]
+            if s.VAR_VEHICLECLASS in r:
+                length, width, height = r[s.VAR_LENGTH], r[s.VAR_WIDTH], r[s.VAR_HEIGHT]
+                cls = BICYCLE if r[s.VAR_VEHICLECLASS] == "bicycle" else VEHICLE
+                lane = r.get(s.VAR_LANE_ID, "")
+            else:  # a person: its size does not change, ask once
+                dims = self._person_dims.get(aid)
+                if dims is None:
+                    dims = self._person_dims[aid] = (s.person.getLength(aid), s.person.getWidth(aid),
+                                                     s.person.getHeight(aid))
+                length, width, height = dims
+                cls, lane = PEDESTRIAN, ""
+            cx, cy, yaw = coupling.sumo_vehicle_to_centre(px, py, r[s.VAR_ANGLE], length)
+            out.append(Actor(aid, cls, cx, cy, yaw, length, width, height, r[s.VAR_SPEED], r[s.VAR_TYPE], lane))
+        self.actors = out
+
+    def _update_progress(self) -> None:
+        cx, cy = self.plant.box_centre()
+        lo = max(0, self._route_idx - 5)
+        hi = self._route_idx + 40
+        s, lat, seg = geometry.project(self.route.points, self.route.s, np.array([cx, cy]), lo, hi)
+        self._route_idx = seg
+        self.route_s = s
+        self.lateral_m = lat
+
+    # ------------------------------------------------------ observation
+    def ego_state(self) -> EgoState:
+        x = self.plant.state.x
+        p = self.cfg.vehicle
+        cx, cy = self.plant.box_centre()
+        return EgoState(float(x[S.PX]), float(x[S.PY]), float(x[S.PHI]), float(x[S.VX]), float(x[S.VY]),
+                        float(x[S.OMEGA]), float(self.plant.state.accel), float(self.plant.state.steer),
+                        p.length_m, p.width_m, p.height_m, cx, cy)
+
+    def observe(self) -> Observation:
+        ego = self.ego_state()
+        r = self.route
+        i0 = self._route_idx
+        i1 = r.index_at(self.route_s + self.cfg.lookahead_m) + 1
+        ahead = r.points[i0:i1]
+        heading_err = float(geometry.wrap_angle(ego.yaw - r.yaw[i0]))
+        front_s = self.route_s + ego.length / 2.0
+        horizon = front_s + self.cfg.lookahead_m
+        lights = []
+        tls_states: dict[str, str] = {}
+        for l in r.lights:
+            if front_s - 1.0 <= l.s <= horizon:  # just past the line still counts (red-light check)
+                st = tls_states.get(l.tls_id)
+                if st is None:
+                    st = tls_states[l.tls_id] = self.sim.trafficlight.getRedYellowGreenState(l.tls_id)
+                state = st[l.link_index] if l.link_index < len(st) else "o"
+                lights.append(LightAhead(l.tls_id, l.link_index, state, float(l.s - front_s), float(l.xy[0]), float(l.xy[1])))
+        stops = [StopAhead(x.junction_id, x.allway, float(x.s - front_s), float(x.xy[0]), float(x.xy[1]))
+                 for x in r.stops if front_s - 1.0 <= x.s <= horizon]
+        junctions = [JunctionAhead(j.junction_id, j.link_state, float(j.s_entry - front_s), float(j.s_exit - front_s), j.tls)
+                     for j in r.junctions if j.s_exit >= front_s - ego.length and j.s_entry <= horizon]
+        lane_id = self.sim.vehicle.getLaneID(EGO_ID)
+        lane = self.net.lanes.get(lane_id)
+        return Observation(
+            t=self.t, ego=ego, route_s=float(self.route_s), route_length_m=r.length_m, route_ahead=ahead,
+            lateral_offset_m=float(self.lateral_m), heading_error_rad=heading_err,
+            speed_limit_mps=float(r.speed_mps[i0]), actors=list(self.actors), lights=lights, stops=stops,
+            junctions=junctions, in_junction=bool(r.in_junction(self.route_s) or lane_id.startswith(":")),
+            lane_id=lane_id, lane_width_m=lane.width_m if lane else 0.0, network=self.net, route=r,
+        )

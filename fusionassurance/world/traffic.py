@@ -1,0 +1,172 @@
+"""Background traffic: cars, vans, cyclists and pedestrians on random
+routes, scaled by the route's density and topped up so the density holds
+for the whole route. All randomness comes from one seeded generator."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .network import RoadNetwork
+from .town import TownInfo
+
+#: vehicle types added to every simulation: id -> (base type, attributes)
+VEHICLE_TYPES: dict[str, tuple[str, dict]] = {
+    "car": ("DEFAULT_VEHTYPE", {"length": 4.6, "width": 1.8, "height": 1.5, "accel": 2.6, "decel": 4.5, "imperfection": 0.5, "minGap": 2.5}),
+    "van": ("DEFAULT_VEHTYPE", {"length": 5.4, "width": 2.0, "height": 2.2, "accel": 2.0, "decel": 4.0, "imperfection": 0.5, "minGap": 2.5}),
+    "bike": ("DEFAULT_BIKETYPE", {"length": 1.8, "width": 0.65, "height": 1.7, "maxSpeed": 5.5}),
+    "ego": ("DEFAULT_VEHTYPE", {}),  # size set from VehicleParams by the world
+}
+PEDESTRIAN_TYPE = ("walker", "DEFAULT_PEDTYPE", {"length": 0.5, "width": 0.6, "height": 1.75})
+#: no background vehicle is inserted closer than this to the ego [m]
+SPAWN_CLEARANCE_M = 40.0
+TOPUP_PERIOD_S = 1.0
+
+
+@dataclass
+class TrafficCounts:
+    vehicles: int
+    cyclists: int
+    pedestrians: int
+
+
+def counts_for(town: TownInfo, density: float) -> TrafficCounts:
+    return TrafficCounts(
+        vehicles=int(round(town.vehicles * density)),
+        cyclists=int(round(town.cyclists * density)),
+        pedestrians=int(round(town.pedestrians * density)),
+    )
+
+
+class TrafficManager:
+    """Inserts and re-inserts background actors through the SUMO API."""
+
+    def __init__(self, sim, network: RoadNetwork, counts: TrafficCounts, rng: np.random.Generator):
+        self.sim = sim
+        self.net = network
+        self.counts = counts
+        self.rng = rng
+        self._next_id = 0
+        self._car_edges = network.drivable_edges
+        self._bike_edges = [e for e in network.drivable_edges if network.edge(e).allows("bicycle")]
+        self._walk_edges = network.sidewalk_edges
+        # insert on long edges preferably (proportional to length)
+        self._car_w = self._weights(self._car_edges)
+        self._bike_w = self._weights(self._bike_edges)
+        self._walk_w = self._weights(self._walk_edges)
+        self._vehicles: set[str] = set()
+        self._bikes: set[str] = set()
+        self._persons: set[str] = set()
+        self._last_topup = -math.inf
+
+    def _weights(self, edges: list[str]) -> np.ndarray:
+        if not edges:
+            return np.zeros(0)
+        w = np.array([self.net.edge(e).getLength() for e in edges], dtype=np.float64)
+        return w / w.sum()
+
+    def add_types(self) -> None:
+        vt = self.sim.vehicletype
+        for tid, (base, attrs) in VEHICLE_TYPES.items():
+            vt.copy(base, tid)
+            for key, val in attrs.items():
+                getattr(vt, "set" + key[0].upper() + key[1:])(tid, val)
+        pid, base, attrs = PEDESTRIAN_TYPE
+        vt.copy(base, pid)
+        for key, val in attrs.items():
+            getattr(vt, "set" + key[0].upper() + key[1:])(pid, val)
+
+    def _new_id(self, prefix: str) -> str:
+        self._next_id += 1
+        return f"{prefix}{self._next_id}"
+
+    def _far_edge(self, edges: list[str], weights: np.ndarray, ego_xy: np.ndarray | None, tries: int = 20) -> str | None:
+        for _ in range(tries):
+            e = edges[int(self.rng.choice(len(edges), p=weights))]
+            if ego_xy is None:
+                return e
+            shape = np.asarray(self.net.edge(e).getShape())
+            if np.min(np.hypot(*(shape - ego_xy).T)) > SPAWN_CLEARANCE_M:
+                return e
+        return None
+
+    def _spawn_vehicle(self, kind: str, ego_xy: np.ndarray | None, initial: bool) -> bool:
+        edges, weights = (self._bike_edges, self._bike_w) if kind == "bike" else (self._car_edges, self._car_w)
+        if not edges:
+            return False
+        start = self._far_edge(edges, weights, ego_xy)
+        if start is None:
+            return False
+        for _ in range(10):
+            goal = edges[int(self.rng.integers(len(edges)))]
+            if goal == start:
+                continue
+            stage = self.sim.simulation.findRoute(start, goal, vType=kind)
+            if stage.edges:
+                break
+        else:
+            return False
+        vid = self._new_id("bike" if kind == "bike" else "veh")
+        rid = "r_" + vid
+        self.sim.route.add(rid, list(stage.edges))
+        length = self.net.edge(start).getLength()
+        pos = float(self.rng.uniform(0.0, max(length - 1.0, 0.1))) if initial else 0.0
+        vtype = kind if kind == "bike" else ("van" if self.rng.random() < 0.15 else "car")
+        self.sim.vehicle.add(vid, rid, typeID=vtype, depart="now", departLane="best",
+                             departPos=f"{pos:.2f}", departSpeed="0" if initial else "max")
+        (self._bikes if kind == "bike" else self._vehicles).add(vid)
+        return True
+
+    def _spawn_person(self, ego_xy: np.ndarray | None) -> bool:
+        if not self._walk_edges:
+            return False
+        start = self._far_edge(self._walk_edges, self._walk_w, ego_xy)
+        if start is None:
+            return False
+        for _ in range(10):
+            goal = self._walk_edges[int(self.rng.integers(len(self._walk_edges)))]
+            if goal == start:
+                continue
+            stages = self.sim.simulation.findIntermodalRoute(start, goal, modes="", pType=PEDESTRIAN_TYPE[0])
+            if stages and stages[0].edges:
+                break
+        else:
+            return False
+        pid = self._new_id("ped")
+        length = self.net.edge(start).getLength()
+        self.sim.person.add(pid, start, float(self.rng.uniform(0.0, length)), depart=-3, typeID=PEDESTRIAN_TYPE[0])
+        for st in stages:
+            self.sim.person.appendStage(pid, st)
+        self._persons.add(pid)
+        return True
+
+    def populate(self, ego_xy: np.ndarray) -> None:
+        """Initial traffic, spread over the network (not near the ego)."""
+        for _ in range(self.counts.vehicles):
+            self._spawn_vehicle("car", ego_xy, initial=True)
+        for _ in range(self.counts.cyclists):
+            self._spawn_vehicle("bike", ego_xy, initial=True)
+        for _ in range(self.counts.pedestrians):
+            self._spawn_person(ego_xy)
+
+    def topup(self, t: float, ego_xy: np.ndarray) -> None:
+        """Replace arrived actors so the density holds (once a second)."""
+        if t - self._last_topup < TOPUP_PERIOD_S:
+            return
+        self._last_topup = t
+        live = set(self.sim.vehicle.getIDList()) | set(self.sim.simulation.getPendingVehicles())
+        self._vehicles &= live
+        self._bikes &= live
+        self._persons &= set(self.sim.person.getIDList())
+        for _ in range(self.counts.vehicles - len(self._vehicles)):
+            self._spawn_vehicle("car", ego_xy, initial=False)
+        for _ in range(self.counts.cyclists - len(self._bikes)):
+            self._spawn_vehicle("bike", ego_xy, initial=False)
+        for _ in range(self.counts.pedestrians - len(self._persons)):
+            self._spawn_person(ego_xy)
+
+    @property
+    def active(self) -> TrafficCounts:
+        return TrafficCounts(len(self._vehicles), len(self._bikes), len(self._persons))

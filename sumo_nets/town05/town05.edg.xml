@@ -59,6 +59,8 @@
     <edge id="mb_mc" from="mb" to="mc" type="cycleway"/>
 
     <!-- car park: a one-way aisle looping into the block north of the south
-         main road; the parking area lies along its top part (town05.add.xml) -->
-    <edge id="lot_a_lot_b" from="lot_a" to="lot_b" type="aisle" shape="360.00,0.00 360.00,42.00 360.61,45.06 362.34,47.66 364.94,49.39 368.00,50.00 442.00,50.00 445.06,49.39 447.66,47.66 449.39,45.06 450.00,42.00 450.00,0.00"/>
+         main road; the parking bays lie along pk_w_pk_e (town05.add.xml) -->
+    <edge id="lot_a_pk_w" from="lot_a" to="pk_w" type="aisle"/>
+    <edge id="pk_w_pk_e" from="pk_w" to="pk_e" type="aisle"/>
+    <edge id="pk_e_lot_b" from="pk_e" to="lot_b" type="aisle"/>
 </edges>

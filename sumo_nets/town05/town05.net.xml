@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T04:50:05.385872+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T04:51:00.145912+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -132,67 +132,70 @@
         <lane id=":e2_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.34" width="4.00" shape="676.75,212.06 674.75,212.06 672.79,213.66 672.40,215.62 673.73,215.77 674.82,215.61 675.66,215.17 676.27,214.42 676.63,213.39"/>
     </edge>
     <edge id=":lot_a_0" function="internal">
-        <lane id=":lot_a_0_0" index="0" disallow="pedestrian" speed="6.53" length="4.79" width="3.25" shape="367.25,1.62 364.79,1.98 363.03,3.03 362.90,3.25"/>
+        <lane id=":lot_a_0_0" index="0" disallow="pedestrian" speed="6.04" length="3.49" width="3.50" shape="365.50,1.62 363.86,1.98 362.69,3.03 362.60,3.25"/>
     </edge>
     <edge id=":lot_a_1" function="internal">
-        <lane id=":lot_a_1_0" index="0" disallow="pedestrian" speed="11.11" length="9.25" width="3.25" shape="367.25,1.62 358.00,1.62"/>
-    </edge>
-    <edge id=":lot_a_3" function="internal">
-        <lane id=":lot_a_3_0" index="0" disallow="pedestrian" speed="6.53" length="4.28" width="3.25" shape="362.90,3.25 361.98,4.79 361.62,7.25"/>
-    </edge>
-    <edge id=":lot_a_2" function="internal">
-        <lane id=":lot_a_2_0" index="0" disallow="pedestrian" speed="6.95" length="1.68" width="3.25" shape="358.00,-1.62 359.59,-1.07"/>
+        <lane id=":lot_a_1_0" index="0" disallow="pedestrian" speed="11.11" length="7.50" width="3.25" shape="365.50,1.62 358.00,1.62"/>
     </edge>
     <edge id=":lot_a_4" function="internal">
-        <lane id=":lot_a_4_0" index="0" disallow="pedestrian" speed="6.95" length="8.76" width="3.25" shape="359.59,-1.07 360.72,0.59 361.40,3.37 361.62,7.25"/>
+        <lane id=":lot_a_4_0" index="0" disallow="pedestrian" speed="6.04" length="4.13" width="3.50" shape="362.60,3.25 361.98,4.79 361.75,7.25"/>
     </edge>
-    <edge id=":lot_a_c0" function="crossing" crossingEdges="lot_a_lot_b">
-        <lane id=":lot_a_c0_0" index="0" allow="pedestrian" speed="2.78" length="3.25" width="4.00" shape="363.25,5.25 360.00,5.25" outlineShape="363.25,7.25 360.00,7.25 358.00,3.25 358.00,5.25 360.00,7.25 358.00,3.25 367.25,3.25 366.03,3.36 365.03,3.69 364.25,4.25 363.69,5.03 363.36,6.03"/>
+    <edge id=":lot_a_2" function="internal">
+        <lane id=":lot_a_2_0" index="0" disallow="pedestrian" speed="11.11" length="7.50" width="3.25" shape="358.00,-1.62 365.50,-1.62"/>
     </edge>
-    <edge id=":lot_a_c1" function="crossing" crossingEdges="lot_b_lot_a">
-        <lane id=":lot_a_c1_0" index="0" allow="pedestrian" speed="2.78" length="3.25" width="4.00" shape="365.25,-0.00 365.25,3.25" outlineShape="367.25,-0.10 367.25,3.35 363.25,7.25 365.25,7.25 367.25,5.25 367.25,3.25 363.25,7.25 363.25,-1.20 363.76,-0.84 365.20,-0.24 367.25,-0.00"/>
+    <edge id=":lot_a_3" function="internal">
+        <lane id=":lot_a_3_0" index="0" disallow="pedestrian" speed="6.98" length="1.73" width="3.50" shape="358.00,-1.62 359.64,-1.07"/>
+    </edge>
+    <edge id=":lot_a_5" function="internal">
+        <lane id=":lot_a_5_0" index="0" disallow="pedestrian" speed="6.98" length="8.79" width="3.50" shape="359.64,-1.07 360.81,0.59 361.52,3.37 361.75,7.25"/>
+    </edge>
+    <edge id=":lot_a_c0" function="crossing" crossingEdges="lot_a_pk_w">
+        <lane id=":lot_a_c0_0" index="0" allow="pedestrian" speed="2.78" length="3.50" width="4.00" shape="363.50,5.25 360.00,5.25" outlineShape="363.50,7.25 360.00,7.25 358.00,3.25 358.00,5.25 360.00,7.25 358.00,3.25 365.50,3.25 364.89,3.36 364.39,3.69 364.00,4.25 363.72,5.03 363.56,6.03"/>
+    </edge>
+    <edge id=":lot_a_c1" function="crossing" crossingEdges="lot_a_lot_b lot_b_lot_a">
+        <lane id=":lot_a_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.50" width="4.00" shape="363.50,-3.25 363.50,3.25" outlineShape="365.50,-3.25 365.50,3.25 364.89,3.36 364.39,3.69 364.00,4.25 363.72,5.03 363.63,5.60 361.50,3.25 361.50,-3.25"/>
     </edge>
     <edge id=":lot_a_c2" function="crossing" crossingEdges="lot_a_s1 s1_lot_a">
-        <lane id=":lot_a_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.50" width="4.00" shape="360.00,3.25 360.00,-3.25" outlineShape="358.00,3.25 358.00,-3.25 362.00,-2.98 358.00,-5.25 358.00,-3.25 362.00,-3.25 362.00,3.25 359.87,5.60 359.78,5.03 359.50,4.25 359.11,3.69 358.61,3.36"/>
+        <lane id=":lot_a_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.50" width="4.00" shape="360.00,3.25 360.00,-3.25" outlineShape="358.00,3.25 358.00,-3.25 362.00,-3.25 365.50,-3.25 365.50,-5.25 358.00,-5.25 358.00,-3.25 362.00,-3.25 362.00,3.25 359.87,5.60 359.78,5.03 359.50,4.25 359.11,3.69 358.61,3.36"/>
     </edge>
     <edge id=":lot_a_w0" function="walkingarea">
-        <lane id=":lot_a_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="363.25,7.25 365.25,7.25 367.25,5.25 367.25,3.25 366.03,3.36 365.03,3.69 364.25,4.25 363.69,5.03 363.36,6.03"/>
+        <lane id=":lot_a_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="363.50,7.25 365.50,5.25 365.50,3.25 364.89,3.36 364.39,3.69 364.00,4.25 363.72,5.03 363.56,6.03"/>
     </edge>
     <edge id=":lot_a_w1" function="walkingarea">
-        <lane id=":lot_a_w1_0" index="0" allow="pedestrian" speed="2.78" length="5.60" width="4.00" shape="367.25,-0.00 358.00,-5.25 358.00,-3.25 360.05,-3.01 361.49,-2.41 362.62,-1.62 363.76,-0.84 365.20,-0.24"/>
+        <lane id=":lot_a_w1_0" index="0" allow="pedestrian" speed="2.78" length="4.44" width="4.00" shape="361.50,-3.25 365.50,-3.25 365.50,-5.25 358.00,-5.25 358.00,-3.25 362.00,-3.25"/>
     </edge>
     <edge id=":lot_a_w2" function="walkingarea">
         <lane id=":lot_a_w2_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="358.00,3.25 358.00,5.25 360.00,7.25 359.94,6.03 359.78,5.03 359.50,4.25 359.11,3.69 358.61,3.36"/>
     </edge>
     <edge id=":lot_b_0" function="internal">
-        <lane id=":lot_b_0_0" index="0" disallow="pedestrian" speed="6.53" length="4.79" width="3.25" shape="448.38,7.25 448.02,4.79 446.97,3.03 446.75,2.90"/>
+        <lane id=":lot_b_0_0" index="0" disallow="pedestrian" speed="6.07" length="7.62" width="3.25" shape="448.25,7.25 448.02,4.79 447.31,3.03 446.14,1.98 444.50,1.62"/>
     </edge>
     <edge id=":lot_b_1" function="internal">
-        <lane id=":lot_b_1_0" index="0" disallow="pedestrian" speed="6.95" length="10.44" width="3.25" shape="448.38,7.25 448.60,3.37 449.28,0.59 450.41,-1.07 452.00,-1.62"/>
-    </edge>
-    <edge id=":lot_b_3" function="internal">
-        <lane id=":lot_b_3_0" index="0" disallow="pedestrian" speed="6.53" length="4.28" width="3.25" shape="446.75,2.90 445.21,1.98 442.75,1.62"/>
+        <lane id=":lot_b_1_0" index="0" disallow="pedestrian" speed="7.00" length="10.52" width="3.25" shape="448.25,7.25 448.48,3.37 449.19,0.59 450.36,-1.07 452.00,-1.62"/>
     </edge>
     <edge id=":lot_b_2" function="internal">
-        <lane id=":lot_b_2_0" index="0" disallow="pedestrian" speed="11.11" length="9.25" width="3.25" shape="452.00,1.62 442.75,1.62"/>
+        <lane id=":lot_b_2_0" index="0" disallow="pedestrian" speed="11.11" length="7.50" width="3.25" shape="452.00,1.62 444.50,1.62"/>
     </edge>
-    <edge id=":lot_b_c0" function="crossing" crossingEdges="lot_a_lot_b">
-        <lane id=":lot_b_c0_0" index="0" allow="pedestrian" speed="2.78" length="3.25" width="4.00" shape="450.00,5.25 446.75,5.25" outlineShape="450.00,7.25 446.75,7.25 442.75,3.25 442.75,5.25 444.75,7.25 446.75,7.25 442.75,3.25 452.00,3.25 451.39,3.36 450.89,3.69 450.50,4.25 450.22,5.03 450.06,6.03"/>
+    <edge id=":lot_b_3" function="internal">
+        <lane id=":lot_b_3_0" index="0" disallow="pedestrian" speed="11.11" length="7.50" width="3.25" shape="444.50,-1.62 452.00,-1.62"/>
+    </edge>
+    <edge id=":lot_b_c0" function="crossing" crossingEdges="pk_e_lot_b">
+        <lane id=":lot_b_c0_0" index="0" allow="pedestrian" speed="2.78" length="3.50" width="4.00" shape="450.00,5.25 446.50,5.25" outlineShape="450.00,7.25 446.50,7.25 444.50,3.25 444.50,5.25 446.50,7.25 444.50,3.25 452.00,3.25 451.39,3.36 450.89,3.69 450.50,4.25 450.22,5.03 450.06,6.03"/>
     </edge>
     <edge id=":lot_b_c1" function="crossing" crossingEdges="lot_b_s2 s2_lot_b">
-        <lane id=":lot_b_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.50" width="4.00" shape="450.00,-3.25 450.00,3.25" outlineShape="452.00,-3.25 452.00,3.25 451.39,3.36 450.89,3.69 450.50,4.25 450.22,5.03 450.13,5.60 448.00,3.25 448.00,-3.25 448.00,-2.98 442.75,-0.00 444.80,-0.24 446.24,-0.84 447.38,-1.62 448.51,-2.41 449.95,-3.01"/>
+        <lane id=":lot_b_c1_0" index="0" allow="pedestrian" speed="2.78" length="6.50" width="4.00" shape="450.00,-3.25 450.00,3.25" outlineShape="452.00,-3.25 452.00,3.25 451.39,3.36 450.89,3.69 450.50,4.25 450.22,5.03 450.13,5.60 448.00,3.25 448.00,-3.25"/>
     </edge>
-    <edge id=":lot_b_c2" function="crossing" crossingEdges="lot_b_lot_a">
-        <lane id=":lot_b_c2_0" index="0" allow="pedestrian" speed="2.78" length="3.25" width="4.00" shape="444.75,3.25 444.75,-0.00" outlineShape="442.75,3.25 442.75,0.00 444.80,-0.24 446.24,-0.84 446.75,-1.20 446.75,7.25 446.64,6.03 446.31,5.03 445.75,4.25 444.97,3.69 443.97,3.36"/>
+    <edge id=":lot_b_c2" function="crossing" crossingEdges="lot_b_lot_a lot_a_lot_b">
+        <lane id=":lot_b_c2_0" index="0" allow="pedestrian" speed="2.78" length="6.50" width="4.00" shape="446.50,3.25 446.50,-3.25" outlineShape="444.50,3.25 444.50,-3.25 448.50,-3.25 452.00,-3.25 452.00,-5.25 444.50,-5.25 444.50,-3.25 448.50,-3.25 448.50,3.25 446.37,5.60 446.28,5.03 446.00,4.25 445.61,3.69 445.11,3.36"/>
     </edge>
     <edge id=":lot_b_w0" function="walkingarea">
-        <lane id=":lot_b_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="442.75,3.25 442.75,5.25 444.75,7.25 446.75,7.25 446.64,6.03 446.31,5.03 445.75,4.25 444.97,3.69 443.97,3.36"/>
+        <lane id=":lot_b_w0_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="450.00,7.25 452.00,5.25 452.00,3.25 451.39,3.36 450.89,3.69 450.50,4.25 450.22,5.03 450.06,6.03"/>
     </edge>
     <edge id=":lot_b_w1" function="walkingarea">
-        <lane id=":lot_b_w1_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="450.00,7.25 452.00,5.25 452.00,3.25 451.39,3.36 450.89,3.69 450.50,4.25 450.22,5.03 450.06,6.03"/>
+        <lane id=":lot_b_w1_0" index="0" allow="pedestrian" speed="2.78" length="4.44" width="4.00" shape="448.00,-3.25 452.00,-3.25 452.00,-5.25 444.50,-5.25 444.50,-3.25 448.50,-3.25"/>
     </edge>
     <edge id=":lot_b_w2" function="walkingarea">
-        <lane id=":lot_b_w2_0" index="0" allow="pedestrian" speed="2.78" length="5.60" width="4.00" shape="452.00,-3.25 452.00,-5.25 442.75,-0.00 444.80,-0.24 446.24,-0.84 447.38,-1.62 448.51,-2.41 449.95,-3.01"/>
+        <lane id=":lot_b_w2_0" index="0" allow="pedestrian" speed="2.78" length="2.16" width="4.00" shape="444.50,3.25 444.50,5.25 446.50,7.25 446.44,6.03 446.28,5.03 446.00,4.25 445.61,3.69 445.11,3.36"/>
     </edge>
     <edge id=":ma_0" function="internal">
         <lane id=":ma_0_0" index="0" disallow="pedestrian" speed="7.49" length="10.13" width="2.80" shape="279.30,427.10 278.68,424.48 277.40,422.49 275.46,421.13 272.87,420.39"/>
@@ -439,6 +442,12 @@
     </edge>
     <edge id=":nw_w1" function="walkingarea">
         <lane id=":nw_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.91" width="4.00" shape="5.05,597.24 5.25,595.25 3.25,595.25 3.30,595.81 3.45,596.27 3.70,596.65 4.05,596.94 4.50,597.13"/>
+    </edge>
+    <edge id=":pk_e_0" function="internal">
+        <lane id=":pk_e_0_0" index="0" disallow="pedestrian" speed="4.08" length="2.82" width="3.50" shape="446.50,46.25 447.27,46.14 447.81,45.81 448.14,45.27 448.25,44.50"/>
+    </edge>
+    <edge id=":pk_w_0" function="internal">
+        <lane id=":pk_w_0_0" index="0" disallow="pedestrian" speed="4.08" length="2.82" width="3.50" shape="361.75,44.50 361.86,45.27 362.19,45.81 362.73,46.14 363.50,46.25"/>
     </edge>
     <edge id=":s1_0" function="internal">
         <lane id=":s1_0_0" index="0" disallow="pedestrian" speed="6.78" length="9.34" width="3.25" shape="299.30,7.80 298.74,5.10 297.61,3.17 295.92,2.01 293.66,1.62"/>
@@ -723,17 +732,20 @@
         <lane id="e2_se_0" index="0" allow="pedestrian" speed="11.11" length="206.81" width="2.00" shape="675.75,212.06 675.75,5.25"/>
         <lane id="e2_se_1" index="1" disallow="pedestrian" speed="11.11" length="206.81" width="3.25" shape="678.38,212.06 678.38,5.25"/>
     </edge>
-    <edge id="lot_a_lot_b" from="lot_a" to="lot_b" priority="3" type="aisle" shape="360.00,0.00 360.00,42.00 360.61,45.06 362.34,47.66 364.94,49.39 368.00,50.00 442.00,50.00 445.06,49.39 447.66,47.66 449.39,45.06 450.00,42.00 450.00,0.00">
-        <lane id="lot_a_lot_b_0" index="0" allow="pedestrian" speed="11.11" length="159.15" width="2.00" shape="364.25,7.25 364.25,41.58 364.61,43.41 365.41,44.59 366.59,45.39 368.42,45.75 441.58,45.75 443.41,45.39 444.59,44.59 445.39,43.41 445.75,41.58 445.75,7.25"/>
-        <lane id="lot_a_lot_b_1" index="1" disallow="pedestrian" speed="11.11" length="159.15" width="3.25" shape="361.62,7.25 361.62,41.84 362.14,44.43 363.51,46.49 365.57,47.86 368.16,48.38 441.84,48.38 444.43,47.86 446.49,46.49 447.86,44.43 448.38,41.84 448.38,7.25"/>
+    <edge id="lot_a_lot_b" from="lot_a" to="lot_b" priority="3" type="main">
+        <lane id="lot_a_lot_b_0" index="0" allow="pedestrian" speed="11.11" length="79.00" width="2.00" shape="365.50,-4.25 444.50,-4.25"/>
+        <lane id="lot_a_lot_b_1" index="1" disallow="pedestrian" speed="11.11" length="79.00" width="3.25" shape="365.50,-1.62 444.50,-1.62"/>
+    </edge>
+    <edge id="lot_a_pk_w" from="lot_a" to="pk_w" priority="1" type="aisle">
+        <lane id="lot_a_pk_w_0" index="0" disallow="pedestrian" speed="5.56" length="37.25" width="3.50" shape="361.75,7.25 361.75,44.50"/>
     </edge>
     <edge id="lot_a_s1" from="lot_a" to="s1" priority="3" type="main">
         <lane id="lot_a_s1_0" index="0" allow="pedestrian" speed="11.11" length="50.70" width="2.00" shape="358.00,4.25 307.30,4.25"/>
         <lane id="lot_a_s1_1" index="1" disallow="pedestrian" speed="11.11" length="50.70" width="3.25" shape="358.00,1.62 307.30,1.62"/>
     </edge>
     <edge id="lot_b_lot_a" from="lot_b" to="lot_a" priority="3" type="main">
-        <lane id="lot_b_lot_a_0" index="0" allow="pedestrian" speed="11.11" length="75.50" width="2.00" shape="442.75,4.25 367.25,4.25"/>
-        <lane id="lot_b_lot_a_1" index="1" disallow="pedestrian" speed="11.11" length="75.50" width="3.25" shape="442.75,1.62 367.25,1.62"/>
+        <lane id="lot_b_lot_a_0" index="0" allow="pedestrian" speed="11.11" length="79.00" width="2.00" shape="444.50,4.25 365.50,4.25"/>
+        <lane id="lot_b_lot_a_1" index="1" disallow="pedestrian" speed="11.11" length="79.00" width="3.25" shape="444.50,1.62 365.50,1.62"/>
     </edge>
     <edge id="lot_b_s2" from="lot_b" to="s2" priority="3" type="main">
         <lane id="lot_b_s2_0" index="0" allow="pedestrian" speed="11.11" length="40.36" width="2.00" shape="452.00,-4.25 492.36,-4.25"/>
@@ -809,6 +821,12 @@
     <edge id="nw_w1" from="nw" to="w1" priority="3" type="main">
         <lane id="nw_w1_0" index="0" allow="pedestrian" speed="11.11" length="188.45" width="2.00" shape="-4.25,595.25 -4.25,406.80"/>
         <lane id="nw_w1_1" index="1" disallow="pedestrian" speed="11.11" length="188.45" width="3.25" shape="-1.62,595.25 -1.62,406.80"/>
+    </edge>
+    <edge id="pk_e_lot_b" from="pk_e" to="lot_b" priority="1" type="aisle">
+        <lane id="pk_e_lot_b_0" index="0" disallow="pedestrian" speed="5.56" length="37.25" width="3.50" shape="448.25,44.50 448.25,7.25"/>
+    </edge>
+    <edge id="pk_w_pk_e" from="pk_w" to="pk_e" priority="1" type="aisle">
+        <lane id="pk_w_pk_e_0" index="0" disallow="pedestrian" speed="5.56" length="83.00" width="3.50" shape="363.50,46.25 446.50,46.25"/>
     </edge>
     <edge id="s1_lot_a" from="s1" to="lot_a" priority="3" type="main">
         <lane id="s1_lot_a_0" index="0" allow="pedestrian" speed="11.11" length="50.70" width="2.00" shape="307.30,-4.25 358.00,-4.25"/>
@@ -913,21 +931,23 @@
         <request index="7" response="000001110" foes="000011110" cont="0"/>
         <request index="8" response="000110000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="lot_a" type="priority" x="360.00" y="0.00" incLanes="lot_b_lot_a_0 lot_b_lot_a_1 s1_lot_a_0 s1_lot_a_1 :lot_a_w0_0 :lot_a_w1_0 :lot_a_w2_0" intLanes=":lot_a_3_0 :lot_a_1_0 :lot_a_4_0 :lot_a_c0_0 :lot_a_c1_0 :lot_a_c2_0" shape="360.00,7.25 365.25,7.25 365.47,6.14 365.75,5.75 366.14,5.47 366.64,5.31 367.25,5.25 367.25,0.00 365.09,-0.39 363.67,-1.36 361.58,-3.89 360.16,-4.86 358.00,-5.25 358.00,5.25 359.11,5.47 359.50,5.75 359.78,6.14 359.94,6.64">
-        <request index="0" response="001000" foes="011100" cont="1"/>
-        <request index="1" response="000000" foes="110100" cont="0"/>
-        <request index="2" response="001011" foes="101011" cont="1"/>
-        <request index="3" response="000000" foes="000101" cont="0"/>
-        <request index="4" response="000011" foes="000011" cont="0"/>
-        <request index="5" response="000110" foes="000110" cont="0"/>
+    <junction id="lot_a" type="priority" x="360.00" y="0.00" incLanes="lot_b_lot_a_0 lot_b_lot_a_1 s1_lot_a_0 s1_lot_a_1 :lot_a_w0_0 :lot_a_w1_0 :lot_a_w2_0" intLanes=":lot_a_4_0 :lot_a_1_0 :lot_a_2_0 :lot_a_5_0 :lot_a_c0_0 :lot_a_c1_0 :lot_a_c2_0" shape="360.00,7.25 363.50,7.25 363.72,6.14 364.00,5.75 364.39,5.47 364.89,5.31 365.50,5.25 365.50,-5.25 358.00,-5.25 358.00,5.25 359.11,5.47 359.50,5.75 359.78,6.14 359.94,6.64">
+        <request index="0" response="0010000" foes="0111000" cont="1"/>
+        <request index="1" response="0000000" foes="1101000" cont="0"/>
+        <request index="2" response="0000000" foes="1100000" cont="0"/>
+        <request index="3" response="0010011" foes="1010011" cont="1"/>
+        <request index="4" response="0000000" foes="0001001" cont="0"/>
+        <request index="5" response="0000111" foes="0000111" cont="0"/>
+        <request index="6" response="0001110" foes="0001110" cont="0"/>
     </junction>
-    <junction id="lot_b" type="priority_stop" x="450.00" y="0.00" incLanes="lot_a_lot_b_0 lot_a_lot_b_1 s2_lot_b_0 s2_lot_b_1 :lot_b_w1_0 :lot_b_w2_0 :lot_b_w0_0" intLanes=":lot_b_3_0 :lot_b_1_0 :lot_b_2_0 :lot_b_c0_0 :lot_b_c1_0 :lot_b_c2_0" shape="444.75,7.25 450.00,7.25 450.22,6.14 450.50,5.75 450.89,5.47 451.39,5.31 452.00,5.25 452.00,-5.25 449.84,-4.86 448.42,-3.89 446.33,-1.36 444.91,-0.39 442.75,0.00 442.75,5.25 443.86,5.47 444.25,5.75 444.53,6.14 444.69,6.64">
-        <request index="0" response="100000" foes="101100" cont="1"/>
-        <request index="1" response="010000" foes="011100" cont="0"/>
-        <request index="2" response="000011" foes="110011" cont="0"/>
-        <request index="3" response="000011" foes="000011" cont="0"/>
-        <request index="4" response="000100" foes="000110" cont="0"/>
-        <request index="5" response="000100" foes="000101" cont="0"/>
+    <junction id="lot_b" type="priority_stop" x="450.00" y="0.00" incLanes="pk_e_lot_b_0 s2_lot_b_0 s2_lot_b_1 lot_a_lot_b_0 lot_a_lot_b_1 :lot_b_w0_0 :lot_b_w1_0 :lot_b_w2_0" intLanes=":lot_b_0_0 :lot_b_1_0 :lot_b_2_0 :lot_b_3_0 :lot_b_c0_0 :lot_b_c1_0 :lot_b_c2_0" shape="446.50,7.25 450.00,7.25 450.22,6.14 450.50,5.75 450.89,5.47 451.39,5.31 452.00,5.25 452.00,-5.25 444.50,-5.25 444.50,5.25 445.61,5.47 446.00,5.75 446.28,6.14 446.44,6.64">
+        <request index="0" response="1000100" foes="1010100" cont="0"/>
+        <request index="1" response="0101100" foes="0111100" cont="0"/>
+        <request index="2" response="0000000" foes="1100011" cont="0"/>
+        <request index="3" response="0000000" foes="1100010" cont="0"/>
+        <request index="4" response="0000011" foes="0000011" cont="0"/>
+        <request index="5" response="0001100" foes="0001110" cont="0"/>
+        <request index="6" response="0001100" foes="0001101" cont="0"/>
     </junction>
     <junction id="ma" type="allway_stop" x="280.00" y="420.00" incLanes="nm_ma_0 nm_ma_1 mb_ma_0 mb_ma_1 sq_ma_0 sq_ma_1 w1_ma_0 w1_ma_1 :ma_w1_0 :ma_w2_0 :ma_w3_0 :ma_w0_0" intLanes=":ma_0_0 :ma_1_0 :ma_2_0 :ma_3_0 :ma_4_0 :ma_5_0 :ma_6_0 :ma_7_0 :ma_8_0 :ma_9_0 :ma_10_0 :ma_11_0 :ma_c0_0 :ma_c1_0 :ma_c2_0 :ma_c3_0" shape="275.92,427.44 285.47,426.49 285.65,425.37 285.98,424.96 286.46,424.65 287.10,424.45 287.90,424.34 287.33,414.76 286.25,414.60 285.89,414.35 285.65,413.98 285.53,413.49 285.54,412.89 275.98,411.93 275.62,413.35 275.29,413.82 274.87,414.12 274.35,414.27 273.74,414.26 272.38,423.76 274.21,424.37 274.88,424.91 275.38,425.60 275.73,426.45">
         <request index="0"  response="1000000100010000" foes="1001000100010000" cont="0"/>
@@ -996,6 +1016,12 @@
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="100" foes="100" cont="0"/>
         <request index="2" response="001" foes="011" cont="0"/>
+    </junction>
+    <junction id="pk_e" type="priority" x="450.00" y="48.00" incLanes="pk_w_pk_e_0" intLanes=":pk_e_0_0" shape="450.00,44.50 446.50,44.50 446.50,48.00 448.44,47.61 449.12,47.12 449.61,46.44 449.90,45.57">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="pk_w" type="priority" x="360.00" y="48.00" incLanes="lot_a_pk_w_0" intLanes=":pk_w_0_0" shape="363.50,48.00 363.50,44.50 360.00,44.50 360.39,46.44 360.88,47.12 361.56,47.61 362.43,47.90">
+        <request index="0" response="0" foes="0" cont="0"/>
     </junction>
     <junction id="s1" type="priority_stop" x="300.00" y="0.00" incLanes="sq_s1_0 sq_s1_1 lot_a_s1_0 lot_a_s1_1 sw_s1_0 sw_s1_1 :s1_w1_0 :s1_w2_0 :s1_w0_0" intLanes=":s1_0_0 :s1_1_0 :s1_6_0 :s1_3_0 :s1_4_0 :s1_7_0 :s1_c0_0 :s1_c1_0 :s1_c2_0" shape="295.92,8.11 305.48,7.24 305.60,6.14 305.84,5.75 306.21,5.47 306.69,5.31 307.30,5.25 307.30,-5.25 293.66,-5.25 293.66,5.25 294.80,5.57 295.22,5.97 295.55,6.52 295.78,7.24">
         <request index="0" response="100001000" foes="101001000" cont="0"/>
@@ -1074,9 +1100,8 @@
     <junction id=":e1_7_0" type="internal" x="681.01" y="416.28" incLanes=":e1_3_0 ne_e1_1" intLanes=":e1_0_0 :e1_1_0 :e1_5_0 :e1_c1_0 :e1_c2_0"/>
     <junction id=":e2_6_0" type="internal" x="675.37" y="221.14" incLanes=":e2_0_0" intLanes=":e2_3_0 :e2_c0_0 :e2_c2_0"/>
     <junction id=":e2_7_0" type="internal" x="681.00" y="216.17" incLanes=":e2_3_0 e1_e2_1" intLanes=":e2_0_0 :e2_1_0 :e2_5_0 :e2_c1_0 :e2_c2_0"/>
-    <junction id=":lot_a_3_0" type="internal" x="362.90" y="3.25" incLanes=":lot_a_0_0" intLanes=":lot_a_2_0 :lot_a_c0_0 :lot_a_c1_0"/>
-    <junction id=":lot_a_4_0" type="internal" x="359.59" y="-1.07" incLanes=":lot_a_2_0 lot_b_lot_a_1" intLanes=":lot_a_0_0 :lot_a_1_0 :lot_a_c0_0 :lot_a_c2_0"/>
-    <junction id=":lot_b_3_0" type="internal" x="446.75" y="2.90" incLanes=":lot_b_0_0" intLanes=":lot_b_2_0 :lot_b_c0_0 :lot_b_c2_0"/>
+    <junction id=":lot_a_4_0" type="internal" x="362.60" y="3.25" incLanes=":lot_a_0_0" intLanes=":lot_a_3_0 :lot_a_c0_0 :lot_a_c1_0"/>
+    <junction id=":lot_a_5_0" type="internal" x="359.64" y="-1.07" incLanes=":lot_a_3_0 lot_b_lot_a_1" intLanes=":lot_a_0_0 :lot_a_1_0 :lot_a_c0_0 :lot_a_c2_0"/>
     <junction id=":mb_6_0" type="internal" x="451.70" y="398.97" incLanes=":mb_1_0 ma_mb_1" intLanes=":mb_3_0 :mb_4_0 :mb_5_0 :mb_c0_0 :mb_c1_0"/>
     <junction id=":mb_7_0" type="internal" x="449.07" y="396.59" incLanes=":mb_4_0" intLanes=":mb_1_0 :mb_c1_0 :mb_c2_0"/>
     <junction id=":mc_12_0" type="internal" x="472.24" y="203.51" incLanes=":mc_0_0" intLanes=":mc_4_0 :mc_8_0 :mc_c0_0 :mc_c3_0"/>
@@ -1105,11 +1130,11 @@
     <connection from="e2_mc" to="mc_sq" fromLane="1" toLane="1" via=":mc_1_0" dir="s" state="M"/>
     <connection from="e2_mc" to="mc_s2" fromLane="1" toLane="1" via=":mc_2_0" dir="l" state="m"/>
     <connection from="e2_se" to="se_s2" fromLane="1" toLane="1" via=":se_0_0" dir="r" state="M"/>
-    <connection from="lot_a_lot_b" to="lot_b_lot_a" fromLane="1" toLane="1" via=":lot_b_0_0" dir="r" state="m"/>
-    <connection from="lot_a_lot_b" to="lot_b_s2" fromLane="1" toLane="1" via=":lot_b_1_0" dir="l" state="m"/>
+    <connection from="lot_a_lot_b" to="lot_b_s2" fromLane="1" toLane="1" via=":lot_b_3_0" dir="s" state="M"/>
+    <connection from="lot_a_pk_w" to="pk_w_pk_e" fromLane="0" toLane="0" via=":pk_w_0_0" dir="r" state="M"/>
     <connection from="lot_a_s1" to="s1_sq" fromLane="1" toLane="1" via=":s1_2_0" dir="r" state="m"/>
     <connection from="lot_a_s1" to="s1_sw" fromLane="1" toLane="1" via=":s1_3_0" dir="s" state="M"/>
-    <connection from="lot_b_lot_a" to="lot_a_lot_b" fromLane="1" toLane="1" via=":lot_a_0_0" dir="r" state="m"/>
+    <connection from="lot_b_lot_a" to="lot_a_pk_w" fromLane="1" toLane="0" via=":lot_a_0_0" dir="r" state="m"/>
     <connection from="lot_b_lot_a" to="lot_a_s1" fromLane="1" toLane="1" via=":lot_a_1_0" dir="s" state="M"/>
     <connection from="lot_b_s2" to="s2_se" fromLane="1" toLane="1" via=":s2_2_0" dir="s" state="M"/>
     <connection from="lot_b_s2" to="s2_mc" fromLane="1" toLane="1" via=":s2_3_0" dir="l" state="m"/>
@@ -1152,12 +1177,16 @@
     <connection from="nw_nm" to="nm_ne" fromLane="1" toLane="1" via=":nm_5_0" dir="s" state="M"/>
     <connection from="nw_w1" to="w1_w2" fromLane="1" toLane="1" via=":w1_0_0" dir="s" state="M"/>
     <connection from="nw_w1" to="w1_ma" fromLane="1" toLane="1" via=":w1_1_0" dir="l" state="m"/>
-    <connection from="s1_lot_a" to="lot_a_lot_b" fromLane="1" toLane="1" via=":lot_a_2_0" dir="l" state="m"/>
+    <connection from="pk_e_lot_b" to="lot_b_lot_a" fromLane="0" toLane="1" via=":lot_b_0_0" dir="r" state="s"/>
+    <connection from="pk_e_lot_b" to="lot_b_s2" fromLane="0" toLane="1" via=":lot_b_1_0" dir="l" state="s"/>
+    <connection from="pk_w_pk_e" to="pk_e_lot_b" fromLane="0" toLane="0" via=":pk_e_0_0" dir="r" state="M"/>
+    <connection from="s1_lot_a" to="lot_a_lot_b" fromLane="1" toLane="1" via=":lot_a_2_0" dir="s" state="M"/>
+    <connection from="s1_lot_a" to="lot_a_pk_w" fromLane="1" toLane="0" via=":lot_a_3_0" dir="l" state="m"/>
     <connection from="s1_sq" to="sq_mc" fromLane="1" toLane="1" via=":sq_3_0" dir="r" state="w"/>
     <connection from="s1_sq" to="sq_ma" fromLane="1" toLane="1" via=":sq_4_0" dir="s" state="w"/>
     <connection from="s1_sq" to="sq_w2" fromLane="1" toLane="1" via=":sq_5_0" dir="l" state="w"/>
     <connection from="s1_sw" to="sw_w2" fromLane="1" toLane="1" via=":sw_1_0" dir="r" state="m"/>
-    <connection from="s2_lot_b" to="lot_b_lot_a" fromLane="1" toLane="1" via=":lot_b_2_0" dir="s" state="m"/>
+    <connection from="s2_lot_b" to="lot_b_lot_a" fromLane="1" toLane="1" via=":lot_b_2_0" dir="s" state="M"/>
     <connection from="s2_mc" to="mc_e2" fromLane="1" toLane="1" via=":mc_3_0" dir="r" state="s"/>
     <connection from="s2_mc" to="mc_mb" fromLane="1" toLane="1" via=":mc_4_0" dir="s" state="s"/>
     <connection from="s2_mc" to="mc_sq" fromLane="1" toLane="1" via=":mc_5_0" dir="l" state="s"/>
@@ -1209,15 +1238,16 @@
     <connection from=":e2_7" to="e2_mc" fromLane="0" toLane="1" dir="l" state="m"/>
     <connection from=":e2_4" to="e2_se" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":e2_5" to="e2_e1" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":lot_a_0" to="lot_a_lot_b" fromLane="0" toLane="1" via=":lot_a_3_0" dir="r" state="m"/>
-    <connection from=":lot_a_3" to="lot_a_lot_b" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":lot_a_0" to="lot_a_pk_w" fromLane="0" toLane="0" via=":lot_a_4_0" dir="r" state="m"/>
+    <connection from=":lot_a_4" to="lot_a_pk_w" fromLane="0" toLane="0" dir="r" state="m"/>
     <connection from=":lot_a_1" to="lot_a_s1" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":lot_a_2" to="lot_a_lot_b" fromLane="0" toLane="1" via=":lot_a_4_0" dir="l" state="m"/>
-    <connection from=":lot_a_4" to="lot_a_lot_b" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":lot_b_0" to="lot_b_lot_a" fromLane="0" toLane="1" via=":lot_b_3_0" dir="r" state="m"/>
-    <connection from=":lot_b_3" to="lot_b_lot_a" fromLane="0" toLane="1" dir="r" state="m"/>
+    <connection from=":lot_a_2" to="lot_a_lot_b" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":lot_a_3" to="lot_a_pk_w" fromLane="0" toLane="0" via=":lot_a_5_0" dir="l" state="m"/>
+    <connection from=":lot_a_5" to="lot_a_pk_w" fromLane="0" toLane="0" dir="l" state="m"/>
+    <connection from=":lot_b_0" to="lot_b_lot_a" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":lot_b_1" to="lot_b_s2" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":lot_b_2" to="lot_b_lot_a" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":lot_b_3" to="lot_b_s2" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":ma_0" to="ma_w1" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":ma_1" to="ma_sq" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":ma_2" to="ma_mb" fromLane="0" toLane="1" dir="l" state="M"/>
@@ -1266,6 +1296,8 @@
     <connection from=":nm_5" to="nm_ne" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":nw_0" to="nw_w1" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":nw_1" to="nw_nm" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":pk_e_0" to="pk_e_lot_b" fromLane="0" toLane="0" dir="r" state="M"/>
+    <connection from=":pk_w_0" to="pk_w_pk_e" fromLane="0" toLane="0" dir="r" state="M"/>
     <connection from=":s1_0" to="s1_sw" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":s1_1" to="s1_lot_a" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":s1_2" to="s1_sq" fromLane="0" toLane="1" via=":s1_6_0" dir="r" state="m"/>
@@ -1343,22 +1375,22 @@
     <connection from=":lot_a_c1" to=":lot_a_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":lot_a_c2" to=":lot_a_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":lot_a_w0" to=":lot_a_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":lot_a_w0" to="lot_a_lot_b" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="lot_b_lot_a" to=":lot_a_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":lot_a_w1" to=":lot_a_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":lot_a_w1" to="lot_a_lot_b" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="s1_lot_a" to=":lot_a_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":lot_a_w2" to=":lot_a_c2" fromLane="0" toLane="0" dir="s" state="m"/>
     <connection from=":lot_a_w2" to="lot_a_s1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":lot_b_c0" to=":lot_b_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":lot_b_c1" to=":lot_b_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":lot_b_c2" to=":lot_b_w2" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":lot_b_w0" to=":lot_b_c2" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":lot_b_w0" to="lot_b_lot_a" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="lot_a_lot_b" to=":lot_b_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":lot_b_w1" to=":lot_b_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from="s2_lot_b" to=":lot_b_w1" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":lot_b_w2" to=":lot_b_c1" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":lot_b_w2" to="lot_b_s2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":lot_b_c0" to=":lot_b_w2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":lot_b_c1" to=":lot_b_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":lot_b_c2" to=":lot_b_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":lot_b_w0" to=":lot_b_c0" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from="s2_lot_b" to=":lot_b_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":lot_b_w1" to=":lot_b_c1" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":lot_b_w1" to="lot_b_s2" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="lot_a_lot_b" to=":lot_b_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":lot_b_w2" to=":lot_b_c2" fromLane="0" toLane="0" dir="s" state="m"/>
+    <connection from=":lot_b_w2" to="lot_b_lot_a" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ma_c0" to=":ma_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ma_c1" to=":ma_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":ma_c2" to=":ma_w2" fromLane="0" toLane="0" dir="s" state="M"/>

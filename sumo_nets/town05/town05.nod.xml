@@ -26,6 +26,10 @@
     <node id="lot_a" x="360.0" y="0.0" type="priority"/>
     <node id="lot_b" x="450.0" y="0.0" type="priority_stop"/>
 
+    <!-- corners of the car park aisle -->
+    <node id="pk_w" x="360.0" y="48.0" type="priority"/>
+    <node id="pk_e" x="450.0" y="48.0" type="priority"/>
+
     <!-- old town: two all-way stops, a stop-controlled T and a stop-controlled crossroads -->
     <node id="ma" x="280.0" y="420.0" type="allway_stop"/>
     <node id="sq" x="300.0" y="220.0" type="allway_stop"/>

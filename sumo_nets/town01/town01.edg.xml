@@ -1,11 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Two-way streets, one lane each way, 50 km/h. Sidewalks and crossings are
-     added by netconvert (see town01.netccfg). The outer corners are rounded
+     added by netconvert (see town01.netccfg); road types in town01.typ.xml. The outer corners are rounded
      by edge shapes so the ring reads as streets, not a box. -->
 <edges xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/edges_file.xsd">
-    <type id="street" priority="2" numLanes="1" speed="13.89" width="3.5"/>
-    <type id="main" priority="3" numLanes="1" speed="13.89" width="3.5"/>
-
     <!-- the west street is the main road through the stop-controlled T -->
     <edge id="nw_w" from="nw" to="w" type="main"/>
     <edge id="w_nw" from="w" to="nw" type="main"/>

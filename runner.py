@@ -1,0 +1,164 @@
+#!/usr/bin/env python3
+"""FusionAssurance-SUMO: the one command line. Each sub-command parses its
+arguments and calls one function of the package."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from pathlib import Path
+
+from fusionassurance.errors import ConfigError
+from fusionassurance.paths import RESULTS_DIR, ROUTES_DIR
+
+
+def _specs(args) -> list:
+    from fusionassurance.world.random_routes import random_routes
+    from fusionassurance.world.route import load_routes, select_routes
+
+    if getattr(args, "net", None):
+        n = args.random_routes or 5
+        return random_routes(args.net, n, seed=args.route_seed, density=args.density or 1.0)
+    return select_routes(load_routes(args.scenarios), getattr(args, "routes", "all") or "all")
+
+
+def cmd_routes(args) -> int:
+    from fusionassurance.evaluation.episode import setup_route
+
+    rows, nets = [], {}
+    for spec in _specs(args):
+        setup = setup_route(spec, nets.get(str(spec.net_path)))
+        nets[str(spec.net_path)] = setup.network
+        rows.append({"id": spec.id, "town": setup.town.name, "length_m": round(setup.route.length_m, 1),
+                     "weather": spec.weather, "daylight": spec.daylight, "density": spec.density, "seed": spec.seed,
+                     "events": [e.get("type") for e in spec.events], "description": spec.description})
+    if args.json:
+        print(json.dumps(rows, indent=1))
+    else:
+        print(f"{'id':<16} {'town':<10} {'length_m':>9} {'weather':<11} {'daylight':<9} events")
+        for r in rows:
+            print(f"{r['id']:<16} {r['town']:<10} {r['length_m']:>9.1f} {r['weather']:<11} {r['daylight']:<9} "
+                  f"{','.join(r['events']) or '-'}")
+    return 0
+
+
+def cmd_agents(args) -> int:
+    from fusionassurance.agents.registry import available
+
+    for name, desc in available().items():
+        print(f"{name:<20} {desc}")
+    return 0
+
+
+def cmd_evaluate(args) -> int:
+    from fusionassurance.evaluation import batch
+    from fusionassurance.evaluation.records import write_json_atomic
+    from fusionassurance.evaluation.summary import write_summary
+
+    specs = _specs(args)
+    batch.validate(specs, args.agent)  # bad input stops here, before any simulation
+    out = Path(args.out) if args.out else RESULTS_DIR / args.agent
+    tasks = batch.plan_tasks(specs, args.agent, args.seeds, args.density if not args.net else None, out,
+                             traces=not args.no_traces)
+    if args.gui:
+        return _gui(tasks[0])
+    out.mkdir(parents=True, exist_ok=True)
+    write_json_atomic(out / "config.json", batch.run_config(sys.argv[1:], tasks, args.workers))
+    print(f"evaluating {len(specs)} route(s) x {args.seeds} seed(s) with agent '{args.agent}' -> {out}")
+    batch.run_local(tasks, args.workers, overwrite=args.overwrite, route_wall_s=args.route_wall_s)
+    glob = write_summary(out, title=f"agent {args.agent}")
+    print(json.dumps(glob, indent=1))
+    print(f"table: {out / 'summary.md'}")
+    return 0 if batch.expected_complete(tasks) else 1
+
+
+def _gui(task) -> int:
+    from fusionassurance.evaluation.episode import run_episode, setup_route
+
+    if not os.environ.get("DISPLAY"):
+        raise ConfigError("--gui", None, "no display ($DISPLAY is not set); sumo-gui needs one")
+    rec = run_episode(setup_route(task.spec), task.agent, task.seed, task.density, gui=True)
+    print(json.dumps({k: rec[k] for k in ("route_id", "outcome", "route_completion")}, indent=1))
+    return 0
+
+
+def cmd_build_nets(args) -> int:
+    from fusionassurance.world.netbuild import build_town, check_town, town_names
+
+    names = args.towns or town_names()
+    bad = 0
+    for name in names:
+        if args.check:
+            ok = check_town(name)
+            bad += not ok
+            print(f"{name}: {'matches its sources' if ok else 'DIFFERS from its sources (run build-nets)'}")
+        else:
+            print(f"{name}: built {build_town(name)}")
+    return 1 if bad else 0
+
+
+def cmd_summarize(args) -> int:
+    from fusionassurance.evaluation.summary import write_summary
+
+    print(json.dumps(write_summary(Path(args.dir)), indent=1))
+    return 0
+
+
+def parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="runner.py", description=__doc__)
+    sub = p.add_subparsers(dest="command", required=True)
+
+    def route_args(sp, with_select=True):
+        sp.add_argument("--scenarios", default=str(ROUTES_DIR), help="folder of route files (TOML)")
+        if with_select:
+            sp.add_argument("--routes", default="all", help="'all', or comma-separated route ids / town names")
+        sp.add_argument("--net", help="any SUMO .net.xml: evaluate on random routes generated on it")
+        sp.add_argument("--random-routes", type=int, default=0, help="with --net: how many routes")
+        sp.add_argument("--route-seed", type=int, default=0, help="with --net: seed of the route generator")
+
+    sp = sub.add_parser("routes", help="list the routes")
+    route_args(sp)
+    sp.add_argument("--json", action="store_true")
+    sp.add_argument("--density", type=float, default=None)
+    sp.set_defaults(func=cmd_routes)
+
+    sp = sub.add_parser("agents", help="list the agents")
+    sp.set_defaults(func=cmd_agents)
+
+    sp = sub.add_parser("evaluate", help="drive routes and write one record per route and seed")
+    sp.add_argument("--agent", default="expert")
+    route_args(sp)
+    sp.add_argument("--seeds", type=int, default=1, help="repetitions per route (seed + 1000 k)")
+    sp.add_argument("--density", type=float, default=None, help="traffic density multiplier (overrides the route's)")
+    sp.add_argument("--out", default=None, help="batch directory (default results/AGENT)")
+    sp.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    sp.add_argument("--overwrite", action="store_true", help="rerun routes whose record exists")
+    sp.add_argument("--no-traces", action="store_true")
+    sp.add_argument("--route-wall-s", type=float, default=3600.0, help="kill a route after this wall time")
+    sp.add_argument("--gui", action="store_true", help="watch the first route in sumo-gui (needs a display)")
+    sp.set_defaults(func=cmd_evaluate)
+
+    sp = sub.add_parser("build-nets", help="compile sumo_nets/*/ with netconvert (or --check them)")
+    sp.add_argument("towns", nargs="*")
+    sp.add_argument("--check", action="store_true")
+    sp.set_defaults(func=cmd_build_nets)
+
+    sp = sub.add_parser("summarize", help="rewrite the summary tables of a batch directory")
+    sp.add_argument("dir")
+    sp.set_defaults(func=cmd_summarize)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except ConfigError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,197 @@
+"""The physics-informed safety controller (section III-B and III-C): the
+planner's output, transformed into the map frame, drives the MPC of
+eq. (5)-(6) with the potential fields of eq. (2)-(4); P(red light),
+P(stop sign) and P(on road) act as in section III-C (eq. (7)-(8)).
+
+With ``potential_field.enabled = false`` (preset ``mpc``) it is the plain
+MPC of the paper's ablation."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..planner_output import Obstacle, PlannerOutput, ego_to_map, wrap_angle
+from .base import CONTROL_DT_S, Controller, EgoMeasurement
+from .command import Command
+from .config import MpcConfig
+from .mpc import NW, MpcSolution, WeightIndex, make_problem
+from .potential_field import OBSTACLE_PARAMS, ObstacleParam, field_value, obstacle_rows
+from .reference import PathSpline, SpeedProfile, build_reference, reference_speeds
+from .vehicle_model import InputIndex, StateIndex, VehicleParams
+
+
+def front_obstacle(obstacles_ego: list[Obstacle], path_ego: np.ndarray, half_width_m: float,
+                   range_m: float) -> tuple[Obstacle, float] | None:
+    """The obstacle on the ego's path (ego frame): centre within
+    ``half_width_m`` (plus its own half width) of the path, extended
+    straight past its end, nearest along the path within ``range_m``.
+    Returns (obstacle, arc length to its projection [m])."""
+    if not obstacles_ego:
+        return None
+    path = np.vstack([np.zeros((1, 2)), np.asarray(path_ego).reshape(-1, 2)])
+    seg = np.diff(path, axis=0)
+    keep = np.hypot(*seg.T) > 1e-3
+    path = np.vstack([path[:1], path[1:][keep]])
+    if len(path) < 2:
+        path = np.array([[0.0, 0.0], [1.0, 0.0]])
+    tail = path[-1] - path[-2]
+    path = np.vstack([path, path[-1] + tail / np.linalg.norm(tail) * range_m])
+    dense = [path[0]]
+    for a, b in zip(path[:-1], path[1:]):
+        n = max(1, int(np.linalg.norm(b - a) / 0.25))
+        dense.extend(a + (b - a) * (j + 1) / n for j in range(n))
+    dense = np.array(dense)
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(dense, axis=0).T))])
+    best: tuple[Obstacle, float] | None = None
+    for ob in obstacles_ego:
+        d = np.hypot(dense[:, 0] - ob.x, dense[:, 1] - ob.y)
+        i = int(np.argmin(d))
+        if ob.x <= 0.0 or d[i] > half_width_m + 0.5 * ob.width or s[i] > range_m:
+            continue
+        if best is None or s[i] < best[1]:
+            best = (ob, float(s[i]))
+    return best
+
+
+class MpcController(Controller):
+    """MPC (+ potential fields) safety controller."""
+
+    name = "mpc"
+
+    def __init__(self, cfg: MpcConfig | None = None, vehicle: VehicleParams | None = None):
+        super().__init__(vehicle)
+        self.cfg = cfg or MpcConfig()
+        self.problem = make_problem(self.cfg, self.vehicle)
+        self.name = "mpc_pf" if self.cfg.potential_field.enabled else "mpc"
+        self.reset()
+
+    def reset(self) -> None:
+        super().reset()
+        self.problem.reset()
+        self.u_prev = np.zeros(len(InputIndex))
+        self.origin: np.ndarray | None = None
+        self.yaw_unwrapped: float | None = None
+        self.stop_served = False
+        self.last_solution: MpcSolution | None = None
+
+    # ---------------------------------------------------------------- helpers
+    def _stop_sign_cap(self, p_stop: float, speed: float) -> tuple[float | None, bool]:
+        """Section III-C: a stop junction slows the ego (and, if configured,
+        stops it once). Returns (speed cap [m/s] or None, must-brake)."""
+        t = self.cfg.traffic
+        if p_stop <= t.stop_sign_threshold:
+            self.stop_served = False
+            return None, False
+        if t.stop_sign_full_stop and not self.stop_served:
+            if speed < t.stop_sign_stopped_mps:
+                self.stop_served = True
+            else:
+                return 0.0, True
+        return t.stop_sign_speed_mps, False
+
+    def _weights(self, p_on_road: float) -> np.ndarray:
+        w, t = self.cfg.weights, self.cfg.traffic
+        scale = (p_on_road + 0.5) if t.on_road_modulation else 1.0
+        out = np.zeros(NW)
+        out[WeightIndex.PX] = out[WeightIndex.PY] = w.w_pos * scale  # eq. (8)
+        out[WeightIndex.PHI] = w.w_yaw * scale  # eq. (8)
+        out[WeightIndex.VX], out[WeightIndex.VY], out[WeightIndex.OMEGA] = w.w_vx, w.w_vy, w.w_omega
+        out[WeightIndex.TERMINAL] = w.w_terminal
+        out[WeightIndex.R_ACCEL], out[WeightIndex.R_STEER] = w.r_accel, w.r_steer
+        out[WeightIndex.RD_ACCEL], out[WeightIndex.RD_STEER] = w.rd_accel, w.rd_steer
+        return out
+
+    # ------------------------------------------------------------------- step
+    def step(self, plan: PlannerOutput, ego: EgoMeasurement, dt_s: float = CONTROL_DT_S) -> Command:
+        cfg, veh = self.cfg, self.vehicle
+        n, h_dt = cfg.horizon.steps, cfg.horizon.dt_s
+        pf, traffic = cfg.potential_field, cfg.traffic
+        p_on_road = float(np.clip(plan.p_on_road, 0.0, 1.0))
+        speed = max(0.0, ego.speed)
+
+        # 1. ego -> map frame (section III-C), then centre on the ego so the
+        #    solver sees small numbers (a translation only)
+        pose = ego.pose
+        origin = np.array([ego.x, ego.y])
+        if self.origin is not None:
+            self.problem.translate_warm_start(*(origin - self.origin))
+        self.origin = origin
+        yaw = ego.yaw if self.yaw_unwrapped is None else self.yaw_unwrapped + float(
+            wrap_angle(ego.yaw - self.yaw_unwrapped))
+        self.yaw_unwrapped = yaw
+        waypoints_map = ego_to_map(plan.waypoints_m, pose) - origin
+        obstacles_ego = plan.obstacles(pf.obstacle_threshold) if pf.enabled else []
+        obstacles_map = [o.to_map(pose) for o in obstacles_ego]
+        obstacles_rel = [Obstacle(o.x - origin[0], o.y - origin[1], o.yaw, o.length, o.width, o.speed, o.prob, o.cls)
+                         for o in obstacles_map]
+
+        # 2. traffic signals: red light -> brake with throttle disabled; stop
+        #    junction -> slow down (and stop once)
+        red = plan.p_red_light > traffic.red_light_threshold
+        stop_cap, stop_brake = self._stop_sign_cap(plan.p_stop_sign, speed)
+        accel_cap = 0.0 if red or stop_brake else None
+
+        # 3. reference trajectory: spline through the waypoints (eq. (5)'s x_ref,k)
+        path = np.vstack([np.zeros((1, 2)), waypoints_map])
+        spline = PathSpline(path)
+        t_k = np.arange(n + 1) * h_dt
+        planned = plan.planned_speeds_mps()
+        idx = np.minimum((t_k / plan.waypoint_dt_s).astype(int), len(planned) - 1)
+        v_plan = np.minimum(planned[idx], cfg.reference.target_speed_mps)
+        if spline.length_m < cfg.reference.min_path_length_m:
+            v_plan[:] = 0.0
+        if red or stop_brake:
+            v_plan[:] = 0.0
+        elif stop_cap is not None:
+            v_plan = np.minimum(v_plan, stop_cap)
+        v_ref = reference_speeds(speed, v_plan, h_dt, SpeedProfile(cfg.reference.ramp_accel_mps2,
+                                                                   cfg.reference.ramp_decel_mps2))
+        xref = build_reference(spline, np.zeros(2), yaw, v_ref, h_dt)
+
+        # 4. eq. (7)-(8): P(on road) scales K_o and the position/yaw weights
+        weights = self._weights(p_on_road)
+        rows = obstacle_rows(obstacles_rel, np.zeros(2), p_on_road, pf, traffic.on_road_modulation) \
+            if pf.enabled and pf.max_obstacles else np.zeros((0, OBSTACLE_PARAMS))
+
+        # 5. ACC term (eq. (4)) for the obstacle on the ego's path
+        front = np.zeros(OBSTACLE_PARAMS)  # only A (D_safety [m]) and GAIN (K_c, 0 = none) are used
+        front[ObstacleParam.A] = 1e3
+        gap_m = math.inf
+        if pf.enabled:
+            hit = front_obstacle(obstacles_ego, plan.waypoints_m, pf.acc_corridor_half_width_m, pf.acc_range_m)
+            if hit is not None:
+                ob = obstacles_rel[obstacles_ego.index(hit[0])]
+                # D_safety: bumper-to-bumper euclidean distance now (the paper's simplification)
+                gap_m = max(0.0, math.hypot(ob.x, ob.y) - 0.5 * (veh.length_m + ob.length))
+                front[ObstacleParam.A] = gap_m
+                front[ObstacleParam.GAIN] = pf.acc_gain_kc
+
+        # 6. solve eq. (6), warm-started from the shifted previous solution
+        x0 = np.zeros(len(StateIndex))
+        x0[StateIndex.PHI], x0[StateIndex.VX] = yaw, speed
+        x0[StateIndex.VY], x0[StateIndex.OMEGA] = ego.vy, ego.omega
+        sol = self.problem.solve(x0, self.u_prev, xref, weights, rows, front, accel_max_mps2=accel_cap,
+                                 shift=max(1, int(round(dt_s / h_dt))), warm_start=cfg.solver.warm_start)
+        self.last_solution = sol
+
+        # 7. command = first input; red light / stop: braking applied
+        if sol.success or np.isfinite(sol.u0).all():
+            accel, steer = float(sol.u0[InputIndex.ACCEL]), float(sol.u0[InputIndex.STEER])
+        else:
+            accel, steer = veh.accel_min_mps2 * 0.5, float(self.u_prev[InputIndex.STEER])
+        if red:
+            accel = min(accel, -traffic.red_light_brake_mps2 if speed > 0.05 else 0.0)
+        if stop_brake:
+            accel = min(accel, -traffic.stop_sign_brake_mps2)
+        accel = float(np.clip(accel, veh.accel_min_mps2, veh.accel_max_mps2))
+        steer = float(np.clip(steer, -veh.steer_max_rad, veh.steer_max_rad))
+        self.u_prev = np.array([accel, steer])
+        self._debug = {
+            "solve_ms": sol.solve_time_ms, "iterations": float(sol.iterations), "solver_ok": float(sol.success),
+            "status": sol.status, "v_ref_mps": float(v_ref[min(1, n)]), "red": float(red),
+            "stop_brake": float(stop_brake), "obstacles": float(len(obstacles_rel)), "front_gap_m": gap_m,
+            "potential": float(field_value(np.zeros((1, 2)), rows, 0.0, pf.epsilon)[0]) if len(rows) else 0.0,
+        }
+        return Command(accel=accel, steer=steer)

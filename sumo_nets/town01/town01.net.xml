@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T04:51:15.622025+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T04:52:02.717219+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -13,6 +13,10 @@
         <output-file value="/work/main/sumo_nets/town01/town01.net.xml"/>
     </output>
 
+    <building_defaults>
+        <default.junctions.radius value="9"/>
+    </building_defaults>
+
     <tls_building>
         <tls.default-type value="static"/>
     </tls_building>
@@ -20,7 +24,7 @@
     <junctions>
         <no-turnarounds value="true"/>
         <no-turnarounds.except-deadend value="true"/>
-        <junctions.corner-detail value="5"/>
+        <junctions.corner-detail value="8"/>
         <junctions.limit-turn-speed value="5.5"/>
     </junctions>
 
@@ -37,7 +41,7 @@
 </netconvertConfiguration>
 -->
 
-<net version="1.20" junctionCornerDetail="5" walkingareas="true" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
+<net version="1.20" junctionCornerDetail="8" walkingareas="true" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
     <location netOffset="0.00,0.00" convBoundary="0.00,0.00,400.00,400.00" origBoundary="0.00,0.00,400.00,400.00" projParameter="!"/>
 
@@ -45,166 +49,166 @@
     <type id="street" priority="2" numLanes="1" speed="13.89" width="3.50"/>
 
     <edge id=":c_0" function="internal">
-        <lane id=":c_0_0" index="0" disallow="pedestrian" speed="6.62" length="5.00" width="3.50" shape="198.25,207.50 197.89,204.98 196.81,203.19 196.50,203.00"/>
+        <lane id=":c_0_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="198.25,212.50 197.58,207.80 195.56,204.44 192.20,202.42 191.50,202.32"/>
     </edge>
     <edge id=":c_1" function="internal">
-        <lane id=":c_1_0" index="0" disallow="pedestrian" speed="13.89" length="15.00" width="3.50" shape="198.25,207.50 198.25,192.50"/>
+        <lane id=":c_1_0" index="0" disallow="pedestrian" speed="13.89" length="25.00" width="3.50" shape="198.25,212.50 198.25,187.50"/>
     </edge>
     <edge id=":c_2" function="internal">
-        <lane id=":c_2_0" index="0" disallow="pedestrian" speed="8.01" length="4.50" width="3.50" shape="198.25,207.50 199.08,204.22 199.74,203.31"/>
+        <lane id=":c_2_0" index="0" disallow="pedestrian" speed="10.07" length="6.07" width="3.50" shape="198.25,212.50 199.11,206.49"/>
     </edge>
     <edge id=":c_12" function="internal">
-        <lane id=":c_12_0" index="0" disallow="pedestrian" speed="6.62" length="4.27" width="3.50" shape="196.50,203.00 195.02,202.11 192.50,201.75"/>
+        <lane id=":c_12_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="191.50,202.32 187.50,201.75"/>
     </edge>
     <edge id=":c_13" function="internal">
-        <lane id=":c_13_0" index="0" disallow="pedestrian" speed="8.01" length="9.63" width="3.50" shape="199.74,203.31 201.24,201.24 204.22,199.08 207.50,198.25"/>
+        <lane id=":c_13_0" index="0" disallow="pedestrian" speed="10.07" length="16.91" width="3.50" shape="199.11,206.49 199.14,206.27 201.81,201.81 206.27,199.14 212.50,198.25"/>
     </edge>
     <edge id=":c_3" function="internal">
-        <lane id=":c_3_0" index="0" disallow="pedestrian" speed="6.62" length="5.00" width="3.50" shape="207.50,201.75 204.98,202.11 203.19,203.19 203.00,203.50"/>
+        <lane id=":c_3_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="212.50,201.75 207.80,202.42 204.44,204.44 202.42,207.80 202.32,208.50"/>
     </edge>
     <edge id=":c_4" function="internal">
-        <lane id=":c_4_0" index="0" disallow="pedestrian" speed="13.89" length="15.00" width="3.50" shape="207.50,201.75 192.50,201.75"/>
+        <lane id=":c_4_0" index="0" disallow="pedestrian" speed="13.89" length="25.00" width="3.50" shape="212.50,201.75 187.50,201.75"/>
     </edge>
     <edge id=":c_5" function="internal">
-        <lane id=":c_5_0" index="0" disallow="pedestrian" speed="8.01" length="4.50" width="3.50" shape="207.50,201.75 204.22,200.92 203.31,200.26"/>
+        <lane id=":c_5_0" index="0" disallow="pedestrian" speed="10.07" length="6.07" width="3.50" shape="212.50,201.75 206.49,200.89"/>
     </edge>
     <edge id=":c_14" function="internal">
-        <lane id=":c_14_0" index="0" disallow="pedestrian" speed="6.62" length="4.27" width="3.50" shape="203.00,203.50 202.11,204.98 201.75,207.50"/>
+        <lane id=":c_14_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="202.32,208.50 201.75,212.50"/>
     </edge>
     <edge id=":c_15" function="internal">
-        <lane id=":c_15_0" index="0" disallow="pedestrian" speed="8.01" length="9.63" width="3.50" shape="203.31,200.26 201.24,198.76 199.08,195.78 198.25,192.50"/>
+        <lane id=":c_15_0" index="0" disallow="pedestrian" speed="10.07" length="16.91" width="3.50" shape="206.49,200.89 206.27,200.86 201.81,198.19 199.14,193.73 198.25,187.50"/>
     </edge>
     <edge id=":c_6" function="internal">
-        <lane id=":c_6_0" index="0" disallow="pedestrian" speed="6.62" length="5.00" width="3.50" shape="201.75,192.50 202.11,195.02 203.19,196.81 203.50,197.00"/>
+        <lane id=":c_6_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="201.75,187.50 202.42,192.20 204.44,195.56 207.80,197.58 208.50,197.68"/>
     </edge>
     <edge id=":c_7" function="internal">
-        <lane id=":c_7_0" index="0" disallow="pedestrian" speed="13.89" length="15.00" width="3.50" shape="201.75,192.50 201.75,207.50"/>
+        <lane id=":c_7_0" index="0" disallow="pedestrian" speed="13.89" length="25.00" width="3.50" shape="201.75,187.50 201.75,212.50"/>
     </edge>
     <edge id=":c_8" function="internal">
-        <lane id=":c_8_0" index="0" disallow="pedestrian" speed="8.01" length="4.50" width="3.50" shape="201.75,192.50 200.92,195.78 200.26,196.69"/>
+        <lane id=":c_8_0" index="0" disallow="pedestrian" speed="10.07" length="6.07" width="3.50" shape="201.75,187.50 200.89,193.51"/>
     </edge>
     <edge id=":c_16" function="internal">
-        <lane id=":c_16_0" index="0" disallow="pedestrian" speed="6.62" length="4.27" width="3.50" shape="203.50,197.00 204.98,197.89 207.50,198.25"/>
+        <lane id=":c_16_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="208.50,197.68 212.50,198.25"/>
     </edge>
     <edge id=":c_17" function="internal">
-        <lane id=":c_17_0" index="0" disallow="pedestrian" speed="8.01" length="9.63" width="3.50" shape="200.26,196.69 198.76,198.76 195.78,200.92 192.50,201.75"/>
+        <lane id=":c_17_0" index="0" disallow="pedestrian" speed="10.07" length="16.91" width="3.50" shape="200.89,193.51 200.86,193.73 198.19,198.19 193.73,200.86 187.50,201.75"/>
     </edge>
     <edge id=":c_9" function="internal">
-        <lane id=":c_9_0" index="0" disallow="pedestrian" speed="6.62" length="5.00" width="3.50" shape="192.50,198.25 195.02,197.89 196.81,196.81 197.00,196.50"/>
+        <lane id=":c_9_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="187.50,198.25 192.20,197.58 195.56,195.56 197.58,192.20 197.68,191.50"/>
     </edge>
     <edge id=":c_10" function="internal">
-        <lane id=":c_10_0" index="0" disallow="pedestrian" speed="13.89" length="15.00" width="3.50" shape="192.50,198.25 207.50,198.25"/>
+        <lane id=":c_10_0" index="0" disallow="pedestrian" speed="13.89" length="25.00" width="3.50" shape="187.50,198.25 212.50,198.25"/>
     </edge>
     <edge id=":c_11" function="internal">
-        <lane id=":c_11_0" index="0" disallow="pedestrian" speed="8.01" length="4.50" width="3.50" shape="192.50,198.25 195.78,199.08 196.69,199.74"/>
+        <lane id=":c_11_0" index="0" disallow="pedestrian" speed="10.07" length="6.07" width="3.50" shape="187.50,198.25 193.51,199.11"/>
     </edge>
     <edge id=":c_18" function="internal">
-        <lane id=":c_18_0" index="0" disallow="pedestrian" speed="6.62" length="4.27" width="3.50" shape="197.00,196.50 197.89,195.02 198.25,192.50"/>
+        <lane id=":c_18_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="197.68,191.50 198.25,187.50"/>
     </edge>
     <edge id=":c_19" function="internal">
-        <lane id=":c_19_0" index="0" disallow="pedestrian" speed="8.01" length="9.63" width="3.50" shape="196.69,199.74 198.76,201.24 200.92,204.22 201.75,207.50"/>
+        <lane id=":c_19_0" index="0" disallow="pedestrian" speed="10.07" length="16.91" width="3.50" shape="193.51,199.11 193.73,199.14 198.19,201.81 200.86,206.27 201.75,212.50"/>
     </edge>
     <edge id=":c_c0" function="crossing" crossingEdges="c_n n_c">
-        <lane id=":c_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="203.50,205.50 196.50,205.50" outlineShape="203.60,207.50 196.40,207.50 192.50,203.50 192.50,205.50 194.50,207.50 196.50,207.50 192.50,203.50 207.50,203.50 206.28,203.61 205.28,203.94 204.50,204.50 203.94,205.28 203.61,206.28"/>
+        <lane id=":c_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="203.50,210.50 196.50,210.50" outlineShape="203.60,212.50 196.40,212.50 196.39,210.61 196.06,208.94 195.88,208.50 204.12,208.50 203.94,208.94 203.61,210.61"/>
     </edge>
     <edge id=":c_c1" function="crossing" crossingEdges="c_e e_c">
-        <lane id=":c_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="205.50,196.50 205.50,203.50" outlineShape="207.50,196.40 207.50,203.60 203.50,207.50 205.50,207.50 207.50,205.50 207.50,203.50 203.50,207.50 203.50,192.50 203.61,193.72 203.94,194.72 204.50,195.50 205.28,196.06 206.28,196.39"/>
+        <lane id=":c_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="210.50,196.50 210.50,203.50" outlineShape="212.50,196.40 212.50,203.60 210.61,203.61 208.94,203.94 208.50,204.12 208.50,195.88 208.94,196.06 210.61,196.39"/>
     </edge>
     <edge id=":c_c2" function="crossing" crossingEdges="c_s s_c">
-        <lane id=":c_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="196.50,194.50 203.50,194.50" outlineShape="196.40,192.50 203.60,192.50 207.50,196.50 207.50,194.50 205.50,192.50 203.50,192.50 207.50,196.50 192.50,196.50 193.72,196.39 194.72,196.06 195.50,195.50 196.06,194.72 196.39,193.72"/>
+        <lane id=":c_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="196.50,189.50 203.50,189.50" outlineShape="196.40,187.50 203.60,187.50 203.61,189.39 203.94,191.06 204.12,191.50 195.88,191.50 196.06,191.06 196.39,189.39"/>
     </edge>
     <edge id=":c_c3" function="crossing" crossingEdges="c_w w_c">
-        <lane id=":c_c3_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="194.50,203.50 194.50,196.50" outlineShape="192.50,203.60 192.50,196.40 196.50,192.50 194.50,192.50 192.50,194.50 192.50,196.50 196.50,192.50 196.50,207.50 196.39,206.28 196.06,205.28 195.50,204.50 194.72,203.94 193.72,203.61"/>
+        <lane id=":c_c3_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="189.50,203.50 189.50,196.50" outlineShape="187.50,203.60 187.50,196.40 189.39,196.39 191.06,196.06 191.50,195.88 191.50,204.12 191.06,203.94 189.39,203.61"/>
     </edge>
     <edge id=":c_w0" function="walkingarea">
-        <lane id=":c_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="192.50,203.50 192.50,205.50 194.50,207.50 196.50,207.50 196.39,206.28 196.06,205.28 195.50,204.50 194.72,203.94 193.72,203.61"/>
+        <lane id=":c_w0_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="187.50,203.50 187.50,205.50 194.50,212.50 196.50,212.50 196.39,210.61 196.06,208.94 195.50,207.50 194.72,206.28 193.72,205.28 192.50,204.50 191.06,203.94 189.39,203.61"/>
     </edge>
     <edge id=":c_w1" function="walkingarea">
-        <lane id=":c_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="203.50,207.50 205.50,207.50 207.50,205.50 207.50,203.50 206.28,203.61 205.28,203.94 204.50,204.50 203.94,205.28 203.61,206.28"/>
+        <lane id=":c_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="203.50,212.50 205.50,212.50 212.50,205.50 212.50,203.50 210.61,203.61 208.94,203.94 207.50,204.50 206.28,205.28 205.28,206.28 204.50,207.50 203.94,208.94 203.61,210.61"/>
     </edge>
     <edge id=":c_w2" function="walkingarea">
-        <lane id=":c_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="207.50,196.50 207.50,194.50 205.50,192.50 203.50,192.50 203.61,193.72 203.94,194.72 204.50,195.50 205.28,196.06 206.28,196.39"/>
+        <lane id=":c_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="212.50,196.50 212.50,194.50 205.50,187.50 203.50,187.50 203.61,189.39 203.94,191.06 204.50,192.50 205.28,193.72 206.28,194.72 207.50,195.50 208.94,196.06 210.61,196.39"/>
     </edge>
     <edge id=":c_w3" function="walkingarea">
-        <lane id=":c_w3_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="196.50,192.50 194.50,192.50 192.50,194.50 192.50,196.50 193.72,196.39 194.72,196.06 195.50,195.50 196.06,194.72 196.39,193.72"/>
+        <lane id=":c_w3_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="196.50,187.50 194.50,187.50 187.50,194.50 187.50,196.50 189.39,196.39 191.06,196.06 192.50,195.50 193.72,194.72 194.72,193.72 195.50,192.50 196.06,191.06 196.39,189.39"/>
     </edge>
     <edge id=":e_0" function="internal">
-        <lane id=":e_0_0" index="0" disallow="pedestrian" speed="6.62" length="5.00" width="3.50" shape="398.25,207.50 397.89,204.98 396.81,203.19 396.50,203.00"/>
+        <lane id=":e_0_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="398.25,212.50 397.58,207.80 395.56,204.44 392.20,202.42 391.50,202.32"/>
     </edge>
     <edge id=":e_1" function="internal">
-        <lane id=":e_1_0" index="0" disallow="pedestrian" speed="13.89" length="15.00" width="3.50" shape="398.25,207.50 398.25,192.50"/>
+        <lane id=":e_1_0" index="0" disallow="pedestrian" speed="13.89" length="25.00" width="3.50" shape="398.25,212.50 398.25,187.50"/>
     </edge>
     <edge id=":e_6" function="internal">
-        <lane id=":e_6_0" index="0" disallow="pedestrian" speed="6.62" length="4.27" width="3.50" shape="396.50,203.00 395.02,202.11 392.50,201.75"/>
+        <lane id=":e_6_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="391.50,202.32 387.50,201.75"/>
     </edge>
     <edge id=":e_2" function="internal">
-        <lane id=":e_2_0" index="0" disallow="pedestrian" speed="13.89" length="15.00" width="3.50" shape="401.75,192.50 401.75,207.50"/>
+        <lane id=":e_2_0" index="0" disallow="pedestrian" speed="13.89" length="25.00" width="3.50" shape="401.75,187.50 401.75,212.50"/>
     </edge>
     <edge id=":e_3" function="internal">
-        <lane id=":e_3_0" index="0" disallow="pedestrian" speed="8.22" length="4.50" width="3.50" shape="401.75,192.50 401.17,196.55 400.96,196.90"/>
+        <lane id=":e_3_0" index="0" disallow="pedestrian" speed="10.07" length="6.07" width="3.50" shape="401.75,187.50 400.89,193.51"/>
     </edge>
     <edge id=":e_7" function="internal">
-        <lane id=":e_7_0" index="0" disallow="pedestrian" speed="8.22" length="10.42" width="3.50" shape="400.96,196.90 399.44,199.44 396.55,201.17 392.50,201.75"/>
+        <lane id=":e_7_0" index="0" disallow="pedestrian" speed="10.07" length="16.91" width="3.50" shape="400.89,193.51 400.86,193.73 398.19,198.19 393.73,200.86 387.50,201.75"/>
     </edge>
     <edge id=":e_4" function="internal">
-        <lane id=":e_4_0" index="0" disallow="pedestrian" speed="6.62" length="9.27" width="3.50" shape="392.50,198.25 395.02,197.89 396.81,196.81 397.89,195.02 398.25,192.50"/>
+        <lane id=":e_4_0" index="0" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="387.50,198.25 392.20,197.58 395.56,195.56 397.58,192.20 398.25,187.50"/>
     </edge>
     <edge id=":e_5" function="internal">
-        <lane id=":e_5_0" index="0" disallow="pedestrian" speed="8.22" length="14.92" width="3.50" shape="392.50,198.25 396.55,198.83 399.44,200.56 401.17,203.45 401.75,207.50"/>
+        <lane id=":e_5_0" index="0" disallow="pedestrian" speed="10.07" length="22.98" width="3.50" shape="387.50,198.25 393.73,199.14 398.19,201.81 400.86,206.27 401.75,212.50"/>
     </edge>
     <edge id=":e_c0" function="crossing" crossingEdges="e_ne ne_e">
-        <lane id=":e_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="403.50,205.50 396.50,205.50" outlineShape="403.50,207.50 396.50,207.50 392.50,203.50 392.50,205.50 394.50,207.50 396.50,207.50 392.50,203.50 403.50,203.50"/>
+        <lane id=":e_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="403.50,210.50 396.50,210.50" outlineShape="403.50,212.50 396.50,212.50 396.39,210.61 396.06,208.94 395.88,208.50 403.50,208.50"/>
     </edge>
     <edge id=":e_c1" function="crossing" crossingEdges="e_se se_e">
-        <lane id=":e_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="396.50,194.50 403.50,194.50" outlineShape="396.50,192.50 403.50,192.50 403.50,196.50 392.50,196.50 393.72,196.39 394.72,196.06 395.50,195.50 396.06,194.72 396.39,193.72"/>
+        <lane id=":e_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="396.50,189.50 403.50,189.50" outlineShape="396.50,187.50 403.50,187.50 403.50,191.50 395.88,191.50 396.06,191.06 396.39,189.39"/>
     </edge>
     <edge id=":e_c2" function="crossing" crossingEdges="e_c c_e">
-        <lane id=":e_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="394.50,203.50 394.50,196.50" outlineShape="392.50,203.60 392.50,196.40 396.50,192.50 394.50,192.50 392.50,194.50 392.50,196.50 396.50,192.50 396.50,207.50 396.39,206.28 396.06,205.28 395.50,204.50 394.72,203.94 393.72,203.61"/>
+        <lane id=":e_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="389.50,203.50 389.50,196.50" outlineShape="387.50,203.60 387.50,196.40 389.39,196.39 391.06,196.06 391.50,195.88 391.50,204.12 391.06,203.94 389.39,203.61"/>
     </edge>
     <edge id=":e_w0" function="walkingarea">
-        <lane id=":e_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="392.50,203.50 392.50,205.50 394.50,207.50 396.50,207.50 396.39,206.28 396.06,205.28 395.50,204.50 394.72,203.94 393.72,203.61"/>
+        <lane id=":e_w0_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="387.50,203.50 387.50,205.50 394.50,212.50 396.50,212.50 396.39,210.61 396.06,208.94 395.50,207.50 394.72,206.28 393.72,205.28 392.50,204.50 391.06,203.94 389.39,203.61"/>
     </edge>
     <edge id=":e_w1" function="walkingarea">
-        <lane id=":e_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.42" width="4.00" shape="403.50,203.50 403.50,207.50 405.50,207.50 405.50,192.50 403.50,192.50 403.50,196.50"/>
+        <lane id=":e_w1_0" index="0" allow="pedestrian" speed="2.78" length="16.09" width="4.00" shape="403.50,208.50 403.50,212.50 405.50,212.50 405.50,187.50 403.50,187.50 403.50,191.50"/>
     </edge>
     <edge id=":e_w2" function="walkingarea">
-        <lane id=":e_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="396.50,192.50 394.50,192.50 392.50,194.50 392.50,196.50 393.72,196.39 394.72,196.06 395.50,195.50 396.06,194.72 396.39,193.72"/>
+        <lane id=":e_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="396.50,187.50 394.50,187.50 387.50,194.50 387.50,196.50 389.39,196.39 391.06,196.06 392.50,195.50 393.72,194.72 394.72,193.72 395.50,192.50 396.06,191.06 396.39,189.39"/>
     </edge>
     <edge id=":n_0" function="internal">
-        <lane id=":n_0_0" index="0" disallow="pedestrian" speed="13.89" length="15.00" width="3.50" shape="207.50,401.75 192.50,401.75"/>
+        <lane id=":n_0_0" index="0" disallow="pedestrian" speed="13.89" length="25.00" width="3.50" shape="212.50,401.75 187.50,401.75"/>
     </edge>
     <edge id=":n_1" function="internal">
-        <lane id=":n_1_0" index="0" disallow="pedestrian" speed="8.22" length="14.92" width="3.50" shape="207.50,401.75 203.45,401.17 200.56,399.44 198.83,396.55 198.25,392.50"/>
+        <lane id=":n_1_0" index="0" disallow="pedestrian" speed="10.07" length="22.98" width="3.50" shape="212.50,401.75 206.27,400.86 201.81,398.19 199.14,393.73 198.25,387.50"/>
     </edge>
     <edge id=":n_2" function="internal">
-        <lane id=":n_2_0" index="0" disallow="pedestrian" speed="6.62" length="9.27" width="3.50" shape="201.75,392.50 202.11,395.02 203.19,396.81 204.98,397.89 207.50,398.25"/>
+        <lane id=":n_2_0" index="0" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="201.75,387.50 202.42,392.20 204.44,395.56 207.80,397.58 212.50,398.25"/>
     </edge>
     <edge id=":n_3" function="internal">
-        <lane id=":n_3_0" index="0" disallow="pedestrian" speed="8.22" length="14.92" width="3.50" shape="201.75,392.50 201.17,396.55 199.44,399.44 196.55,401.17 192.50,401.75"/>
+        <lane id=":n_3_0" index="0" disallow="pedestrian" speed="10.07" length="22.98" width="3.50" shape="201.75,387.50 200.86,393.73 198.19,398.19 193.73,400.86 187.50,401.75"/>
     </edge>
     <edge id=":n_4" function="internal">
-        <lane id=":n_4_0" index="0" disallow="pedestrian" speed="6.62" length="9.27" width="3.50" shape="192.50,398.25 195.02,397.89 196.81,396.81 197.89,395.02 198.25,392.50"/>
+        <lane id=":n_4_0" index="0" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="187.50,398.25 192.20,397.58 195.56,395.56 197.58,392.20 198.25,387.50"/>
     </edge>
     <edge id=":n_5" function="internal">
-        <lane id=":n_5_0" index="0" disallow="pedestrian" speed="13.89" length="15.00" width="3.50" shape="192.50,398.25 207.50,398.25"/>
+        <lane id=":n_5_0" index="0" disallow="pedestrian" speed="13.89" length="25.00" width="3.50" shape="187.50,398.25 212.50,398.25"/>
     </edge>
     <edge id=":n_c0" function="crossing" crossingEdges="n_ne ne_n">
-        <lane id=":n_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="205.50,396.50 205.50,403.50" outlineShape="207.50,396.50 207.50,403.50 203.50,403.50 203.50,392.50 203.61,393.72 203.94,394.72 204.50,395.50 205.28,396.06 206.28,396.39"/>
+        <lane id=":n_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="210.50,396.50 210.50,403.50" outlineShape="212.50,396.50 212.50,403.50 208.50,403.50 208.50,395.88 208.94,396.06 210.61,396.39"/>
     </edge>
     <edge id=":n_c1" function="crossing" crossingEdges="n_c c_n">
-        <lane id=":n_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="196.50,394.50 203.50,394.50" outlineShape="196.40,392.50 203.60,392.50 207.50,396.50 207.50,394.50 205.50,392.50 203.50,392.50 207.50,396.50 192.50,396.50 193.72,396.39 194.72,396.06 195.50,395.50 196.06,394.72 196.39,393.72"/>
+        <lane id=":n_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="196.50,389.50 203.50,389.50" outlineShape="196.40,387.50 203.60,387.50 203.61,389.39 203.94,391.06 204.12,391.50 195.88,391.50 196.06,391.06 196.39,389.39"/>
     </edge>
     <edge id=":n_c2" function="crossing" crossingEdges="n_nw nw_n">
-        <lane id=":n_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="194.50,403.50 194.50,396.50" outlineShape="192.50,403.50 192.50,396.50 196.50,392.50 194.50,392.50 192.50,394.50 192.50,396.50 196.50,392.50 196.50,403.50"/>
+        <lane id=":n_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="189.50,403.50 189.50,396.50" outlineShape="187.50,403.50 187.50,396.50 189.39,396.39 191.06,396.06 191.50,395.88 191.50,403.50"/>
     </edge>
     <edge id=":n_w0" function="walkingarea">
-        <lane id=":n_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.42" width="4.00" shape="196.50,403.50 192.50,403.50 192.50,405.50 207.50,405.50 207.50,403.50 203.50,403.50"/>
+        <lane id=":n_w0_0" index="0" allow="pedestrian" speed="2.78" length="16.09" width="4.00" shape="191.50,403.50 187.50,403.50 187.50,405.50 212.50,405.50 212.50,403.50 208.50,403.50"/>
     </edge>
     <edge id=":n_w1" function="walkingarea">
-        <lane id=":n_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="207.50,396.50 207.50,394.50 205.50,392.50 203.50,392.50 203.61,393.72 203.94,394.72 204.50,395.50 205.28,396.06 206.28,396.39"/>
+        <lane id=":n_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="212.50,396.50 212.50,394.50 205.50,387.50 203.50,387.50 203.61,389.39 203.94,391.06 204.50,392.50 205.28,393.72 206.28,394.72 207.50,395.50 208.94,396.06 210.61,396.39"/>
     </edge>
     <edge id=":n_w2" function="walkingarea">
-        <lane id=":n_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="196.50,392.50 194.50,392.50 192.50,394.50 192.50,396.50 193.72,396.39 194.72,396.06 195.50,395.50 196.06,394.72 196.39,393.72"/>
+        <lane id=":n_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="196.50,387.50 194.50,387.50 187.50,394.50 187.50,396.50 189.39,396.39 191.06,396.06 192.50,395.50 193.72,394.72 194.72,393.72 195.50,392.50 196.06,391.06 196.39,389.39"/>
     </edge>
     <edge id=":ne_0" function="internal">
         <lane id=":ne_0_0" index="0" disallow="pedestrian" speed="7.34" length="11.69" width="3.50" shape="401.75,394.50 401.30,397.67 399.94,399.94 397.67,401.30 394.50,401.75"/>
@@ -213,13 +217,13 @@
         <lane id=":ne_1_0" index="0" disallow="pedestrian" speed="5.50" length="6.05" width="3.50" shape="394.50,398.25 396.14,398.02 397.31,397.31 398.02,396.14 398.25,394.50"/>
     </edge>
     <edge id=":ne_c0" function="crossing" crossingEdges="ne_e e_ne">
-        <lane id=":ne_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="396.50,396.50 403.50,396.50" outlineShape="396.50,394.50 403.50,394.50 404.98,398.50 405.19,397.86 405.50,394.50 403.50,394.50 403.50,398.50 396.50,398.50 394.50,396.50 395.11,396.44 395.61,396.28 396.00,396.00 396.28,395.61 396.44,395.11"/>
+        <lane id=":ne_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="396.50,396.50 403.50,396.50" outlineShape="396.50,394.50 403.50,394.50 405.03,398.50 405.36,396.81 405.50,394.50 403.50,394.50 403.50,398.50 396.50,398.50 394.50,396.50 394.92,396.48 395.29,396.40 395.61,396.28 395.88,396.10 396.10,395.88 396.28,395.61 396.40,395.29 396.48,394.92"/>
     </edge>
     <edge id=":ne_w0" function="walkingarea">
-        <lane id=":ne_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.47" width="4.00" shape="394.50,403.50 394.50,405.50 397.86,405.19 400.61,404.28 402.75,402.75 404.28,400.61 405.19,397.86 405.50,394.50 403.50,394.50 403.25,397.25 402.50,399.50 401.25,401.25 399.50,402.50 397.25,403.25"/>
+        <lane id=":ne_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.47" width="4.00" shape="394.50,403.50 394.50,405.50 396.81,405.36 398.85,404.96 400.61,404.28 402.10,403.33 403.33,402.10 404.28,400.61 404.96,398.85 405.36,396.81 405.50,394.50 403.50,394.50 403.39,396.39 403.06,398.06 402.50,399.50 401.72,400.72 400.72,401.72 399.50,402.50 398.06,403.06 396.39,403.39"/>
     </edge>
     <edge id=":ne_w1" function="walkingarea">
-        <lane id=":ne_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="396.50,394.50 394.50,394.50 394.50,396.50 395.11,396.44 395.61,396.28 396.00,396.00 396.28,395.61 396.44,395.11"/>
+        <lane id=":ne_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="396.50,394.50 394.50,394.50 394.50,396.50 394.92,396.48 395.29,396.40 395.61,396.28 395.88,396.10 396.10,395.88 396.28,395.61 396.40,395.29 396.48,394.92"/>
     </edge>
     <edge id=":nw_0" function="internal">
         <lane id=":nw_0_0" index="0" disallow="pedestrian" speed="7.34" length="11.69" width="3.50" shape="5.50,401.75 2.33,401.30 0.06,399.94 -1.30,397.67 -1.75,394.50"/>
@@ -228,61 +232,61 @@
         <lane id=":nw_1_0" index="0" disallow="pedestrian" speed="5.50" length="6.05" width="3.50" shape="1.75,394.50 1.98,396.14 2.69,397.31 3.86,398.02 5.50,398.25"/>
     </edge>
     <edge id=":nw_c0" function="crossing" crossingEdges="nw_n n_nw">
-        <lane id=":nw_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="3.50,396.50 3.50,403.50" outlineShape="5.50,396.50 5.50,403.50 1.50,404.98 2.14,405.19 5.50,405.50 5.50,403.50 1.50,403.50 1.50,396.50 3.50,394.50 3.56,395.11 3.72,395.61 4.00,396.00 4.39,396.28 4.89,396.44"/>
+        <lane id=":nw_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="3.50,396.50 3.50,403.50" outlineShape="5.50,396.50 5.50,403.50 1.50,405.03 3.19,405.36 5.50,405.50 5.50,403.50 1.50,403.50 1.50,396.50 3.50,394.50 3.52,394.92 3.60,395.29 3.72,395.61 3.90,395.88 4.12,396.10 4.39,396.28 4.71,396.40 5.08,396.48"/>
     </edge>
     <edge id=":nw_w0" function="walkingarea">
-        <lane id=":nw_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.47" width="4.00" shape="-3.50,394.50 -5.50,394.50 -5.19,397.86 -4.28,400.61 -2.75,402.75 -0.61,404.28 2.14,405.19 5.50,405.50 5.50,403.50 2.75,403.25 0.50,402.50 -1.25,401.25 -2.50,399.50 -3.25,397.25"/>
+        <lane id=":nw_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.47" width="4.00" shape="-3.50,394.50 -5.50,394.50 -5.36,396.81 -4.96,398.85 -4.28,400.61 -3.33,402.10 -2.10,403.33 -0.61,404.28 1.15,404.96 3.19,405.36 5.50,405.50 5.50,403.50 3.61,403.39 1.94,403.06 0.50,402.50 -0.72,401.72 -1.72,400.72 -2.50,399.50 -3.06,398.06 -3.39,396.39"/>
     </edge>
     <edge id=":nw_w1" function="walkingarea">
-        <lane id=":nw_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="5.50,396.50 5.50,394.50 3.50,394.50 3.56,395.11 3.72,395.61 4.00,396.00 4.39,396.28 4.89,396.44"/>
+        <lane id=":nw_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="5.50,396.50 5.50,394.50 3.50,394.50 3.52,394.92 3.60,395.29 3.72,395.61 3.90,395.88 4.12,396.10 4.39,396.28 4.71,396.40 5.08,396.48"/>
     </edge>
     <edge id=":s_0" function="internal">
-        <lane id=":s_0_0" index="0" disallow="pedestrian" speed="6.62" length="5.00" width="3.50" shape="198.25,7.50 197.89,4.98 196.81,3.19 196.50,3.00"/>
+        <lane id=":s_0_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="198.25,12.50 197.58,7.80 195.56,4.44 192.20,2.42 191.50,2.32"/>
     </edge>
     <edge id=":s_1" function="internal">
-        <lane id=":s_1_0" index="0" disallow="pedestrian" speed="8.22" length="10.83" width="3.50" shape="198.25,7.50 198.83,3.45 200.56,0.56 203.45,-1.17"/>
+        <lane id=":s_1_0" index="0" disallow="pedestrian" speed="10.07" length="18.94" width="3.50" shape="198.25,12.50 199.14,6.27 201.81,1.81 206.27,-0.86 208.50,-1.18"/>
     </edge>
     <edge id=":s_6" function="internal">
-        <lane id=":s_6_0" index="0" disallow="pedestrian" speed="6.62" length="4.27" width="3.50" shape="196.50,3.00 195.02,2.11 192.50,1.75"/>
+        <lane id=":s_6_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="191.50,2.32 187.50,1.75"/>
     </edge>
     <edge id=":s_7" function="internal">
-        <lane id=":s_7_0" index="0" disallow="pedestrian" speed="8.22" length="4.09" width="3.50" shape="203.45,-1.17 207.50,-1.75"/>
+        <lane id=":s_7_0" index="0" disallow="pedestrian" speed="10.07" length="4.04" width="3.50" shape="208.50,-1.18 212.50,-1.75"/>
     </edge>
     <edge id=":s_2" function="internal">
-        <lane id=":s_2_0" index="0" disallow="pedestrian" speed="6.62" length="5.00" width="3.50" shape="207.50,1.75 204.98,2.11 203.19,3.19 203.00,3.50"/>
+        <lane id=":s_2_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="212.50,1.75 207.80,2.42 204.44,4.44 202.42,7.80 202.32,8.50"/>
     </edge>
     <edge id=":s_3" function="internal">
-        <lane id=":s_3_0" index="0" disallow="pedestrian" speed="13.89" length="15.00" width="3.50" shape="207.50,1.75 192.50,1.75"/>
+        <lane id=":s_3_0" index="0" disallow="pedestrian" speed="13.89" length="25.00" width="3.50" shape="212.50,1.75 187.50,1.75"/>
     </edge>
     <edge id=":s_8" function="internal">
-        <lane id=":s_8_0" index="0" disallow="pedestrian" speed="6.62" length="4.27" width="3.50" shape="203.00,3.50 202.11,4.98 201.75,7.50"/>
+        <lane id=":s_8_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="202.32,8.50 201.75,12.50"/>
     </edge>
     <edge id=":s_4" function="internal">
-        <lane id=":s_4_0" index="0" disallow="pedestrian" speed="13.89" length="15.00" width="3.50" shape="192.50,-1.75 207.50,-1.75"/>
+        <lane id=":s_4_0" index="0" disallow="pedestrian" speed="13.89" length="25.00" width="3.50" shape="187.50,-1.75 212.50,-1.75"/>
     </edge>
     <edge id=":s_5" function="internal">
-        <lane id=":s_5_0" index="0" disallow="pedestrian" speed="8.22" length="4.50" width="3.50" shape="192.50,-1.75 196.55,-1.17 196.90,-0.96"/>
+        <lane id=":s_5_0" index="0" disallow="pedestrian" speed="10.07" length="6.07" width="3.50" shape="187.50,-1.75 193.51,-0.89"/>
     </edge>
     <edge id=":s_9" function="internal">
-        <lane id=":s_9_0" index="0" disallow="pedestrian" speed="8.22" length="10.42" width="3.50" shape="196.90,-0.96 199.44,0.56 201.17,3.45 201.75,7.50"/>
+        <lane id=":s_9_0" index="0" disallow="pedestrian" speed="10.07" length="16.91" width="3.50" shape="193.51,-0.89 193.73,-0.86 198.19,1.81 200.86,6.27 201.75,12.50"/>
     </edge>
     <edge id=":s_c0" function="crossing" crossingEdges="s_c c_s">
-        <lane id=":s_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="203.50,5.50 196.50,5.50" outlineShape="203.60,7.50 196.40,7.50 192.50,3.50 192.50,5.50 194.50,7.50 196.50,7.50 192.50,3.50 207.50,3.50 206.28,3.61 205.28,3.94 204.50,4.50 203.94,5.28 203.61,6.28"/>
+        <lane id=":s_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="203.50,10.50 196.50,10.50" outlineShape="203.60,12.50 196.40,12.50 196.39,10.61 196.06,8.94 195.88,8.50 204.12,8.50 203.94,8.94 203.61,10.61"/>
     </edge>
     <edge id=":s_c1" function="crossing" crossingEdges="s_se se_s">
-        <lane id=":s_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="205.50,-3.50 205.50,3.50" outlineShape="207.50,-3.50 207.50,3.50 203.50,7.50 205.50,7.50 207.50,5.50 207.50,3.50 203.50,7.50 203.50,-3.50"/>
+        <lane id=":s_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="210.50,-3.50 210.50,3.50" outlineShape="212.50,-3.50 212.50,3.50 210.61,3.61 208.94,3.94 208.50,4.12 208.50,-3.50"/>
     </edge>
     <edge id=":s_c2" function="crossing" crossingEdges="s_sw sw_s">
-        <lane id=":s_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="194.50,3.50 194.50,-3.50" outlineShape="192.50,3.50 192.50,-3.50 196.50,-3.50 196.50,7.50 196.39,6.28 196.06,5.28 195.50,4.50 194.72,3.94 193.72,3.61"/>
+        <lane id=":s_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="189.50,3.50 189.50,-3.50" outlineShape="187.50,3.50 187.50,-3.50 191.50,-3.50 191.50,4.12 191.06,3.94 189.39,3.61"/>
     </edge>
     <edge id=":s_w0" function="walkingarea">
-        <lane id=":s_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="192.50,3.50 192.50,5.50 194.50,7.50 196.50,7.50 196.39,6.28 196.06,5.28 195.50,4.50 194.72,3.94 193.72,3.61"/>
+        <lane id=":s_w0_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="187.50,3.50 187.50,5.50 194.50,12.50 196.50,12.50 196.39,10.61 196.06,8.94 195.50,7.50 194.72,6.28 193.72,5.28 192.50,4.50 191.06,3.94 189.39,3.61"/>
     </edge>
     <edge id=":s_w1" function="walkingarea">
-        <lane id=":s_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="203.50,7.50 205.50,7.50 207.50,5.50 207.50,3.50 206.28,3.61 205.28,3.94 204.50,4.50 203.94,5.28 203.61,6.28"/>
+        <lane id=":s_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="203.50,12.50 205.50,12.50 212.50,5.50 212.50,3.50 210.61,3.61 208.94,3.94 207.50,4.50 206.28,5.28 205.28,6.28 204.50,7.50 203.94,8.94 203.61,10.61"/>
     </edge>
     <edge id=":s_w2" function="walkingarea">
-        <lane id=":s_w2_0" index="0" allow="pedestrian" speed="2.78" length="9.42" width="4.00" shape="203.50,-3.50 207.50,-3.50 207.50,-5.50 192.50,-5.50 192.50,-3.50 196.50,-3.50"/>
+        <lane id=":s_w2_0" index="0" allow="pedestrian" speed="2.78" length="16.09" width="4.00" shape="208.50,-3.50 212.50,-3.50 212.50,-5.50 187.50,-5.50 187.50,-3.50 191.50,-3.50"/>
     </edge>
     <edge id=":se_0" function="internal">
         <lane id=":se_0_0" index="0" disallow="pedestrian" speed="5.50" length="6.05" width="3.50" shape="398.25,5.50 398.02,3.86 397.31,2.69 396.14,1.98 394.50,1.75"/>
@@ -291,13 +295,13 @@
         <lane id=":se_1_0" index="0" disallow="pedestrian" speed="7.34" length="11.69" width="3.50" shape="394.50,-1.75 397.67,-1.30 399.94,0.06 401.30,2.33 401.75,5.50"/>
     </edge>
     <edge id=":se_c0" function="crossing" crossingEdges="se_e e_se">
-        <lane id=":se_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="403.50,3.50 396.50,3.50" outlineShape="403.50,5.50 396.50,5.50 394.50,3.50 394.50,5.50 396.45,5.50 396.50,1.50 403.50,1.50 404.98,1.50 404.28,-0.61 402.75,-2.75 400.61,-4.28 397.86,-5.19 394.50,-5.50 394.50,-3.50 397.25,-3.25 399.50,-2.50 401.25,-1.25 402.50,0.50 403.25,2.75"/>
+        <lane id=":se_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="403.50,3.50 396.50,3.50" outlineShape="403.50,5.50 396.50,5.50 394.50,3.50 394.50,5.50 396.45,5.50 396.50,1.50 403.50,1.50 405.03,1.50 404.96,1.15 404.28,-0.61 403.33,-2.10 402.10,-3.33 400.61,-4.28 398.85,-4.96 396.81,-5.36 394.50,-5.50 394.50,-3.50 396.39,-3.39 398.06,-3.06 399.50,-2.50 400.72,-1.72 401.72,-0.72 402.50,0.50 403.06,1.94 403.39,3.61"/>
     </edge>
     <edge id=":se_w0" function="walkingarea">
-        <lane id=":se_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="394.50,3.50 394.50,5.50 396.50,5.50 396.44,4.89 396.28,4.39 396.00,4.00 395.61,3.72 395.11,3.56"/>
+        <lane id=":se_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="394.50,3.50 394.50,5.50 396.50,5.50 396.48,5.08 396.40,4.71 396.28,4.39 396.10,4.12 395.88,3.90 395.61,3.72 395.29,3.60 394.92,3.52"/>
     </edge>
     <edge id=":se_w1" function="walkingarea">
-        <lane id=":se_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.47" width="4.00" shape="403.50,5.50 405.50,5.50 405.19,2.14 404.28,-0.61 402.75,-2.75 400.61,-4.28 397.86,-5.19 394.50,-5.50 394.50,-3.50 397.25,-3.25 399.50,-2.50 401.25,-1.25 402.50,0.50 403.25,2.75"/>
+        <lane id=":se_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.47" width="4.00" shape="403.50,5.50 405.50,5.50 405.36,3.19 404.96,1.15 404.28,-0.61 403.33,-2.10 402.10,-3.33 400.61,-4.28 398.85,-4.96 396.81,-5.36 394.50,-5.50 394.50,-3.50 396.39,-3.39 398.06,-3.06 399.50,-2.50 400.72,-1.72 401.72,-0.72 402.50,0.50 403.06,1.94 403.39,3.61"/>
     </edge>
     <edge id=":sw_0" function="internal">
         <lane id=":sw_0_0" index="0" disallow="pedestrian" speed="7.34" length="11.69" width="3.50" shape="-1.75,5.50 -1.30,2.33 0.06,0.06 2.33,-1.30 5.50,-1.75"/>
@@ -306,152 +310,152 @@
         <lane id=":sw_1_0" index="0" disallow="pedestrian" speed="5.50" length="6.05" width="3.50" shape="5.50,1.75 3.86,1.98 2.69,2.69 1.98,3.86 1.75,5.50"/>
     </edge>
     <edge id=":sw_c0" function="crossing" crossingEdges="sw_w w_sw">
-        <lane id=":sw_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="3.50,3.50 -3.50,3.50" outlineShape="3.50,5.50 -3.50,5.50 -4.98,1.50 -5.19,2.14 -5.50,5.50 -3.50,5.50 -3.50,1.50 3.50,1.50 5.50,3.50 4.89,3.56 4.39,3.72 4.00,4.00 3.72,4.39 3.56,4.89"/>
+        <lane id=":sw_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="3.50,3.50 -3.50,3.50" outlineShape="3.50,5.50 -3.50,5.50 -5.03,1.50 -5.36,3.19 -5.50,5.50 -3.50,5.50 -3.50,1.50 3.50,1.50 5.50,3.50 5.08,3.52 4.71,3.60 4.39,3.72 4.12,3.90 3.90,4.12 3.72,4.39 3.60,4.71 3.52,5.08"/>
     </edge>
     <edge id=":sw_w0" function="walkingarea">
-        <lane id=":sw_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.47" width="4.00" shape="5.50,-3.50 5.50,-5.50 2.14,-5.19 -0.61,-4.28 -2.75,-2.75 -4.28,-0.61 -5.19,2.14 -5.50,5.50 -3.50,5.50 -3.25,2.75 -2.50,0.50 -1.25,-1.25 0.50,-2.50 2.75,-3.25"/>
+        <lane id=":sw_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.47" width="4.00" shape="5.50,-3.50 5.50,-5.50 3.19,-5.36 1.15,-4.96 -0.61,-4.28 -2.10,-3.33 -3.33,-2.10 -4.28,-0.61 -4.96,1.15 -5.36,3.19 -5.50,5.50 -3.50,5.50 -3.39,3.61 -3.06,1.94 -2.50,0.50 -1.72,-0.72 -0.72,-1.72 0.50,-2.50 1.94,-3.06 3.61,-3.39"/>
     </edge>
     <edge id=":sw_w1" function="walkingarea">
-        <lane id=":sw_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="3.50,5.50 5.50,5.50 5.50,3.50 4.89,3.56 4.39,3.72 4.00,4.00 3.72,4.39 3.56,4.89"/>
+        <lane id=":sw_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="3.50,5.50 5.50,5.50 5.50,3.50 5.08,3.52 4.71,3.60 4.39,3.72 4.12,3.90 3.90,4.12 3.72,4.39 3.60,4.71 3.52,5.08"/>
     </edge>
     <edge id=":w_0" function="internal">
-        <lane id=":w_0_0" index="0" disallow="pedestrian" speed="13.89" length="15.00" width="3.50" shape="-1.75,207.50 -1.75,192.50"/>
+        <lane id=":w_0_0" index="0" disallow="pedestrian" speed="13.89" length="25.00" width="3.50" shape="-1.75,212.50 -1.75,187.50"/>
     </edge>
     <edge id=":w_1" function="internal">
-        <lane id=":w_1_0" index="0" disallow="pedestrian" speed="8.22" length="4.50" width="3.50" shape="-1.75,207.50 -1.17,203.45 -0.96,203.10"/>
+        <lane id=":w_1_0" index="0" disallow="pedestrian" speed="10.07" length="6.07" width="3.50" shape="-1.75,212.50 -0.89,206.49"/>
     </edge>
     <edge id=":w_6" function="internal">
-        <lane id=":w_6_0" index="0" disallow="pedestrian" speed="8.22" length="10.42" width="3.50" shape="-0.96,203.10 0.56,200.56 3.45,198.83 7.50,198.25"/>
+        <lane id=":w_6_0" index="0" disallow="pedestrian" speed="10.07" length="16.91" width="3.50" shape="-0.89,206.49 -0.86,206.27 1.81,201.81 6.27,199.14 12.50,198.25"/>
     </edge>
     <edge id=":w_2" function="internal">
-        <lane id=":w_2_0" index="0" disallow="pedestrian" speed="6.62" length="9.27" width="3.50" shape="7.50,201.75 4.98,202.11 3.19,203.19 2.11,204.98 1.75,207.50"/>
+        <lane id=":w_2_0" index="0" disallow="pedestrian" speed="8.81" length="17.34" width="3.50" shape="12.50,201.75 7.80,202.42 4.44,204.44 2.42,207.80 1.75,212.50"/>
     </edge>
     <edge id=":w_3" function="internal">
-        <lane id=":w_3_0" index="0" disallow="pedestrian" speed="8.22" length="14.92" width="3.50" shape="7.50,201.75 3.45,201.17 0.56,199.44 -1.17,196.55 -1.75,192.50"/>
+        <lane id=":w_3_0" index="0" disallow="pedestrian" speed="10.07" length="22.98" width="3.50" shape="12.50,201.75 6.27,200.86 1.81,198.19 -0.86,193.73 -1.75,187.50"/>
     </edge>
     <edge id=":w_4" function="internal">
-        <lane id=":w_4_0" index="0" disallow="pedestrian" speed="6.62" length="5.00" width="3.50" shape="1.75,192.50 2.11,195.02 3.19,196.81 3.50,197.00"/>
+        <lane id=":w_4_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="1.75,187.50 2.42,192.20 4.44,195.56 7.80,197.58 8.50,197.68"/>
     </edge>
     <edge id=":w_5" function="internal">
-        <lane id=":w_5_0" index="0" disallow="pedestrian" speed="13.89" length="15.00" width="3.50" shape="1.75,192.50 1.75,207.50"/>
+        <lane id=":w_5_0" index="0" disallow="pedestrian" speed="13.89" length="25.00" width="3.50" shape="1.75,187.50 1.75,212.50"/>
     </edge>
     <edge id=":w_7" function="internal">
-        <lane id=":w_7_0" index="0" disallow="pedestrian" speed="6.62" length="4.27" width="3.50" shape="3.50,197.00 4.98,197.89 7.50,198.25"/>
+        <lane id=":w_7_0" index="0" disallow="pedestrian" speed="8.81" length="4.04" width="3.50" shape="8.50,197.68 12.50,198.25"/>
     </edge>
     <edge id=":w_c0" function="crossing" crossingEdges="w_nw nw_w">
-        <lane id=":w_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="3.50,205.50 -3.50,205.50" outlineShape="3.50,207.50 -3.50,207.50 -3.50,203.50 7.50,203.50 6.28,203.61 5.28,203.94 4.50,204.50 3.94,205.28 3.61,206.28"/>
+        <lane id=":w_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="3.50,210.50 -3.50,210.50" outlineShape="3.50,212.50 -3.50,212.50 -3.50,208.50 4.12,208.50 3.94,208.94 3.61,210.61"/>
     </edge>
     <edge id=":w_c1" function="crossing" crossingEdges="w_c c_w">
-        <lane id=":w_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="5.50,196.50 5.50,203.50" outlineShape="7.50,196.40 7.50,203.60 3.50,207.50 5.50,207.50 7.50,205.50 7.50,203.50 3.50,207.50 3.50,192.50 3.61,193.72 3.94,194.72 4.50,195.50 5.28,196.06 6.28,196.39"/>
+        <lane id=":w_c1_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="10.50,196.50 10.50,203.50" outlineShape="12.50,196.40 12.50,203.60 10.61,203.61 8.94,203.94 8.50,204.12 8.50,195.88 8.94,196.06 10.61,196.39"/>
     </edge>
     <edge id=":w_c2" function="crossing" crossingEdges="w_sw sw_w">
-        <lane id=":w_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="-3.50,194.50 3.50,194.50" outlineShape="-3.50,192.50 3.50,192.50 7.50,196.50 7.50,194.50 5.50,192.50 3.50,192.50 7.50,196.50 -3.50,196.50"/>
+        <lane id=":w_c2_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="-3.50,189.50 3.50,189.50" outlineShape="-3.50,187.50 3.50,187.50 3.61,189.39 3.94,191.06 4.12,191.50 -3.50,191.50"/>
     </edge>
     <edge id=":w_w0" function="walkingarea">
-        <lane id=":w_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.42" width="4.00" shape="-3.50,196.50 -3.50,192.50 -5.50,192.50 -5.50,207.50 -3.50,207.50 -3.50,203.50"/>
+        <lane id=":w_w0_0" index="0" allow="pedestrian" speed="2.78" length="16.09" width="4.00" shape="-3.50,191.50 -3.50,187.50 -5.50,187.50 -5.50,212.50 -3.50,212.50 -3.50,208.50"/>
     </edge>
     <edge id=":w_w1" function="walkingarea">
-        <lane id=":w_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="3.50,207.50 5.50,207.50 7.50,205.50 7.50,203.50 6.28,203.61 5.28,203.94 4.50,204.50 3.94,205.28 3.61,206.28"/>
+        <lane id=":w_w1_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="3.50,212.50 5.50,212.50 12.50,205.50 12.50,203.50 10.61,203.61 8.94,203.94 7.50,204.50 6.28,205.28 5.28,206.28 4.50,207.50 3.94,208.94 3.61,210.61"/>
     </edge>
     <edge id=":w_w2" function="walkingarea">
-        <lane id=":w_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.30" width="4.00" shape="7.50,196.50 7.50,194.50 5.50,192.50 3.50,192.50 3.61,193.72 3.94,194.72 4.50,195.50 5.28,196.06 6.28,196.39"/>
+        <lane id=":w_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="12.50,196.50 12.50,194.50 5.50,187.50 3.50,187.50 3.61,189.39 3.94,191.06 4.50,192.50 5.28,193.72 6.28,194.72 7.50,195.50 8.94,196.06 10.61,196.39"/>
     </edge>
 
     <edge id="c_e" from="c" to="e" priority="2" type="street">
-        <lane id="c_e_0" index="0" allow="pedestrian" speed="13.89" length="185.00" width="2.00" shape="207.50,195.50 392.50,195.50"/>
-        <lane id="c_e_1" index="1" disallow="pedestrian" speed="13.89" length="185.00" width="3.50" shape="207.50,198.25 392.50,198.25"/>
+        <lane id="c_e_0" index="0" allow="pedestrian" speed="13.89" length="175.00" width="2.00" shape="212.50,195.50 387.50,195.50"/>
+        <lane id="c_e_1" index="1" disallow="pedestrian" speed="13.89" length="175.00" width="3.50" shape="212.50,198.25 387.50,198.25"/>
     </edge>
     <edge id="c_n" from="c" to="n" priority="2" type="street">
-        <lane id="c_n_0" index="0" allow="pedestrian" speed="13.89" length="185.00" width="2.00" shape="204.50,207.50 204.50,392.50"/>
-        <lane id="c_n_1" index="1" disallow="pedestrian" speed="13.89" length="185.00" width="3.50" shape="201.75,207.50 201.75,392.50"/>
+        <lane id="c_n_0" index="0" allow="pedestrian" speed="13.89" length="175.00" width="2.00" shape="204.50,212.50 204.50,387.50"/>
+        <lane id="c_n_1" index="1" disallow="pedestrian" speed="13.89" length="175.00" width="3.50" shape="201.75,212.50 201.75,387.50"/>
     </edge>
     <edge id="c_s" from="c" to="s" priority="2" type="street">
-        <lane id="c_s_0" index="0" allow="pedestrian" speed="13.89" length="185.00" width="2.00" shape="195.50,192.50 195.50,7.50"/>
-        <lane id="c_s_1" index="1" disallow="pedestrian" speed="13.89" length="185.00" width="3.50" shape="198.25,192.50 198.25,7.50"/>
+        <lane id="c_s_0" index="0" allow="pedestrian" speed="13.89" length="175.00" width="2.00" shape="195.50,187.50 195.50,12.50"/>
+        <lane id="c_s_1" index="1" disallow="pedestrian" speed="13.89" length="175.00" width="3.50" shape="198.25,187.50 198.25,12.50"/>
     </edge>
     <edge id="c_w" from="c" to="w" priority="2" type="street">
-        <lane id="c_w_0" index="0" allow="pedestrian" speed="13.89" length="185.00" width="2.00" shape="192.50,204.50 7.50,204.50"/>
-        <lane id="c_w_1" index="1" disallow="pedestrian" speed="13.89" length="185.00" width="3.50" shape="192.50,201.75 7.50,201.75"/>
+        <lane id="c_w_0" index="0" allow="pedestrian" speed="13.89" length="175.00" width="2.00" shape="187.50,204.50 12.50,204.50"/>
+        <lane id="c_w_1" index="1" disallow="pedestrian" speed="13.89" length="175.00" width="3.50" shape="187.50,201.75 12.50,201.75"/>
     </edge>
     <edge id="e_c" from="e" to="c" priority="2" type="street">
-        <lane id="e_c_0" index="0" allow="pedestrian" speed="13.89" length="185.00" width="2.00" shape="392.50,204.50 207.50,204.50"/>
-        <lane id="e_c_1" index="1" disallow="pedestrian" speed="13.89" length="185.00" width="3.50" shape="392.50,201.75 207.50,201.75"/>
+        <lane id="e_c_0" index="0" allow="pedestrian" speed="13.89" length="175.00" width="2.00" shape="387.50,204.50 212.50,204.50"/>
+        <lane id="e_c_1" index="1" disallow="pedestrian" speed="13.89" length="175.00" width="3.50" shape="387.50,201.75 212.50,201.75"/>
     </edge>
     <edge id="e_ne" from="e" to="ne" priority="3" type="main">
-        <lane id="e_ne_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="404.50,207.50 404.50,394.50"/>
-        <lane id="e_ne_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="401.75,207.50 401.75,394.50"/>
+        <lane id="e_ne_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="404.50,212.50 404.50,394.50"/>
+        <lane id="e_ne_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="401.75,212.50 401.75,394.50"/>
     </edge>
     <edge id="e_se" from="e" to="se" priority="3" type="main">
-        <lane id="e_se_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="395.50,192.50 395.50,5.50"/>
-        <lane id="e_se_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="398.25,192.50 398.25,5.50"/>
+        <lane id="e_se_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="395.50,187.50 395.50,5.50"/>
+        <lane id="e_se_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="398.25,187.50 398.25,5.50"/>
     </edge>
     <edge id="n_c" from="n" to="c" priority="2" type="street">
-        <lane id="n_c_0" index="0" allow="pedestrian" speed="13.89" length="185.00" width="2.00" shape="195.50,392.50 195.50,207.50"/>
-        <lane id="n_c_1" index="1" disallow="pedestrian" speed="13.89" length="185.00" width="3.50" shape="198.25,392.50 198.25,207.50"/>
+        <lane id="n_c_0" index="0" allow="pedestrian" speed="13.89" length="175.00" width="2.00" shape="195.50,387.50 195.50,212.50"/>
+        <lane id="n_c_1" index="1" disallow="pedestrian" speed="13.89" length="175.00" width="3.50" shape="198.25,387.50 198.25,212.50"/>
     </edge>
     <edge id="n_ne" from="n" to="ne" priority="2" type="street">
-        <lane id="n_ne_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="207.50,395.50 394.50,395.50"/>
-        <lane id="n_ne_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="207.50,398.25 394.50,398.25"/>
+        <lane id="n_ne_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="212.50,395.50 394.50,395.50"/>
+        <lane id="n_ne_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="212.50,398.25 394.50,398.25"/>
     </edge>
     <edge id="n_nw" from="n" to="nw" priority="2" type="street">
-        <lane id="n_nw_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="192.50,404.50 5.50,404.50"/>
-        <lane id="n_nw_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="192.50,401.75 5.50,401.75"/>
+        <lane id="n_nw_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="187.50,404.50 5.50,404.50"/>
+        <lane id="n_nw_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="187.50,401.75 5.50,401.75"/>
     </edge>
     <edge id="ne_e" from="ne" to="e" priority="3" type="main">
-        <lane id="ne_e_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="395.50,394.50 395.50,207.50"/>
-        <lane id="ne_e_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="398.25,394.50 398.25,207.50"/>
+        <lane id="ne_e_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="395.50,394.50 395.50,212.50"/>
+        <lane id="ne_e_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="398.25,394.50 398.25,212.50"/>
     </edge>
     <edge id="ne_n" from="ne" to="n" priority="2" type="street">
-        <lane id="ne_n_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="394.50,404.50 207.50,404.50"/>
-        <lane id="ne_n_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="394.50,401.75 207.50,401.75"/>
+        <lane id="ne_n_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="394.50,404.50 212.50,404.50"/>
+        <lane id="ne_n_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="394.50,401.75 212.50,401.75"/>
     </edge>
     <edge id="nw_n" from="nw" to="n" priority="2" type="street">
-        <lane id="nw_n_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="5.50,395.50 192.50,395.50"/>
-        <lane id="nw_n_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="5.50,398.25 192.50,398.25"/>
+        <lane id="nw_n_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="5.50,395.50 187.50,395.50"/>
+        <lane id="nw_n_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="5.50,398.25 187.50,398.25"/>
     </edge>
     <edge id="nw_w" from="nw" to="w" priority="3" type="main">
-        <lane id="nw_w_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="-4.50,394.50 -4.50,207.50"/>
-        <lane id="nw_w_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="-1.75,394.50 -1.75,207.50"/>
+        <lane id="nw_w_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="-4.50,394.50 -4.50,212.50"/>
+        <lane id="nw_w_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="-1.75,394.50 -1.75,212.50"/>
     </edge>
     <edge id="s_c" from="s" to="c" priority="2" type="street">
-        <lane id="s_c_0" index="0" allow="pedestrian" speed="13.89" length="185.00" width="2.00" shape="204.50,7.50 204.50,192.50"/>
-        <lane id="s_c_1" index="1" disallow="pedestrian" speed="13.89" length="185.00" width="3.50" shape="201.75,7.50 201.75,192.50"/>
+        <lane id="s_c_0" index="0" allow="pedestrian" speed="13.89" length="175.00" width="2.00" shape="204.50,12.50 204.50,187.50"/>
+        <lane id="s_c_1" index="1" disallow="pedestrian" speed="13.89" length="175.00" width="3.50" shape="201.75,12.50 201.75,187.50"/>
     </edge>
     <edge id="s_se" from="s" to="se" priority="2" type="street">
-        <lane id="s_se_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="207.50,-4.50 394.50,-4.50"/>
-        <lane id="s_se_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="207.50,-1.75 394.50,-1.75"/>
+        <lane id="s_se_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="212.50,-4.50 394.50,-4.50"/>
+        <lane id="s_se_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="212.50,-1.75 394.50,-1.75"/>
     </edge>
     <edge id="s_sw" from="s" to="sw" priority="2" type="street">
-        <lane id="s_sw_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="192.50,4.50 5.50,4.50"/>
-        <lane id="s_sw_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="192.50,1.75 5.50,1.75"/>
+        <lane id="s_sw_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="187.50,4.50 5.50,4.50"/>
+        <lane id="s_sw_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="187.50,1.75 5.50,1.75"/>
     </edge>
     <edge id="se_e" from="se" to="e" priority="3" type="main">
-        <lane id="se_e_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="404.50,5.50 404.50,192.50"/>
-        <lane id="se_e_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="401.75,5.50 401.75,192.50"/>
+        <lane id="se_e_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="404.50,5.50 404.50,187.50"/>
+        <lane id="se_e_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="401.75,5.50 401.75,187.50"/>
     </edge>
     <edge id="se_s" from="se" to="s" priority="2" type="street">
-        <lane id="se_s_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="394.50,4.50 207.50,4.50"/>
-        <lane id="se_s_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="394.50,1.75 207.50,1.75"/>
+        <lane id="se_s_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="394.50,4.50 212.50,4.50"/>
+        <lane id="se_s_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="394.50,1.75 212.50,1.75"/>
     </edge>
     <edge id="sw_s" from="sw" to="s" priority="2" type="street">
-        <lane id="sw_s_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="5.50,-4.50 192.50,-4.50"/>
-        <lane id="sw_s_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="5.50,-1.75 192.50,-1.75"/>
+        <lane id="sw_s_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="5.50,-4.50 187.50,-4.50"/>
+        <lane id="sw_s_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="5.50,-1.75 187.50,-1.75"/>
     </edge>
     <edge id="sw_w" from="sw" to="w" priority="3" type="main">
-        <lane id="sw_w_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="4.50,5.50 4.50,192.50"/>
-        <lane id="sw_w_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="1.75,5.50 1.75,192.50"/>
+        <lane id="sw_w_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="4.50,5.50 4.50,187.50"/>
+        <lane id="sw_w_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="1.75,5.50 1.75,187.50"/>
     </edge>
     <edge id="w_c" from="w" to="c" priority="2" type="street">
-        <lane id="w_c_0" index="0" allow="pedestrian" speed="13.89" length="185.00" width="2.00" shape="7.50,195.50 192.50,195.50"/>
-        <lane id="w_c_1" index="1" disallow="pedestrian" speed="13.89" length="185.00" width="3.50" shape="7.50,198.25 192.50,198.25"/>
+        <lane id="w_c_0" index="0" allow="pedestrian" speed="13.89" length="175.00" width="2.00" shape="12.50,195.50 187.50,195.50"/>
+        <lane id="w_c_1" index="1" disallow="pedestrian" speed="13.89" length="175.00" width="3.50" shape="12.50,198.25 187.50,198.25"/>
     </edge>
     <edge id="w_nw" from="w" to="nw" priority="3" type="main">
-        <lane id="w_nw_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="4.50,207.50 4.50,394.50"/>
-        <lane id="w_nw_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="1.75,207.50 1.75,394.50"/>
+        <lane id="w_nw_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="4.50,212.50 4.50,394.50"/>
+        <lane id="w_nw_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="1.75,212.50 1.75,394.50"/>
     </edge>
     <edge id="w_sw" from="w" to="sw" priority="3" type="main">
-        <lane id="w_sw_0" index="0" allow="pedestrian" speed="13.89" length="187.00" width="2.00" shape="-4.50,192.50 -4.50,5.50"/>
-        <lane id="w_sw_1" index="1" disallow="pedestrian" speed="13.89" length="187.00" width="3.50" shape="-1.75,192.50 -1.75,5.50"/>
+        <lane id="w_sw_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="-4.50,187.50 -4.50,5.50"/>
+        <lane id="w_sw_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="-1.75,187.50 -1.75,5.50"/>
     </edge>
 
     <tlLogic id="c" type="static" programID="0" offset="0">
@@ -471,7 +475,7 @@
         <phase duration="3"  state="yyrrrrrrr"/>
     </tlLogic>
 
-    <junction id="c" type="traffic_light" x="200.00" y="200.00" incLanes="n_c_0 n_c_1 e_c_0 e_c_1 s_c_0 s_c_1 w_c_0 w_c_1 :c_w1_0 :c_w2_0 :c_w3_0 :c_w0_0" intLanes=":c_12_0 :c_1_0 :c_13_0 :c_14_0 :c_4_0 :c_15_0 :c_16_0 :c_7_0 :c_17_0 :c_18_0 :c_10_0 :c_19_0 :c_c0_0 :c_c1_0 :c_c2_0 :c_c3_0" shape="194.50,207.50 205.50,207.50 205.72,206.39 206.00,206.00 206.39,205.72 206.89,205.56 207.50,205.50 207.50,194.50 206.39,194.28 206.00,194.00 205.72,193.61 205.56,193.11 205.50,192.50 194.50,192.50 194.28,193.61 194.00,194.00 193.61,194.28 193.11,194.44 192.50,194.50 192.50,205.50 193.61,205.72 194.00,206.00 194.28,206.39 194.44,206.89">
+    <junction id="c" type="traffic_light" x="200.00" y="200.00" incLanes="n_c_0 n_c_1 e_c_0 e_c_1 s_c_0 s_c_1 w_c_0 w_c_1 :c_w1_0 :c_w2_0 :c_w3_0 :c_w0_0" intLanes=":c_12_0 :c_1_0 :c_13_0 :c_14_0 :c_4_0 :c_15_0 :c_16_0 :c_7_0 :c_17_0 :c_18_0 :c_10_0 :c_19_0 :c_c0_0 :c_c1_0 :c_c2_0 :c_c3_0" shape="194.50,212.50 205.50,212.50 205.85,209.73 206.28,208.61 206.88,207.66 207.66,206.88 208.61,206.28 209.73,205.85 211.03,205.59 212.50,205.50 212.50,194.50 209.73,194.15 208.61,193.72 207.66,193.12 206.88,192.34 206.28,191.39 205.85,190.27 205.59,188.97 205.50,187.50 194.50,187.50 194.15,190.27 193.72,191.39 193.12,192.34 192.34,193.12 191.39,193.72 190.27,194.15 188.97,194.41 187.50,194.50 187.50,205.50 190.27,205.85 191.39,206.28 192.34,206.88 193.12,207.66 193.72,208.61 194.15,209.73 194.41,211.03" radius="7.00">
         <request index="0"  response="1001000000000000" foes="1001000100010000" cont="1"/>
         <request index="1"  response="0101101000100000" foes="0101111100110000" cont="0"/>
         <request index="2"  response="0011100011100000" foes="0011110011110000" cont="1"/>
@@ -489,7 +493,7 @@
         <request index="14" response="0000000000000000" foes="0000001111100010" cont="0"/>
         <request index="15" response="0000000000000000" foes="0000111100010001" cont="0"/>
     </junction>
-    <junction id="e" type="priority" x="400.00" y="200.00" incLanes="ne_e_0 ne_e_1 se_e_0 se_e_1 c_e_0 c_e_1 :e_w1_0 :e_w2_0 :e_w0_0" intLanes=":e_6_0 :e_1_0 :e_2_0 :e_7_0 :e_4_0 :e_5_0 :e_c0_0 :e_c1_0 :e_c2_0" shape="394.50,207.50 405.50,207.50 405.50,192.50 394.50,192.50 394.28,193.61 394.00,194.00 393.61,194.28 393.11,194.44 392.50,194.50 392.50,205.50 393.61,205.72 394.00,206.00 394.28,206.39 394.44,206.89">
+    <junction id="e" type="priority" x="400.00" y="200.00" incLanes="ne_e_0 ne_e_1 se_e_0 se_e_1 c_e_0 c_e_1 :e_w1_0 :e_w2_0 :e_w0_0" intLanes=":e_6_0 :e_1_0 :e_2_0 :e_7_0 :e_4_0 :e_5_0 :e_c0_0 :e_c1_0 :e_c2_0" shape="394.50,212.50 405.50,212.50 405.50,187.50 394.50,187.50 394.15,190.27 393.72,191.39 393.12,192.34 392.34,193.12 391.39,193.72 390.27,194.15 388.97,194.41 387.50,194.50 387.50,205.50 390.27,205.85 391.39,206.28 392.34,206.88 393.12,207.66 393.72,208.61 394.15,209.73 394.41,211.03" radius="7.00">
         <request index="0" response="100000000" foes="101001000" cont="1"/>
         <request index="1" response="000000000" foes="011111000" cont="0"/>
         <request index="2" response="000000000" foes="011100000" cont="0"/>
@@ -500,7 +504,7 @@
         <request index="7" response="000001110" foes="000011110" cont="0"/>
         <request index="8" response="000110000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="n" type="allway_stop" x="200.00" y="400.00" incLanes="ne_n_0 ne_n_1 c_n_0 c_n_1 nw_n_0 nw_n_1 :n_w1_0 :n_w2_0 :n_w0_0" intLanes=":n_0_0 :n_1_0 :n_2_0 :n_3_0 :n_4_0 :n_5_0 :n_c0_0 :n_c1_0 :n_c2_0" shape="207.50,405.50 207.50,394.50 206.39,394.28 206.00,394.00 205.72,393.61 205.56,393.11 205.50,392.50 194.50,392.50 194.28,393.61 194.00,394.00 193.61,394.28 193.11,394.44 192.50,394.50 192.50,405.50">
+    <junction id="n" type="allway_stop" x="200.00" y="400.00" incLanes="ne_n_0 ne_n_1 c_n_0 c_n_1 nw_n_0 nw_n_1 :n_w1_0 :n_w2_0 :n_w0_0" intLanes=":n_0_0 :n_1_0 :n_2_0 :n_3_0 :n_4_0 :n_5_0 :n_c0_0 :n_c1_0 :n_c2_0" shape="212.50,405.50 212.50,394.50 209.73,394.15 208.61,393.72 207.66,393.12 206.88,392.34 206.28,391.39 205.85,390.27 205.59,388.97 205.50,387.50 194.50,387.50 194.15,390.27 193.72,391.39 193.12,392.34 192.34,393.12 191.39,393.72 190.27,394.15 188.97,394.41 187.50,394.50 187.50,405.50" radius="7.00">
         <request index="0" response="000001000" foes="101001000" cont="0"/>
         <request index="1" response="010111000" foes="011111000" cont="0"/>
         <request index="2" response="001100000" foes="011100000" cont="0"/>
@@ -511,17 +515,17 @@
         <request index="7" response="000001100" foes="000011110" cont="0"/>
         <request index="8" response="000110001" foes="000111001" cont="0"/>
     </junction>
-    <junction id="ne" type="priority" x="400.00" y="400.00" incLanes="e_ne_0 e_ne_1 n_ne_0 n_ne_1 :ne_w1_0" intLanes=":ne_0_0 :ne_1_0 :ne_c0_0" shape="405.50,394.50 394.50,394.50 394.50,405.50 397.86,405.19 400.61,404.28 402.75,402.75 404.28,400.61 405.19,397.86">
+    <junction id="ne" type="priority" x="400.00" y="400.00" incLanes="e_ne_0 e_ne_1 n_ne_0 n_ne_1 :ne_w1_0" intLanes=":ne_0_0 :ne_1_0 :ne_c0_0" shape="405.50,394.50 394.50,394.50 394.50,405.50 396.81,405.36 398.85,404.96 400.61,404.28 402.10,403.33 403.33,402.10 404.28,400.61 404.96,398.85 405.36,396.81" radius="7.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="100" foes="100" cont="0"/>
         <request index="2" response="001" foes="011" cont="0"/>
     </junction>
-    <junction id="nw" type="priority" x="0.00" y="400.00" incLanes="n_nw_0 n_nw_1 w_nw_0 w_nw_1 :nw_w1_0" intLanes=":nw_0_0 :nw_1_0 :nw_c0_0" shape="5.50,405.50 5.50,394.50 -5.50,394.50 -5.19,397.86 -4.28,400.61 -2.75,402.75 -0.61,404.28 2.14,405.19">
+    <junction id="nw" type="priority" x="0.00" y="400.00" incLanes="n_nw_0 n_nw_1 w_nw_0 w_nw_1 :nw_w1_0" intLanes=":nw_0_0 :nw_1_0 :nw_c0_0" shape="5.50,405.50 5.50,394.50 -5.50,394.50 -5.36,396.81 -4.96,398.85 -4.28,400.61 -3.33,402.10 -2.10,403.33 -0.61,404.28 1.15,404.96 3.19,405.36" radius="7.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="100" foes="100" cont="0"/>
         <request index="2" response="001" foes="011" cont="0"/>
     </junction>
-    <junction id="s" type="traffic_light" x="200.00" y="0.00" incLanes="c_s_0 c_s_1 se_s_0 se_s_1 sw_s_0 sw_s_1 :s_w1_0 :s_w2_0 :s_w0_0" intLanes=":s_6_0 :s_7_0 :s_8_0 :s_3_0 :s_4_0 :s_9_0 :s_c0_0 :s_c1_0 :s_c2_0" shape="194.50,7.50 205.50,7.50 205.72,6.39 206.00,6.00 206.39,5.72 206.89,5.56 207.50,5.50 207.50,-5.50 192.50,-5.50 192.50,5.50 193.61,5.72 194.00,6.00 194.28,6.39 194.44,6.89">
+    <junction id="s" type="traffic_light" x="200.00" y="0.00" incLanes="c_s_0 c_s_1 se_s_0 se_s_1 sw_s_0 sw_s_1 :s_w1_0 :s_w2_0 :s_w0_0" intLanes=":s_6_0 :s_7_0 :s_8_0 :s_3_0 :s_4_0 :s_9_0 :s_c0_0 :s_c1_0 :s_c2_0" shape="194.50,12.50 205.50,12.50 205.85,9.73 206.28,8.61 206.88,7.66 207.66,6.88 208.61,6.28 209.73,5.85 211.03,5.59 212.50,5.50 212.50,-5.50 187.50,-5.50 187.50,5.50 190.27,5.85 191.39,6.28 192.34,6.88 193.12,7.66 193.72,8.61 194.15,9.73 194.41,11.03" radius="7.00">
         <request index="0" response="101001000" foes="101001000" cont="1"/>
         <request index="1" response="011111000" foes="011111000" cont="1"/>
         <request index="2" response="011000000" foes="011100000" cont="1"/>
@@ -532,17 +536,17 @@
         <request index="7" response="000000000" foes="000011110" cont="0"/>
         <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="se" type="priority" x="400.00" y="0.00" incLanes="e_se_0 e_se_1 s_se_0 s_se_1 :se_w1_0" intLanes=":se_0_0 :se_1_0 :se_c0_0" shape="394.50,5.50 405.50,5.50 405.19,2.14 404.28,-0.61 402.75,-2.75 400.61,-4.28 397.86,-5.19 394.50,-5.50">
+    <junction id="se" type="priority" x="400.00" y="0.00" incLanes="e_se_0 e_se_1 s_se_0 s_se_1 :se_w1_0" intLanes=":se_0_0 :se_1_0 :se_c0_0" shape="394.50,5.50 405.50,5.50 405.36,3.19 404.96,1.15 404.28,-0.61 403.33,-2.10 402.10,-3.33 400.61,-4.28 398.85,-4.96 396.81,-5.36 394.50,-5.50" radius="7.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="100" foes="100" cont="0"/>
         <request index="2" response="001" foes="011" cont="0"/>
     </junction>
-    <junction id="sw" type="priority" x="0.00" y="0.00" incLanes="w_sw_0 w_sw_1 s_sw_0 s_sw_1 :sw_w1_0" intLanes=":sw_0_0 :sw_1_0 :sw_c0_0" shape="-5.50,5.50 5.50,5.50 5.50,-5.50 2.14,-5.19 -0.61,-4.28 -2.75,-2.75 -4.28,-0.61 -5.19,2.14">
+    <junction id="sw" type="priority" x="0.00" y="0.00" incLanes="w_sw_0 w_sw_1 s_sw_0 s_sw_1 :sw_w1_0" intLanes=":sw_0_0 :sw_1_0 :sw_c0_0" shape="-5.50,5.50 5.50,5.50 5.50,-5.50 3.19,-5.36 1.15,-4.96 -0.61,-4.28 -2.10,-3.33 -3.33,-2.10 -4.28,-0.61 -4.96,1.15 -5.36,3.19" radius="7.00">
         <request index="0" response="000" foes="100" cont="0"/>
         <request index="1" response="100" foes="100" cont="0"/>
         <request index="2" response="001" foes="011" cont="0"/>
     </junction>
-    <junction id="w" type="priority_stop" x="0.00" y="200.00" incLanes="nw_w_0 nw_w_1 c_w_0 c_w_1 sw_w_0 sw_w_1 :w_w1_0 :w_w2_0 :w_w0_0" intLanes=":w_0_0 :w_6_0 :w_2_0 :w_3_0 :w_7_0 :w_5_0 :w_c0_0 :w_c1_0 :w_c2_0" shape="-5.50,207.50 5.50,207.50 5.72,206.39 6.00,206.00 6.39,205.72 6.89,205.56 7.50,205.50 7.50,194.50 6.39,194.28 6.00,194.00 5.72,193.61 5.56,193.11 5.50,192.50 -5.50,192.50">
+    <junction id="w" type="priority_stop" x="0.00" y="200.00" incLanes="nw_w_0 nw_w_1 c_w_0 c_w_1 sw_w_0 sw_w_1 :w_w1_0 :w_w2_0 :w_w0_0" intLanes=":w_0_0 :w_6_0 :w_2_0 :w_3_0 :w_7_0 :w_5_0 :w_c0_0 :w_c1_0 :w_c2_0" shape="-5.50,212.50 5.50,212.50 5.85,209.73 6.28,208.61 6.88,207.66 7.66,206.88 8.61,206.28 9.73,205.85 11.03,205.59 12.50,205.50 12.50,194.50 9.73,194.15 8.61,193.72 7.66,193.12 6.88,192.34 6.28,191.39 5.85,190.27 5.59,188.97 5.50,187.50 -5.50,187.50" radius="7.00">
         <request index="0" response="000000000" foes="101001000" cont="0"/>
         <request index="1" response="010110000" foes="011111000" cont="1"/>
         <request index="2" response="001100000" foes="011100000" cont="0"/>
@@ -554,22 +558,22 @@
         <request index="8" response="000110001" foes="000111001" cont="0"/>
     </junction>
 
-    <junction id=":c_12_0" type="internal" x="196.50" y="203.00" incLanes=":c_0_0" intLanes=":c_4_0 :c_8_0 :c_c0_0 :c_c3_0"/>
-    <junction id=":c_13_0" type="internal" x="199.74" y="203.31" incLanes=":c_2_0 s_c_1" intLanes=":c_4_0 :c_5_0 :c_6_0 :c_7_0 :c_10_0 :c_11_0 :c_c0_0 :c_c1_0"/>
-    <junction id=":c_14_0" type="internal" x="203.00" y="203.50" incLanes=":c_3_0" intLanes=":c_7_0 :c_11_0 :c_c0_0 :c_c1_0"/>
-    <junction id=":c_15_0" type="internal" x="203.31" y="200.26" incLanes=":c_5_0 w_c_1" intLanes=":c_1_0 :c_2_0 :c_7_0 :c_8_0 :c_9_0 :c_10_0 :c_c1_0 :c_c2_0"/>
-    <junction id=":c_16_0" type="internal" x="203.50" y="197.00" incLanes=":c_6_0" intLanes=":c_2_0 :c_10_0 :c_c1_0 :c_c2_0"/>
-    <junction id=":c_17_0" type="internal" x="200.26" y="196.69" incLanes=":c_8_0 n_c_1" intLanes=":c_0_0 :c_1_0 :c_4_0 :c_5_0 :c_10_0 :c_11_0 :c_c2_0 :c_c3_0"/>
-    <junction id=":c_18_0" type="internal" x="197.00" y="196.50" incLanes=":c_9_0" intLanes=":c_1_0 :c_5_0 :c_c2_0 :c_c3_0"/>
-    <junction id=":c_19_0" type="internal" x="196.69" y="199.74" incLanes=":c_11_0 e_c_1" intLanes=":c_1_0 :c_2_0 :c_3_0 :c_4_0 :c_7_0 :c_8_0 :c_c0_0 :c_c3_0"/>
-    <junction id=":e_6_0" type="internal" x="396.50" y="203.00" incLanes=":e_0_0" intLanes=":e_3_0 :e_c0_0 :e_c2_0"/>
-    <junction id=":e_7_0" type="internal" x="400.96" y="196.90" incLanes=":e_3_0 ne_e_1" intLanes=":e_0_0 :e_1_0 :e_5_0 :e_c1_0 :e_c2_0"/>
-    <junction id=":s_6_0" type="internal" x="196.50" y="3.00" incLanes=":s_0_0" intLanes=":s_3_0 :s_c0_0 :s_c2_0"/>
-    <junction id=":s_7_0" type="internal" x="203.45" y="-1.17" incLanes=":s_1_0" intLanes=":s_3_0 :s_4_0 :s_5_0 :s_c0_0 :s_c1_0"/>
-    <junction id=":s_8_0" type="internal" x="203.00" y="3.50" incLanes=":s_2_0" intLanes=":s_5_0 :s_c0_0 :s_c1_0"/>
-    <junction id=":s_9_0" type="internal" x="196.90" y="-0.96" incLanes=":s_5_0 se_s_1" intLanes=":s_1_0 :s_2_0 :s_3_0 :s_c0_0 :s_c2_0"/>
-    <junction id=":w_6_0" type="internal" x="-0.96" y="203.10" incLanes=":w_1_0 sw_w_1" intLanes=":w_3_0 :w_4_0 :w_5_0 :w_c0_0 :w_c1_0"/>
-    <junction id=":w_7_0" type="internal" x="3.50" y="197.00" incLanes=":w_4_0" intLanes=":w_1_0 :w_c1_0 :w_c2_0"/>
+    <junction id=":c_12_0" type="internal" x="191.50" y="202.32" incLanes=":c_0_0" intLanes=":c_4_0 :c_8_0 :c_c0_0 :c_c3_0"/>
+    <junction id=":c_13_0" type="internal" x="199.11" y="206.49" incLanes=":c_2_0 s_c_1" intLanes=":c_4_0 :c_5_0 :c_6_0 :c_7_0 :c_10_0 :c_11_0 :c_c0_0 :c_c1_0"/>
+    <junction id=":c_14_0" type="internal" x="202.32" y="208.50" incLanes=":c_3_0" intLanes=":c_7_0 :c_11_0 :c_c0_0 :c_c1_0"/>
+    <junction id=":c_15_0" type="internal" x="206.49" y="200.89" incLanes=":c_5_0 w_c_1" intLanes=":c_1_0 :c_2_0 :c_7_0 :c_8_0 :c_9_0 :c_10_0 :c_c1_0 :c_c2_0"/>
+    <junction id=":c_16_0" type="internal" x="208.50" y="197.68" incLanes=":c_6_0" intLanes=":c_2_0 :c_10_0 :c_c1_0 :c_c2_0"/>
+    <junction id=":c_17_0" type="internal" x="200.89" y="193.51" incLanes=":c_8_0 n_c_1" intLanes=":c_0_0 :c_1_0 :c_4_0 :c_5_0 :c_10_0 :c_11_0 :c_c2_0 :c_c3_0"/>
+    <junction id=":c_18_0" type="internal" x="197.68" y="191.50" incLanes=":c_9_0" intLanes=":c_1_0 :c_5_0 :c_c2_0 :c_c3_0"/>
+    <junction id=":c_19_0" type="internal" x="193.51" y="199.11" incLanes=":c_11_0 e_c_1" intLanes=":c_1_0 :c_2_0 :c_3_0 :c_4_0 :c_7_0 :c_8_0 :c_c0_0 :c_c3_0"/>
+    <junction id=":e_6_0" type="internal" x="391.50" y="202.32" incLanes=":e_0_0" intLanes=":e_3_0 :e_c0_0 :e_c2_0"/>
+    <junction id=":e_7_0" type="internal" x="400.89" y="193.51" incLanes=":e_3_0 ne_e_1" intLanes=":e_0_0 :e_1_0 :e_5_0 :e_c1_0 :e_c2_0"/>
+    <junction id=":s_6_0" type="internal" x="191.50" y="2.32" incLanes=":s_0_0" intLanes=":s_3_0 :s_c0_0 :s_c2_0"/>
+    <junction id=":s_7_0" type="internal" x="208.50" y="-1.18" incLanes=":s_1_0" intLanes=":s_3_0 :s_4_0 :s_5_0 :s_c0_0 :s_c1_0"/>
+    <junction id=":s_8_0" type="internal" x="202.32" y="8.50" incLanes=":s_2_0" intLanes=":s_5_0 :s_c0_0 :s_c1_0"/>
+    <junction id=":s_9_0" type="internal" x="193.51" y="-0.89" incLanes=":s_5_0 se_s_1" intLanes=":s_1_0 :s_2_0 :s_3_0 :s_c0_0 :s_c2_0"/>
+    <junction id=":w_6_0" type="internal" x="-0.89" y="206.49" incLanes=":w_1_0 sw_w_1" intLanes=":w_3_0 :w_4_0 :w_5_0 :w_c0_0 :w_c1_0"/>
+    <junction id=":w_7_0" type="internal" x="8.50" y="197.68" incLanes=":w_4_0" intLanes=":w_1_0 :w_c1_0 :w_c2_0"/>
 
     <connection from="c_e" to="e_se" fromLane="1" toLane="1" via=":e_4_0" dir="r" state="m"/>
     <connection from="c_e" to="e_ne" fromLane="1" toLane="1" via=":e_5_0" dir="l" state="m"/>

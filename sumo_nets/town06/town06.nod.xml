@@ -11,9 +11,9 @@
     <!-- the arterial (y = 300), west to east -->
     <node id="a0" x="0.0" y="300.0" type="traffic_light"/>  <!-- signalised T at the west end -->
     <node id="a1" x="250.0" y="300.0" type="traffic_light"/>  <!-- signalised T (side street north) -->
-    <node id="a2w" x="540.0" y="300.0" type="priority"/>  <!-- left-turn pocket opens (eastbound) -->
+    <node id="a2w" x="510.0" y="300.0" type="priority"/>  <!-- left-turn pocket opens (eastbound) -->
     <node id="a2" x="600.0" y="300.0" type="traffic_light"/>  <!-- signalised crossroads with left-turn lanes -->
-    <node id="a2e" x="660.0" y="300.0" type="priority"/>  <!-- left-turn pocket opens (westbound) -->
+    <node id="a2e" x="690.0" y="300.0" type="priority"/>  <!-- left-turn pocket opens (westbound) -->
     <node id="a3" x="900.0" y="300.0" type="priority_stop"/>  <!-- T: the side street from the south stops -->
     <node id="a4" x="1150.0" y="300.0" type="priority"/>  <!-- Y: a branch forks off north-east at 20 degrees -->
     <node id="a5" x="1400.0" y="300.0" type="priority"/>  <!-- T at the east end -->

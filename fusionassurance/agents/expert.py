@@ -66,9 +66,11 @@ class ExpertAgent(Agent):
         self.veh = vehicle or VehicleParams()
         self._stopped_at: dict[str, float] = {}
         self._still_since: float | None = None
+        self._prev_yaw: dict[str, tuple[float, float]] = {}
         self.last: dict = {}
 
     def reset(self, route, seed: int) -> None:
+        self._prev_yaw = {}
         self._stopped_at = {}
         self._still_since = None
 
@@ -79,12 +81,14 @@ class ExpertAgent(Agent):
         else:
             self._still_since = None
         steer = self._steer(obs)
-        v_des, why = self._desired_speed(obs)
+        v_des, why, stop_d = self._desired_speed(obs)
         v = obs.ego.vx
         if v_des < 0.05 and v < 0.5:
             accel = -4.0  # hold the brake while waiting
         else:
             accel = self.cfg.speed_gain * (v_des - v)
+            if stop_d is not None and v > 0.1:  # the deceleration that stops us in time
+                accel = min(accel, -v * v / (2.0 * max(stop_d, 0.2)))
             accel = min(max(accel, self.veh.accel_min_mps2), self.cfg.accel_max_mps2)
         self.last = {"v_des": round(v_des, 3), "reason": why}
         return Command(accel, steer)
@@ -116,12 +120,13 @@ class ExpertAgent(Agent):
         cons.append(_Constraint("route_end", obs.route_length_m - obs.route_s - obs.ego.length / 2.0))
         cons += self._sign_constraints(obs)
         cons += self._actor_constraints(obs)
-        best, why = math.inf, "cruise"
+        best, why, stop_d = math.inf, "cruise", None
         for c in cons:
             v = self._speed_for(c)
             if v < best:
                 best, why = v, c.name + (f":{c.actor}" if c.actor else "")
-        return max(0.0, best), why
+                stop_d = c.distance_m if c.target_mps == 0.0 else None
+        return max(0.0, best), why, stop_d
 
     def _speed_for(self, c: _Constraint) -> float:
         """Largest speed now from which target is reachable at distance d
@@ -173,8 +178,8 @@ class ExpertAgent(Agent):
         ahead = obs.route_ahead[: int(cfg.horizon_m) + 1]
         out: list[_Constraint] = []
         junction = next((j for j in obs.junctions if j.exit_m > -ego.length), None)
-        minor = junction is not None and (junction.link_state in ("m", "s", "w", "=")
-                                          or (junction.tls and any(l.state == "g" for l in obs.lights[:1])))
+        # minor link (give way), or a permissive green 'g' (turn across traffic)
+        minor = junction is not None and junction.link_state in ("m", "s", "w", "=", "g")
         if len(ahead) >= 2 and obs.actors:
             sweep = _Sweep(ahead, ego.length, ego.width + 2 * cfg.corridor_margin_m)
             tight = _Sweep(ahead, ego.length, ego.width + 2 * cfg.standing_margin_m)
@@ -191,16 +196,18 @@ class ExpertAgent(Agent):
         ego = obs.ego
         moving = a.speed > 0.3
         times = cfg.predict_s if moving else (0.0,)
-        ca, sa = math.cos(a.yaw), math.sin(a.yaw)
+        omega = self._yaw_rate(obs.t, a)
         for t in times:
-            k = sweep.first_hit(a.x + a.speed * t * ca, a.y + a.speed * t * sa, a.yaw, a.length, a.width)
+            px, py, pyaw = _ctrv(a.x, a.y, a.yaw, a.speed, omega, t)
+            k = sweep.first_hit(px, py, pyaw, a.length, a.width)
             if k is None:
                 continue
             if k == 0:
-                px = a.x + a.speed * t * ca - ego.cx
-                py = a.y + a.speed * t * sa - ego.cy
-                if px * math.cos(ego.yaw) + py * math.sin(ego.yaw) < ego.length / 2.0 - 0.3:
-                    continue  # beside or behind us: braking cannot help
+                along_ego = (px - ego.cx) * math.cos(ego.yaw) + (py - ego.cy) * math.sin(ego.yaw)
+                # a vehicle beside or behind us: braking cannot help; a walker
+                # anywhere ahead of our centre: stop for it
+                if along_ego < (0.0 if a.cls != VEHICLE else ego.length / 2.0 - 0.3):
+                    continue
             gap = max(0.0, sweep.s[k] - 1.0)
             rel = abs(geometry.wrap_angle(a.yaw - sweep.yaw[k]))
             if t == 0.0:
@@ -217,6 +224,15 @@ class ExpertAgent(Agent):
                 return _Constraint("yield", gap - cfg.follow_gap_m, 0.0, a.id)
             return None
         return None
+
+    def _yaw_rate(self, t: float, a) -> float:
+        """Actor yaw rate from the previous observation (turning vehicles)."""
+        prev = self._prev_yaw.get(a.id)
+        self._prev_yaw[a.id] = (t, a.yaw)
+        if prev is None or t - prev[0] <= 0 or t - prev[0] > 0.5:
+            return 0.0
+        w = float(geometry.wrap_angle(a.yaw - prev[1])) / (t - prev[0])
+        return max(-0.8, min(0.8, w))
 
     def _junction_yield(self, obs: Observation, junction) -> list[_Constraint]:
         """On a minor link: wait at the entry while a foe vehicle is inside the
@@ -236,8 +252,10 @@ class ExpertAgent(Agent):
             inside = a.lane_id.startswith(":" + junction.junction_id + "_")
             to_centre = math.atan2(centre[1] - a.y, centre[0] - a.x)
             approaching = abs(geometry.wrap_angle(to_centre - a.yaw)) < math.radians(60)
-            if not inside and a.speed < 0.3 and self._waited_s(obs) > 2.0:
-                continue  # a foe standing at its line is giving way to us
+            if a.speed < 0.3 and self._waited_s(obs) > 2.0:
+                continue  # a standing foe is giving way to us (the swept-box check still guards contact)
+            if junction.entry_m < -0.5 and not inside:
+                continue  # we are committed: past our line, only foes already inside count
             if inside or (approaching and d < 40.0 and d / max(a.speed, 0.1) < self.cfg.yield_eta_s):
                 return [_Constraint("give_way", junction.entry_m - self.cfg.stop_margin_m, 0.0, a.id)]
         return []
@@ -266,3 +284,11 @@ class _Sweep:
             if geometry.boxes_overlap(mine, theirs):
                 return int(k)
         return None
+
+
+def _ctrv(x: float, y: float, yaw: float, v: float, w: float, t: float) -> tuple[float, float, float]:
+    """Constant turn rate and velocity extrapolation."""
+    if abs(w) < 1e-3:
+        return x + v * t * math.cos(yaw), y + v * t * math.sin(yaw), yaw
+    yaw_t = yaw + w * t
+    return x + v / w * (math.sin(yaw_t) - math.sin(yaw)), y - v / w * (math.cos(yaw_t) - math.cos(yaw)), yaw_t

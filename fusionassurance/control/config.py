@@ -236,7 +236,7 @@ class PotentialFieldConfig:
 
     enabled: bool = _f(True)
     """include F_O and F_C in the cost"""
-    gain_k: float = _f(150.0, lo=0.0)
+    gain_k: float = _f(300.0, lo=0.0)
     """K of eq. (7) (K_o when P_on_road = 0.5) [cost]"""
     class_gain_vehicle: float = _f(1.0, lo=0.0)
     """K_o multiplier for vehicles and static objects"""
@@ -244,14 +244,19 @@ class PotentialFieldConfig:
     """K_o multiplier for cyclists (more vulnerable)"""
     class_gain_pedestrian: float = _f(4.0, lo=0.0)
     """K_o multiplier for pedestrians (more vulnerable)"""
-    axis_a_per_length: float = _f(1.0, lo=0.0, lo_open=True)
+    axis_a_per_length: float = _f(0.5, lo=0.0, lo_open=True)
     """a = axis_a_per_length * length + axis_a_margin_m"""
     axis_a_margin_m: float = _f(1.5, lo=0.0)
-    """[m]"""
-    axis_b_per_width: float = _f(1.0, lo=0.0, lo_open=True)
+    """[m] (the ego points' radius, half the ego width, plus a margin)"""
+    axis_b_per_width: float = _f(0.5, lo=0.0, lo_open=True)
     """b = axis_b_per_width * width + axis_b_margin_m"""
-    axis_b_margin_m: float = _f(0.5, lo=0.0)
+    axis_b_margin_m: float = _f(1.4, lo=0.0)
     """[m]"""
+    ego_points_m: tuple[float, ...] = _f((-1.45, 0.0, 1.45))
+    """F_O is the mean of eq. (2) at these points on the ego's axis, measured
+    forward from the box centre [m]; (0.0,) is the paper's single point. Three
+    points cover the ego's length, so a body that is turned towards an
+    obstacle feels its field (one point at the centre does not)"""
     epsilon: float = _f(0.05, lo=0.0, lo_open=True)
     """added to the ellipse distance so F_O stays finite at the centre"""
     range_m: float = _f(30.0, lo=0.0, lo_open=True)

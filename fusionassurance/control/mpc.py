@@ -62,13 +62,16 @@ class MpcProblemSpec:
     tol: float
     accel_rate_max: float
     steer_rate_max: float
+    ego_points_m: tuple[float, ...] = (0.0,)
+    """offsets forward from the centre of mass where F_O is evaluated [m]"""
 
     @classmethod
     def from_config(cls, cfg: MpcConfig, vehicle: VehicleParams) -> "MpcProblemSpec":
         pf = cfg.potential_field
         return cls(cfg.horizon.steps, cfg.horizon.dt_s, vehicle, pf.max_obstacles if pf.enabled else 0,
                    pf.enabled and pf.acc_gain_kc > 0.0, pf.epsilon, cfg.solver.name, cfg.solver.max_iter,
-                   cfg.solver.tol, cfg.accel_rate_max_mps2_per_step, cfg.steer_rate_max_rad_per_step)
+                   cfg.solver.tol, cfg.accel_rate_max_mps2_per_step, cfg.steer_rate_max_rad_per_step,
+                   tuple(vehicle.cog_to_centre_m + d for d in pf.ego_points_m))
 
 
 @dataclass
@@ -112,10 +115,12 @@ class MpcProblem:
             e = X[:, k] - xref[:, k]
             stage = sum(q[i] * e[i] ** 2 for i in range(NX))  # eq. (5): ||x_ref,k - x_k||^2
             cost += stage * (w[WeightIndex.TERMINAL] if k == n else 1.0)
-            if k > 0:
-                for j in range(m):  # eq. (2): F_O at the predicted ego position, obstacle moved to t_k
-                    cost += obstacle_potential(X[StateIndex.PX, k], X[StateIndex.PY, k], obs[:, j], k * dt,
-                                               spec.eps, ca.cos, ca.sin)
+            if k > 0 and m:
+                px, py, phi = X[StateIndex.PX, k], X[StateIndex.PY, k], X[StateIndex.PHI, k]
+                pts = [(px + d * ca.cos(phi), py + d * ca.sin(phi)) for d in spec.ego_points_m]
+                for j in range(m):  # eq. (2): F_O at the predicted ego, obstacle moved to t_k
+                    cost += sum(obstacle_potential(qx, qy, obs[:, j], k * dt, spec.eps, ca.cos, ca.sin)
+                                for qx, qy in pts) / len(pts)
         for k in range(n):
             u_before = u_prev if k == 0 else U[:, k - 1]
             du = U[:, k] - u_before

@@ -110,7 +110,7 @@ class JunctionAhead:
     junction_id: str
     link_state: str
     """SUMO link state of the ego's connection: M major, m minor, = equal,
-    s stop, w all-way stop, O/o off, G/g green (signal)"""
+    s stop, w all-way stop; at a signal the current colour G/g/y/r"""
     entry_m: float
     """route distance from the ego's front bumper to the junction entry"""
     exit_m: float

@@ -197,6 +197,8 @@ class RouteJunction:
     link_state: str
     """SUMO link state of the route's connection (M, m, =, s, w, o ...)"""
     tls: bool
+    tls_id: str = ""
+    link_index: int = -1
 
 
 @dataclass
@@ -352,7 +354,8 @@ def plan_route(spec: RouteSpec, net: RoadNetwork) -> PlannedRoute:
             jstart = end_s
         else:
             junction = conn.getFrom().getToNode().getID()
-            route.junctions.append(RouteJunction(jstart, end_s, junction, conn.getState(), bool(conn.getTLSID())))
+            route.junctions.append(RouteJunction(jstart, end_s, junction, conn.getState(), bool(conn.getTLSID()),
+                                                 conn.getTLSID() or "", conn.getTLLinkIndex() if conn.getTLSID() else -1))
     route.lights = [l for l in route.lights if 0 <= l.s <= route.length_m + 1]
     route.stops = [x for x in route.stops if 0 <= x.s <= route.length_m + 1]
     return route

@@ -275,8 +275,17 @@ class World:
                 lights.append(LightAhead(l.tls_id, l.link_index, state, float(l.s - front_s), float(l.xy[0]), float(l.xy[1])))
         stops = [StopAhead(x.junction_id, x.allway, float(x.s - front_s), float(x.xy[0]), float(x.xy[1]))
                  for x in r.stops if front_s - 1.0 <= x.s <= horizon]
-        junctions = [JunctionAhead(j.junction_id, j.link_state, float(j.s_entry - front_s), float(j.s_exit - front_s), j.tls)
-                     for j in r.junctions if j.s_exit >= front_s - ego.length and j.s_entry <= horizon]
+        junctions = []
+        for j in r.junctions:
+            if j.s_exit >= front_s - ego.length and j.s_entry <= horizon:
+                state = j.link_state
+                if j.tls:  # a signal: the link's current colour (G, g, y, r)
+                    st = tls_states.get(j.tls_id)
+                    if st is None:
+                        st = tls_states[j.tls_id] = self.sim.trafficlight.getRedYellowGreenState(j.tls_id)
+                    state = st[j.link_index] if 0 <= j.link_index < len(st) else "o"
+                junctions.append(JunctionAhead(j.junction_id, state, float(j.s_entry - front_s),
+                                               float(j.s_exit - front_s), j.tls))
         lane_id = self.sim.vehicle.getLaneID(EGO_ID)
         lane = self.net.lanes.get(lane_id)
         return Observation(

@@ -55,7 +55,8 @@ class OracleConfig:
     follow_headway_s: float = _f(1.0, lo=0.0)
     """plus the actor's speed along the route times this [s]"""
     path_half_width_m: float = _f(1.6, lo=0.0)
-    """an actor whose box reaches within this of the route centreline is on the route [m]"""
+    """an actor whose box reaches within this of the route centreline is on the route
+    (ego half width plus a margin) [m]"""
     lookahead_m: float = _f(40.0, lo=1.0)
     """how far along the route actors and signals are considered [m]"""
     red_light_range_m: float = _f(15.0, lo=0.0)
@@ -188,15 +189,14 @@ class OracleAdapter:
                 continue
             d = np.hypot(path[:, 0] - ob.x, path[:, 1] - ob.y)
             i = int(np.argmin(d))
-            reach = 0.5 * math.hypot(ob.length, ob.width)
-            if d[i] - reach > c.path_half_width_m:
+            seg = path[min(i + 1, len(path) - 1)] - path[max(i - 1, 0)]
+            rel = ob.yaw - math.atan2(seg[1], seg[0]) if np.hypot(*seg) > 1e-9 else ob.yaw
+            across = 0.5 * (ob.width * abs(math.cos(rel)) + ob.length * abs(math.sin(rel)))
+            along_half = 0.5 * (ob.length * abs(math.cos(rel)) + ob.width * abs(math.sin(rel)))
+            if d[i] - across > c.path_half_width_m:
                 continue
-            if i + 1 < len(path):
-                seg = path[min(i + 1, len(path) - 1)] - path[max(i - 1, 0)]
-                along = max(0.0, ob.speed * math.cos(ob.yaw - math.atan2(seg[1], seg[0])))
-            else:
-                along = 0.0
-            stops.append(float(s[i]) - reach - front - c.follow_gap_m + along * c.follow_headway_s)
+            v_along = max(0.0, ob.speed * math.cos(rel))
+            stops.append(float(s[i]) - along_half - front - c.follow_gap_m + v_along * c.follow_headway_s)
         return stops
 
     def _waypoints(self, obs: "Observation", pose: Pose2D) -> np.ndarray:

@@ -99,6 +99,15 @@ def cmd_build_nets(args) -> int:
     return 1 if bad else 0
 
 
+def cmd_bench(args) -> int:
+    if args.what == "controller":
+        from fusionassurance.control.bench import run_benchmark
+
+        result = run_benchmark(n_steps=args.steps, seed=args.seed)
+    print(json.dumps(result, indent=None if args.json else 1))
+    return 0
+
+
 def cmd_summarize(args) -> int:
     from fusionassurance.evaluation.summary import write_summary
 
@@ -144,6 +153,13 @@ def parser() -> argparse.ArgumentParser:
     sp.add_argument("towns", nargs="*")
     sp.add_argument("--check", action="store_true")
     sp.set_defaults(func=cmd_build_nets)
+
+    sp = sub.add_parser("bench", help="benchmarks that print JSON")
+    sp.add_argument("what", choices=["controller"])
+    sp.add_argument("--json", action="store_true", help="one line of JSON")
+    sp.add_argument("--steps", type=int, default=200)
+    sp.add_argument("--seed", type=int, default=0)
+    sp.set_defaults(func=cmd_bench)
 
     sp = sub.add_parser("summarize", help="rewrite the summary tables of a batch directory")
     sp.add_argument("dir")

@@ -13,6 +13,14 @@ from .base import Agent
 _AGENTS: dict[str, tuple[str, str, str]] = {
     "expert": ("fusionassurance.agents.expert", "ExpertAgent",
                "privileged rule-based driver on ground truth (data collection, reference row)"),
+    "oracle-pid": ("fusionassurance.agents.oracle", "OraclePidAgent",
+                   "oracle perception (ground truth -> PlannerOutput) + TransFuser-style PID"),
+    "oracle-interfuser": ("fusionassurance.agents.oracle", "OracleInterfuserAgent",
+                          "oracle perception + InterFuser's rule-based safety controller"),
+    "oracle-mpc": ("fusionassurance.agents.oracle", "OracleMpcAgent",
+                   "oracle perception + MPC without potential fields"),
+    "oracle-mpc_pf": ("fusionassurance.agents.oracle", "OracleMpcPfAgent",
+                      "oracle perception + MPC with potential fields and ACC (the paper's controller)"),
 }
 
 

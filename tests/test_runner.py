@@ -1,0 +1,198 @@
+"""runner.py end to end, as a user calls it (subprocess from the repo root)."""
+
+from __future__ import annotations
+
+import csv
+import json
+import time
+from pathlib import Path
+
+import pytest
+
+REPO_ROOT = Path(__file__).resolve().parent.parent
+TOWN01_NET = REPO_ROOT / "sumo_nets" / "town01" / "town01.net.xml"
+
+
+def test_routes_json_lists_town01(cli):
+    proc = cli("routes", "--routes", "town01", "--json")
+    assert proc.returncode == 0, proc.stderr
+    rows = json.loads(proc.stdout)
+    assert [r["id"] for r in rows] == [f"town01_0{i}" for i in range(1, 8)]
+    for r in rows:
+        assert {"id", "town", "length_m", "weather", "daylight", "events"} <= set(r)
+        assert r["town"] == "town01"
+        assert 400.0 <= r["length_m"] <= 2000.0, r
+        assert isinstance(r["events"], list)
+    # seven routes, seven weathers (one each)
+    assert len({r["weather"] for r in rows}) == 7
+    # the plain listing has the same ids, one per line after the header
+    plain = cli("routes", "--routes", "town01")
+    assert plain.returncode == 0
+    assert [l.split()[0] for l in plain.stdout.strip().splitlines()[1:]] == [r["id"] for r in rows]
+
+
+def test_routes_all_includes_town01(cli):
+    proc = cli("routes", "--json")
+    assert proc.returncode == 0, proc.stderr
+    ids = [r["id"] for r in json.loads(proc.stdout)]
+    assert {f"town01_0{i}" for i in range(1, 8)} <= set(ids)
+    assert len(ids) == len(set(ids))
+
+
+def test_agents_lists_expert(cli):
+    proc = cli("agents")
+    assert proc.returncode == 0
+    names = [l.split()[0] for l in proc.stdout.strip().splitlines()]
+    assert "expert" in names
+
+
+def test_build_nets_check_town01(cli):
+    proc = cli("build-nets", "--check", "town01")
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert proc.stdout.strip() == "town01: matches its sources"
+
+
+def test_unknown_agent_exits_2_before_any_simulation(cli, tmp_path):
+    out = tmp_path / "out"
+    t0 = time.monotonic()
+    proc = cli("evaluate", "--agent", "nope", "--routes", "town01_01", "--out", out)
+    wall = time.monotonic() - t0
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1
+    assert lines[0].startswith("error: --agent: unknown agent 'nope'")
+    assert "expert" in lines[0]  # the known names are listed
+    assert not out.exists()  # nothing was written, nothing ran
+    assert proc.stdout == ""
+    assert wall < 20.0
+
+
+def test_unknown_route_id(cli):
+    proc = cli("routes", "--routes", "town01_99")
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == "error: --routes: unknown route or town 'town01_99'"
+
+
+def test_random_routes_on_user_net(cli):
+    proc = cli("routes", "--net", TOWN01_NET, "--random-routes", "3", "--json")
+    assert proc.returncode == 0, proc.stderr
+    rows = json.loads(proc.stdout)
+    assert [r["id"] for r in rows] == ["town01_rand000", "town01_rand001", "town01_rand002"]
+    assert all(r["town"] == "town01" and r["length_m"] > 50.0 for r in rows)
+    again = cli("routes", "--net", TOWN01_NET, "--random-routes", "3", "--json")
+    assert json.loads(again.stdout) == rows
+
+
+# ----------------------------------------------------------- evaluate
+@pytest.fixture(scope="module")
+def batch_dir(tmp_path_factory, cli):
+    out = tmp_path_factory.mktemp("batch") / "expert"
+    proc = cli("evaluate", "--agent", "expert", "--routes", "town01_01", "--out", out, "--density", "0.5",
+               "--workers", "1", timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    return out, proc
+
+
+def test_evaluate_writes_record(batch_dir):
+    out, _ = batch_dir
+    recs = sorted((out / "records").glob("*.json"))
+    assert [p.name for p in recs] == ["town01_01__expert__s1.json"]
+    rec = json.loads(recs[0].read_text())
+    assert rec["route_id"] == "town01_01" and rec["agent"] == "expert" and rec["seed"] == 1
+    assert rec["density"] == 0.5  # the command line overrides the route's 1.0
+    assert rec["outcome"] in ("completed", "blocked", "timeout", "deviation", "error")
+    assert rec["outcome"] != "error", rec.get("error")
+    assert 0.0 <= rec["route_completion"] <= 100.0
+    assert rec["route_completion"] > 50.0  # the expert gets well along a 770 m route
+    assert rec["sim_time_s"] > 0 and rec["steps"] == round(rec["sim_time_s"] / 0.05)
+    assert isinstance(rec["collisions"], list)
+    assert len(rec["trace_sha256"]) == 64
+    assert (out / "traces" / "town01_01__expert__s1.parquet").is_file()
+    # no temporary files left from the atomic write
+    assert not list((out / "records").glob("*.tmp"))
+
+
+def test_evaluate_writes_summaries(batch_dir):
+    out, proc = batch_dir
+    rec = json.loads(next((out / "records").glob("*.json")).read_text())
+    with open(out / "summary.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert len(rows) == 1
+    row = rows[0]
+    assert row["route_id"] == "town01_01" and row["outcome"] == rec["outcome"]
+    assert float(row["route_completion"]) == pytest.approx(rec["route_completion"])
+    assert int(row["collisions"]) == len(rec["collisions"])
+    md = (out / "summary.md").read_text()
+    assert "| route_id |" in md and "town01_01" in md
+    glob = json.loads((out / "summary.json").read_text())
+    assert glob["n"] == 1 and glob["route_completion_mean"] == pytest.approx(rec["route_completion"], abs=1e-3)
+    cfg = json.loads((out / "config.json").read_text())
+    assert [t["route_id"] for t in cfg["tasks"]] == ["town01_01"] and cfg["tasks"][0]["density"] == 0.5
+    assert f"town01_01 seed 1: {rec['outcome']}" in proc.stdout
+
+
+def test_evaluate_skips_existing_records(batch_dir, cli):
+    out, _ = batch_dir
+    rec_path = next((out / "records").glob("*.json"))
+    before = rec_path.read_text()
+    proc = cli("evaluate", "--agent", "expert", "--routes", "town01_01", "--out", out, "--density", "0.5",
+               "--workers", "1")
+    assert proc.returncode == 0
+    assert "1 record(s) exist already; running 0" in proc.stdout
+    assert rec_path.read_text() == before
+
+
+def _broken_net(folder: Path) -> Path:
+    """town01's net with the first phase of signal 's' cut to 4 of its 9
+    signals: sumolib reads it (and the route plans on it), SUMO refuses it
+    ('Invalid linkIndex ... in connection controlled by 's'')."""
+    text = TOWN01_NET.read_text()
+    first = text.index('<tlLogic id="s"')
+    start = text.index('state="', first) + len('state="')
+    end = text.index('"', start)
+    assert end - start == 9
+    path = folder / "broken.net.xml"
+    path.write_text(text[:start] + text[start:start + 4] + text[end:])
+    return path
+
+
+def test_batch_keeps_other_records_when_a_route_fails(tmp_path, cli):
+    scen = tmp_path / "scen"
+    scen.mkdir()
+    broken = _broken_net(tmp_path)
+    (scen / "ok_short.toml").write_text('id = "ok_short"\ntown = "town01"\nvia_edges = ["sw_s", "s_c"]\n'
+                                        'depart_pos_m = 120.0\ndensity = 0.0\nseed = 5\n')
+    (scen / "broken.toml").write_text(f'id = "broken"\nnet = "{broken}"\nvia_edges = ["sw_s", "s_c"]\n'
+                                      'density = 0.0\n')
+    out = tmp_path / "out"
+    proc = cli("evaluate", "--agent", "expert", "--scenarios", scen, "--out", out, "--workers", "2",
+               "--no-traces", timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr  # every expected record exists
+    recs = {json.loads(p.read_text())["route_id"]: json.loads(p.read_text()) for p in (out / "records").glob("*.json")}
+    assert set(recs) == {"ok_short", "broken"}
+    assert recs["broken"]["outcome"] == "error"
+    assert "SUMO failed to start" in recs["broken"]["error"]
+    assert recs["broken"]["route_completion"] == 0.0
+    assert recs["ok_short"]["outcome"] == "completed", recs["ok_short"]
+    assert recs["ok_short"]["route_completion"] == 100.0
+    with open(out / "summary.csv") as fh:
+        outcomes = {r["route_id"]: r["outcome"] for r in csv.DictReader(fh)}
+    assert outcomes == {"broken": "error", "ok_short": "completed"}
+    assert not (out / "traces").exists()
+
+
+def test_summarize_rewrites_tables(batch_dir, cli):
+    out, _ = batch_dir
+    (out / "summary.csv").unlink()
+    proc = cli("summarize", out)
+    assert proc.returncode == 0
+    assert json.loads(proc.stdout)["n"] == 1
+    assert (out / "summary.csv").is_file()
+
+
+@pytest.mark.xfail(strict=True, reason="runner._specs passes `args.density or 1.0` to random_routes, so an explicit "
+                   "--density 0 (no traffic) on a user net silently becomes density 1")
+def test_density_zero_on_user_net(cli):
+    proc = cli("routes", "--net", TOWN01_NET, "--random-routes", "1", "--density", "0", "--json")
+    assert proc.returncode == 0, proc.stderr
+    assert json.loads(proc.stdout)[0]["density"] == 0.0

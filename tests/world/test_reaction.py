@@ -1,0 +1,170 @@
+"""SUMO traffic reacts to the moveToXY ego: followers brake behind it and a
+junction foe on the minor (stop) approach waits for it."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from fusionassurance.control.command import Command
+from fusionassurance.world import geometry
+from fusionassurance.world.simulation import EGO_ID, World, WorldConfig
+
+
+def _pure_pursuit(obs, lookahead_m: float = 6.0) -> float:
+    """Front-wheel angle that steers the rear axle onto the route point
+    lookahead_m ahead (the ego's own geometry from VehicleParams)."""
+    from fusionassurance.control.vehicle_model import VehicleParams
+
+    p = VehicleParams()
+    e = obs.ego
+    rx, ry = e.x - p.lr_m * math.cos(e.yaw), e.y - p.lr_m * math.sin(e.yaw)
+    route = obs.route
+    tx, ty = route.points[route.index_at(obs.route_s - p.cog_to_centre_m - p.lr_m + lookahead_m)]
+    alpha = math.atan2(ty - ry, tx - rx) - e.yaw
+    return math.atan2(2.0 * p.wheelbase_m * math.sin(alpha), max(math.hypot(tx - rx, ty - ry), 1.0))
+
+
+def _overlap(world, actor) -> bool:
+    e = world.ego_state()
+    mine = geometry.box_corners(e.cx, e.cy, e.yaw, e.length, e.width)
+    return geometry.boxes_overlap(mine, geometry.box_corners(actor.x, actor.y, actor.yaw, actor.length, actor.width))
+
+
+def test_follower_stops_behind_standing_ego(town01_net, town01_info, plan_town01):
+    route = plan_town01(["sw_s", "s_c"], depart_pos_m=120.0)
+    with World(route, town01_net, town01_info, seed=0, density=0.0, config=WorldConfig()) as world:
+        world.start()
+        sim = world.sim
+        ego_lane = sim.vehicle.getLaneID(EGO_ID)
+        sim.route.add("follower_route", ["sw_s", "s_c"])
+        sim.vehicle.add("follower", "follower_route", typeID="car", depart="now", departPos="10",
+                        departSpeed="10", departLane="best")
+        speeds, gaps, lanes = [], [], set()
+        for _ in range(300):  # 15 s, ego held standing
+            world.step(Command(-6.0, 0.0))
+            assert "follower" in sim.vehicle.getIDList()
+            ego_front = sim.vehicle.getLanePosition(EGO_ID)
+            f_front = sim.vehicle.getLanePosition("follower")
+            gaps.append(ego_front - sim.vehicle.getLength(EGO_ID) - f_front)
+            speeds.append(sim.vehicle.getSpeed("follower"))
+            lanes.add(sim.vehicle.getLaneID("follower"))
+            for a in world.actors:
+                assert not _overlap(world, a), (world.t, a)
+        ego_speed = world.plant.speed
+        seen = {a.id for a in world.actors}
+    assert lanes == {ego_lane}  # it stayed behind on the ego's lane (one lane each way)
+    assert max(speeds) > 9.0  # it really came at speed
+    assert min(gaps) > 0.5  # never touched the ego (bumper to bumper, SUMO lengths)
+    assert gaps[-1] < 10.0  # ... and closed up behind it
+    assert speeds[-1] < 0.05  # standing
+    assert ego_speed == 0.0
+    assert "follower" in seen  # and the world reports it as an actor
+
+
+def _run_junction(town01_net, town01_info, plan_town01, ego_speed: float, steps: int):
+    """Ego southbound on the main road nw_w -> w_sw straight through the
+    priority_stop junction w; a car comes from the minor approach c_w and
+    turns left onto w_sw (it has to cross and merge into the ego's lane),
+    timed to reach its stop line ~2 s before the ego reaches the junction."""
+    route = plan_town01(["nw_w", "w_sw"], depart_pos_m=110.0)
+    jct = next(j for j in route.junctions if j.junction_id == "w")
+    assert jct.link_state == "M"  # the ego has the major link
+    log = []
+    with World(route, town01_net, town01_info, seed=0, density=0.0, config=WorldConfig()) as world:
+        world.start()
+        sim = world.sim
+        sim.route.add("foe_route", ["c_w", "w_sw"])
+        sim.vehicle.add("foe", "foe_route", typeID="car", depart="now", departPos="100", departSpeed="8",
+                        departLane="best")
+        cmd = Command(0.0, 0.0)
+        for k in range(steps):
+            if k % 2 == 0:
+                obs = world.observe()
+                cmd = Command(float(np.clip(1.5 * (ego_speed - obs.ego.vx), -6.0, 3.0)), _pure_pursuit(obs))
+            world.step(cmd)
+            foe = next((a for a in world.actors if a.id == "foe"), None)
+            overlap = foe is not None and _overlap(world, foe)
+            log.append(dict(t=world.t, ego_s=world.route_s, ego_v=world.plant.speed, overlap=overlap,
+                            foe_lane=sim.vehicle.getLaneID("foe"), foe_v=sim.vehicle.getSpeed("foe"),
+                            foe_pos=sim.vehicle.getLanePosition("foe"), ego_lane=sim.vehicle.getLaneID(EGO_ID),
+                            ego_pos=sim.vehicle.getLanePosition(EGO_ID)))
+    return jct, log
+
+
+def test_junction_foe_yields_to_ego_on_major_road(town01_net, town01_info, plan_town01):
+    jct, log = _run_junction(town01_net, town01_info, plan_town01, ego_speed=8.0, steps=500)
+    ego_len = 4.9
+    before = [r for r in log if r["ego_s"] < jct.s_entry]
+    passing = [r for r in log if jct.s_entry - 10.0 <= r["ego_s"] <= jct.s_exit + ego_len]
+    assert before and passing
+    # the foe arrives first and stands at its stop line while the ego approaches
+    assert min(r["foe_v"] for r in before) < 0.05
+    t_stand = next(r["t"] for r in before if r["foe_v"] < 0.05)
+    t_ego_entry = before[-1]["t"]
+    assert t_ego_entry - t_stand > 2.0  # it waited longer than a stop sign's own halt
+    # it stays on its approach while the ego is within 10 m of / inside the junction
+    assert all(r["foe_lane"].startswith("c_w_") for r in before)
+    assert all(r["foe_lane"].startswith("c_w_") or r["foe_lane"].startswith(":w_") for r in passing)
+    assert all(r["foe_lane"].startswith("c_w_") for r in passing if r["ego_s"] < jct.s_entry + 5.0)
+    # no contact at any step
+    assert not any(r["overlap"] for r in log)
+    # the ego was not slowed (it never braked for the foe)
+    assert min(r["ego_v"] for r in passing) > 7.5
+    # the foe went after the ego: it ends up behind it on w_sw
+    last = log[-1]
+    assert last["foe_lane"] == last["ego_lane"] == "w_sw_1"
+    assert last["ego_pos"] - ego_len - last["foe_pos"] > 2.0
+
+
+def test_junction_control_foe_goes_when_ego_stands_far(town01_net, town01_info, plan_town01):
+    """Control for the yield test: with the ego standing ~60 m before the
+    junction, the same foe only halts at its stop line and then turns."""
+    jct, log = _run_junction(town01_net, town01_info, plan_town01, ego_speed=0.0, steps=300)
+    assert max(r["ego_s"] for r in log) < 1.0
+    t_stand = next(r["t"] for r in log if r["foe_v"] < 0.05 and r["foe_lane"].startswith("c_w_"))
+    t_enter = next(r["t"] for r in log if r["foe_lane"].startswith(":w_"))
+    assert t_enter - t_stand < 2.0
+    assert log[-1]["foe_lane"] == "w_sw_1"
+    assert not any(r["overlap"] for r in log)
+
+
+def test_rear_ending_a_standing_car_is_one_collision_at_contact(town01_net, town01_info, plan_town01):
+    """The ego (held at ~5 m/s, no braking) runs into a car standing on its
+    lane: the world reports the car's box centre (SUMO bumper minus half a
+    length) and the monitor counts one collision, at the step the bumpers
+    meet, although the ego keeps pushing through it."""
+    from fusionassurance.evaluation.monitor import RouteMonitor
+
+    route = plan_town01(["sw_s", "s_c"], depart_pos_m=40.0)
+    monitor = RouteMonitor(route.length_m)
+    contact_t = None
+    with World(route, town01_net, town01_info, seed=0, density=0.0, config=WorldConfig()) as world:
+        world.start()
+        sim = world.sim
+        sim.route.add("blocker_route", ["sw_s", "s_c"])
+        sim.vehicle.add("blocker", "blocker_route", typeID="car", depart="now", departPos="90", departSpeed="0",
+                        departLane="best")
+        sim.vehicle.setSpeedMode("blocker", 0)
+        sim.vehicle.setSpeed("blocker", 0.0)
+        for _ in range(300):
+            v = world.plant.speed
+            world.step(Command(float(np.clip(2.0 * (5.0 - v), -6, 3)), 0.0))
+            monitor.update(world.t, world.ego_state(), world.route_s, world.lateral_m, world.actors)
+            bx, by = sim.vehicle.getPosition("blocker")
+            ex, _ = sim.vehicle.getPosition(EGO_ID)
+            blen = sim.vehicle.getLength("blocker")
+            if contact_t is None and ex >= bx - blen:  # our bumper reached its tail (both eastbound)
+                contact_t = world.t
+            b = next((a for a in world.actors if a.id == "blocker"), None)
+            if b is not None:  # the centre is half a length behind SUMO's front bumper
+                assert math.hypot(b.x - (bx - blen / 2.0), b.y - by) < 1e-9
+                assert abs(b.yaw) < 1e-9 and b.length == pytest.approx(4.6)
+    assert contact_t is not None and contact_t < 14.0
+    assert len(monitor.collisions) == 1
+    c = monitor.collisions[0]
+    assert c.actor_id == "blocker" and c.actor_class == "vehicle" and c.ego_at_fault
+    assert abs(c.t - contact_t) <= 0.051  # within one step of the geometric contact
+    assert c.ego_speed_mps > 4.0 and c.actor_speed_mps < 0.05

@@ -20,7 +20,7 @@ def _specs(args) -> list:
 
     if getattr(args, "net", None):
         n = args.random_routes or 5
-        return random_routes(args.net, n, seed=args.route_seed, density=args.density or 1.0)
+        return random_routes(args.net, n, seed=args.route_seed, density=1.0 if args.density is None else args.density)
     return select_routes(load_routes(args.scenarios), getattr(args, "routes", "all") or "all")
 
 

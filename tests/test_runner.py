@@ -190,8 +190,6 @@ def test_summarize_rewrites_tables(batch_dir, cli):
     assert (out / "summary.csv").is_file()
 
 
-@pytest.mark.xfail(strict=True, reason="runner._specs passes `args.density or 1.0` to random_routes, so an explicit "
-                   "--density 0 (no traffic) on a user net silently becomes density 1")
 def test_density_zero_on_user_net(cli):
     proc = cli("routes", "--net", TOWN01_NET, "--random-routes", "1", "--density", "0", "--json")
     assert proc.returncode == 0, proc.stderr

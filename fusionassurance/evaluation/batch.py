@@ -17,6 +17,7 @@ from pathlib import Path
 from ..agents.registry import check_name
 from ..paths import REPO_ROOT
 from ..world.route import RouteSpec
+from ..world.town import net_name
 from .episode import run_episode, setup_route
 from .records import read_records, record_name, write_json_atomic
 
@@ -74,7 +75,7 @@ def _run_task(task: Task) -> None:
 
 
 def _error_record(task: Task, error: str) -> dict:
-    return {"version": 1, "route_id": task.spec.id, "town": task.spec.town or Path(task.spec.net_path).stem,
+    return {"version": 1, "route_id": task.spec.id, "town": task.spec.town or net_name(task.spec.net_path),
             "agent": task.agent, "seed": task.seed, "repetition": task.repetition,
             "density": task.spec.density if task.density is None else task.density,
             "weather": task.spec.weather, "daylight": task.spec.daylight, "outcome": "error", "reason": error,

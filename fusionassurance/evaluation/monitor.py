@@ -95,10 +95,11 @@ class RouteMonitor:
         return outcome
 
     def _check_collisions(self, t: float, ego: EgoState, actors: list[Actor]) -> None:
-        reach = ego.length
+        reach = math.hypot(ego.length, ego.width) / 2.0
         mine = None
         for a in actors:
-            if abs(a.x - ego.cx) > reach + a.length or abs(a.y - ego.cy) > reach + a.length:
+            r = reach + math.hypot(a.length, a.width) / 2.0  # circumscribed circles
+            if abs(a.x - ego.cx) > r or abs(a.y - ego.cy) > r:
                 continue
             if mine is None:
                 mine = geometry.box_corners(ego.cx, ego.cy, ego.yaw, ego.length, ego.width)

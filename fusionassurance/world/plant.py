@@ -38,10 +38,11 @@ class EgoPlant:
 
     def step(self, cmd: Command, dt: float) -> PlantState:
         p = self.params
-        a_cmd = min(max(float(cmd.accel), p.accel_min_mps2), p.accel_max_mps2)
-        d_cmd = min(max(float(cmd.steer), -p.steer_max_rad), p.steer_max_rad)
+        a_cmd, d_cmd = float(cmd.accel), float(cmd.steer)
         if not (math.isfinite(a_cmd) and math.isfinite(d_cmd)):
             a_cmd, d_cmd = p.accel_min_mps2, self.state.steer  # a broken command brakes
+        a_cmd = min(max(a_cmd, p.accel_min_mps2), p.accel_max_mps2)
+        d_cmd = min(max(d_cmd, -p.steer_max_rad), p.steer_max_rad)
         h = dt / self.substeps
         st = self.state
         for _ in range(self.substeps):

@@ -168,7 +168,10 @@ def select_routes(specs: list[RouteSpec], selector: str) -> list[RouteSpec]:
             out.extend(s for s in specs if s.town == tok)
         else:
             raise ConfigError("--routes", None, f"unknown route or town '{tok}'")
-    return out
+    unique: dict[str, RouteSpec] = {}
+    for s in out:  # a route named twice (or by id and town) runs once
+        unique.setdefault(s.id, s)
+    return list(unique.values())
 
 
 # --------------------------------------------------------------- planning
@@ -337,7 +340,7 @@ def plan_route(spec: RouteSpec, net: RoadNetwork) -> PlannedRoute:
     trimmed = fine[keep]
     points, s = geometry.resample(trimmed, ROUTE_SPACING_M)
     # lane id / speed at each resampled point
-    raw_idx = np.clip(np.searchsorted(raw_s, s + s0, side="right") - 1, 0, len(raw) - 1)
+    raw_idx = np.clip(np.searchsorted(raw_s, s + s0 - 1e-9, side="left"), 0, len(raw) - 1)  # the vertex ending the point's segment
     lane_ids = [lane_of_pt[i] for i in raw_idx]
     speed = np.array([net.lanes[l].speed_mps for l in lane_ids])
 

@@ -48,9 +48,14 @@ def load_town(name: str) -> TownInfo:
     )
 
 
+def net_name(net_path: Path) -> str:
+    """A user network's name: its file name without .net.xml."""
+    return Path(net_path).name.split(".")[0]
+
+
 def town_for_net(net_path: Path, car_lane_length_m: float) -> TownInfo:
     """Traffic counts for a user's network, scaled by its car-lane length."""
     veh = max(5, int(round(car_lane_length_m * VEHICLES_PER_M)))
-    return TownInfo(name=net_path.stem.replace(".net", ""), net_path=net_path, vehicles=veh,
+    return TownInfo(name=net_name(net_path), net_path=net_path, vehicles=veh,
                     cyclists=int(round(veh * CYCLISTS_PER_VEHICLE)),
                     pedestrians=int(round(veh * PEDESTRIANS_PER_VEHICLE)), split="user")

@@ -67,9 +67,6 @@ def test_crash_and_hang_are_recorded_and_other_routes_kept(tmp_path):
     assert len(lines) == 3 and any("crash seed 4: error" in l for l in lines)
 
 
-@pytest.mark.xfail(strict=True, reason="batch._error_record names the town Path(net_path).stem = 'mynet.net' for a "
-                   "route on a user net, while run_episode's records (town_for_net) say 'mynet': the two records "
-                   "of one net land in different towns in the summaries")
 def test_error_record_town_matches_episode_record_town(tmp_path):
     from fusionassurance.world.town import town_for_net
 

@@ -189,9 +189,6 @@ def test_fail_and_config():
     assert m2.as_dict()["outcome"] == ERROR and m2.as_dict()["reason"] == "SUMO died"
 
 
-@pytest.mark.xfail(strict=True, reason="the monitor's pre-filter bounds |dx|, |dy| by ego.length + actor.length and "
-                   "ignores the actor's width: a box wider than long (a barrier across the road, 0.5 x 12 m) that "
-                   "overlaps the ego is skipped, while the same box described rotated by 90 deg is detected")
 def test_wide_actor_overlap_detected():
     # a 12 m wide, 0.5 m long barrier centred 6.5 m to our left: it reaches y = 0.5, into our box (|y| <= 1)
     rotated = RouteMonitor(100.0)

@@ -144,8 +144,6 @@ def test_nan_command_brakes(cmd):
     assert plant.state.steer == pytest.approx(steer_before, abs=1e-12)
 
 
-@pytest.mark.xfail(strict=True, reason="plant.py clips the command BEFORE the isfinite check, so an "
-                   "infinite accel is clipped to +accel_max (full throttle) instead of braking")
 def test_infinite_accel_command_brakes():
     plant = make(speed=10.0)
     for _ in range(20):

@@ -100,9 +100,6 @@ def test_polyline_stays_on_car_lanes(r01, town01_net):
         assert any(town01_net.lanes[l].allows_cars for l in near), p
 
 
-@pytest.mark.xfail(strict=True, reason="plan_route labels each resampled point with the lane of the raw vertex "
-                   "BEFORE it (searchsorted side='right' - 1), i.e. the previous piece: points along s_c get "
-                   "':s_9_0' and its 10.07 m/s junction speed instead of 's_c_1' / 13.89 m/s")
 def test_lane_ids_and_speeds_match_the_geometry(r01, town01_net):
     # the lane each point is labelled with passes through that point
     worst = max(_dist_to_lane(town01_net, p, l) for p, l in zip(r01.points, r01.lane_ids))
@@ -112,8 +109,6 @@ def test_lane_ids_and_speeds_match_the_geometry(r01, town01_net):
     assert r01.speed_mps[i] == pytest.approx(13.89)
 
 
-@pytest.mark.xfail(strict=True, reason="select_routes returns a route twice when it is named twice (or by id and by "
-                   "its town): the batch then runs two tasks on the same record file")
 def test_select_routes_no_duplicates():
     specs = load_routes()
     assert [s.id for s in select_routes(specs, "town01_01,town01_01")] == ["town01_01"]

@@ -37,9 +37,9 @@ def cmd_routes(args) -> int:
     if args.json:
         print(json.dumps(rows, indent=1))
     else:
-        print(f"{'id':<16} {'town':<10} {'length_m':>9} {'weather':<11} {'daylight':<9} events")
+        print(f"{'id':<20} {'town':<10} {'length_m':>9} {'weather':<11} {'daylight':<9} events")
         for r in rows:
-            print(f"{r['id']:<16} {r['town']:<10} {r['length_m']:>9.1f} {r['weather']:<11} {r['daylight']:<9} "
+            print(f"{r['id']:<20} {r['town']:<10} {r['length_m']:>9.1f} {r['weather']:<11} {r['daylight']:<9} "
                   f"{','.join(r['events']) or '-'}")
     return 0
 

@@ -1,23 +1,336 @@
-"""Scripted events along a route. The catalog of event types (with their
-triggers and actors) comes with the towns issue; this module validates the
-structure every event shares so a route file fails early and clearly."""
+"""Scripted adversarial events, triggered by the ego's progress along its
+route, mirroring CARLA's scenario types. Each event is data in the route
+file:
+
+    [[events]]
+    type = "pedestrian_dash"   # one of EVENT_TYPES
+    at_m = 320.0               # trigger when the ego's route progress reaches this [m]
+    ahead_m = 22.0             # optional, per-type parameters (see PARAMS)
+
+Actors an event adds are real SUMO vehicles / persons moved kinematically
+with moveToXY every step (so SUMO traffic reacts to them), on paths given in
+the route frame: arc length s along the route and lateral offset d (left +).
+All randomness comes from the world's seeded generator.
+"""
 
 from __future__ import annotations
 
+import math
+from dataclasses import dataclass, field
 from typing import Any
 
-from ..errors import ConfigError
+import numpy as np
 
-#: event types the world can run: name -> Bench2Drive ability it tests
-EVENT_TYPES: dict[str, str] = {}
+from ..errors import ConfigError
+from . import coupling
+
+#: event type -> Bench2Drive ability it tests
+EVENT_TYPES: dict[str, str] = {
+    "control_loss": "emergency_brake",
+    "lead_brake": "emergency_brake",
+    "pedestrian_dash": "emergency_brake",
+    "cyclist_crossing": "emergency_brake",
+    "blocked_lane": "overtaking",
+    "oncoming_in_lane": "give_way",
+    "red_light_runner": "traffic_signs",
+    "crossing_traffic": "give_way",
+    "cut_in": "merging",
+}
+
+#: per-type optional parameters with their defaults (units in the name)
+PARAMS: dict[str, dict[str, Any]] = {
+    "control_loss": {"duration_s": 1.2, "steer_noise_rad": 0.12, "accel_noise_mps2": 1.5},
+    "lead_brake": {"gap_m": 18.0, "brake_after_s": 2.0, "decel_mps2": 7.0, "stand_s": 4.0},
+    "pedestrian_dash": {"ahead_m": 24.0, "speed_mps": 2.5, "side": "right", "occluder": True},
+    "cyclist_crossing": {"ahead_m": 26.0, "speed_mps": 4.0, "side": "right"},
+    "blocked_lane": {"ahead_m": 40.0, "speed_mps": 0.0, "kind": "van"},
+    "oncoming_in_lane": {"ahead_m": 55.0, "speed_mps": 6.0, "intrusion_m": 1.6, "length_m": 40.0},
+    "red_light_runner": {"speed_mps": 9.0, "side": "left"},
+    "crossing_traffic": {"speed_mps": 8.0, "side": "left"},
+    "cut_in": {"ahead_m": 6.0, "side": "right", "speed_gain_mps": 2.0, "merge_s": 2.5},
+}
+
+#: events that happen at the first junction after at_m
+JUNCTION_EVENTS = {"red_light_runner": True, "crossing_traffic": False}
+
+_KINDS = {  # SUMO type, length, width
+    "car": ("car", 4.6, 1.8), "van": ("van", 5.4, 2.0), "bike": ("bike", 1.8, 0.65), "walker": ("walker", 0.5, 0.6),
+}
 
 
 def validate_event(ev: Any, source: str, where: str) -> None:
+    """Structure and parameter types (places on the route: ``resolve``)."""
     if not isinstance(ev, dict):
         raise ConfigError(source, where, "an event must be a table")
     etype = ev.get("type")
     if not isinstance(etype, str):
         raise ConfigError(source, f"{where}.type", "missing or not a string")
     if etype not in EVENT_TYPES:
-        known = ", ".join(sorted(EVENT_TYPES)) or "none yet"
-        raise ConfigError(source, f"{where}.type", f"unknown event type '{etype}' (known: {known})")
+        raise ConfigError(source, f"{where}.type", f"unknown event type '{etype}' (known: {', '.join(sorted(EVENT_TYPES))})")
+    at = ev.get("at_m")
+    if isinstance(at, bool) or not isinstance(at, (int, float)) or at < 0:
+        raise ConfigError(source, f"{where}.at_m", "missing, or not a non-negative number of metres along the route")
+    params = PARAMS[etype]
+    for key, val in ev.items():
+        if key in ("type", "at_m"):
+            continue
+        if key not in params:
+            raise ConfigError(source, f"{where}.{key}", f"unknown parameter for '{etype}' (known: {', '.join(params) or 'none'})")
+        want = type(params[key])
+        ok = isinstance(val, want) if want is not float else (isinstance(val, (int, float)) and not isinstance(val, bool))
+        if not ok:
+            raise ConfigError(source, f"{where}.{key}", f"expected {want.__name__}, got {val!r}")
+    if "side" in ev and ev["side"] not in ("left", "right"):
+        raise ConfigError(source, f"{where}.side", "must be 'left' or 'right'")
+    if "kind" in ev and ev["kind"] not in ("car", "van"):
+        raise ConfigError(source, f"{where}.kind", "must be 'car' or 'van'")
+
+
+@dataclass
+class EventPlan:
+    """An event resolved onto a planned route."""
+
+    id: str
+    type: str
+    ability: str
+    trigger_m: float
+    params: dict
+    place_m: float
+    """route distance where the event happens (conflict point, obstacle, ...)"""
+    junction_id: str = ""
+
+
+def resolve(events: tuple[dict, ...], route, source: str) -> list[EventPlan]:
+    """Place each event on the route; an event that does not fit the route
+    (beyond its end, no junction of the right kind after it) is an error."""
+    plans = []
+    for i, ev in enumerate(events):
+        where = f"events[{i}]"
+        etype = ev["type"]
+        params = {**PARAMS[etype], **{k: v for k, v in ev.items() if k not in ("type", "at_m")}}
+        at = float(ev["at_m"])
+        if at > route.length_m - 10.0:
+            raise ConfigError(source, f"{where}.at_m", f"{at} m is beyond the route ({route.length_m:.0f} m)")
+        place = at + float(params.get("ahead_m", params.get("gap_m", 0.0)))
+        junction = ""
+        if etype in JUNCTION_EVENTS:
+            want_tls = JUNCTION_EVENTS[etype]
+            js = [j for j in route.junctions if j.s_entry > at + 15.0 and j.tls == want_tls]
+            if not js:
+                kind = "signalised" if want_tls else "unsignalised"
+                raise ConfigError(source, f"{where}.at_m", f"no {kind} junction on the route after {at} m")
+            j = js[0]
+            place, junction = (j.s_entry + j.s_exit) / 2.0, j.junction_id
+        if place > route.length_m - 2.0:
+            raise ConfigError(source, f"{where}.at_m", f"the event's place ({place:.0f} m) is beyond the route end")
+        plans.append(EventPlan(f"{etype}_{i}", etype, EVENT_TYPES[etype], at, params, place, junction))
+    return plans
+
+
+@dataclass
+class ScriptedActor:
+    """A SUMO actor we move: keyframes (t [s], s [m], d [m]) in the route frame."""
+
+    sumo_id: str
+    kind: str
+    keys: np.ndarray
+    hold: bool = True
+    """after the last keyframe: stay there (True) or leave the simulation"""
+    yaw: float | None = None
+    """fixed heading [rad]; None = direction of motion"""
+    last_xy: tuple[float, float] | None = None
+    last_yaw: float = 0.0
+    speed: float = 0.0
+    """current speed along its path [m/s] (SUMO reports 0 for a moved person)"""
+    gone: bool = False
+
+
+@dataclass
+class EventRunner:
+    """Triggers events and moves their actors; owned by the World."""
+
+    plans: list[EventPlan]
+    log: list[dict] = field(default_factory=list)
+    actors: list[ScriptedActor] = field(default_factory=list)
+    noise_until: float = -1.0
+    noise: tuple[float, float] = (0.0, 0.0)
+
+    def __post_init__(self):
+        self.log = [{"id": p.id, "type": p.type, "ability": p.ability, "trigger_m": p.trigger_m,
+                     "place_m": round(p.place_m, 2), "junction": p.junction_id, "triggered_t": None, "actors": []}
+                    for p in self.plans]
+        self._pending = list(range(len(self.plans)))
+        self._t0: dict[str, float] = {}
+
+    # -------------------------------------------------------------- step
+    def update(self, world) -> None:
+        """Once per SUMO step, before it: trigger, then move the actors."""
+        for i in list(self._pending):
+            if world.route_s >= self.plans[i].trigger_m:
+                self._pending.remove(i)
+                self._trigger(world, i)
+        for a in self.actors:
+            self._move(world, a)
+
+    def observed(self) -> list:
+        """Live scripted actors as observation Actors, from their exact poses
+        (SUMO's context subscription misses actors placed off any lane)."""
+        from .observation import BICYCLE, PEDESTRIAN, VEHICLE, Actor
+
+        out = []
+        for a in self.actors:
+            if a.gone or a.last_xy is None:
+                continue
+            vtype, length, width = _KINDS[a.kind]
+            cls = PEDESTRIAN if a.kind == "walker" else BICYCLE if a.kind == "bike" else VEHICLE
+            height = {"walker": 1.75, "bike": 1.7, "van": 2.2}.get(a.kind, 1.5)
+            out.append(Actor(a.sumo_id, cls, a.last_xy[0], a.last_xy[1], a.last_yaw, length, width, height,
+                             a.speed, vtype))
+        return out
+
+    def perturb(self, world, accel: float, steer: float) -> tuple[float, float]:
+        """control_loss: actuation noise on the command while active."""
+        if world.t < self.noise_until:
+            return accel + self.noise[0], steer + self.noise[1]
+        return accel, steer
+
+    # ----------------------------------------------------------- trigger
+    def _trigger(self, world, i: int) -> None:
+        plan, entry = self.plans[i], self.log[i]
+        entry["triggered_t"] = round(world.t, 3)
+        p = plan.params
+        ego_front = world.route_s + world.cfg.vehicle.length_m / 2.0
+        v = max(world.plant.speed, 3.0)
+        rng = world.rng
+        new: list[ScriptedActor] = []
+        t = 0.0
+        if plan.type == "control_loss":
+            self.noise_until = world.t + p["duration_s"]
+            self.noise = (float(rng.normal(0.0, p["accel_noise_mps2"])),
+                          float(rng.choice([-1.0, 1.0]) * abs(rng.normal(p["steer_noise_rad"], 0.02))))
+        elif plan.type == "lead_brake":
+            s0 = ego_front + p["gap_m"]
+            t_brake = p["brake_after_s"]
+            s1 = s0 + v * t_brake
+            t_stop = v / p["decel_mps2"]
+            keys = [(t, s0, 0.0), (t_brake, s1, 0.0)]
+            for k in range(1, 11):  # constant deceleration to a stop
+                tk = t_stop * k / 10
+                keys.append((t_brake + tk, s1 + v * tk - 0.5 * p["decel_mps2"] * tk * tk, 0.0))
+            t_go, s_go = keys[-1][0] + p["stand_s"], keys[-1][1]
+            keys.append((t_go, s_go, 0.0))
+            for k in range(1, 11):  # then drives off at 1.5 m/s^2 up to v, and away
+                tk = (v / 1.5) * k / 10
+                keys.append((t_go + tk, s_go + 0.75 * tk * tk, 0.0))
+            keys.append((keys[-1][0] + 60.0, keys[-1][1] + 60.0 * v, 0.0))
+            new.append(ScriptedActor(f"ev{i}_lead", "car", np.array(keys), hold=False))
+        elif plan.type in ("pedestrian_dash", "cyclist_crossing"):
+            kind = "walker" if plan.type == "pedestrian_dash" else "bike"
+            sign = -1.0 if p["side"] == "right" else 1.0
+            eta = max(1.0, (plan.place_m - ego_front) / v)
+            d0 = sign * min(12.0, max(4.0, p["speed_mps"] * eta))
+            t_cross = abs(d0) / p["speed_mps"]
+            start = max(0.0, eta - t_cross)  # reach the lane centre as the ego arrives
+            keys = [(0.0, plan.place_m, d0), (start, plan.place_m, d0),
+                    (start + 2 * t_cross, plan.place_m, -d0)]
+            new.append(ScriptedActor(f"ev{i}_{kind}", kind, np.array(keys), hold=False))
+            if plan.type == "pedestrian_dash" and p["occluder"]:
+                new.append(ScriptedActor(f"ev{i}_occluder", "van", np.array([(0.0, plan.place_m - 7.0, sign * 3.4)]),
+                                         yaw=None))
+        elif plan.type == "blocked_lane":
+            if p["speed_mps"] > 0:
+                s0, u = plan.place_m, p["speed_mps"]
+                keys = [(0.0, s0, 0.0), (600.0, s0 + 600.0 * u, 0.0)]
+            else:
+                keys = [(0.0, plan.place_m, -0.3)]  # parked, slightly towards the kerb
+            new.append(ScriptedActor(f"ev{i}_blocker", p["kind"], np.array(keys)))
+        elif plan.type == "oncoming_in_lane":
+            u, s0, run = p["speed_mps"], plan.place_m, p["length_m"]
+            lane_w = 3.3
+            # comes towards us from the oncoming lane, intrudes into ours, goes back
+            t_run = (s0 + 20.0 - (s0 - run - 20.0)) / u
+            keys = [(0.0, s0 + 20.0, lane_w), (10.0 / u, s0 + 10.0, lane_w - p["intrusion_m"]),
+                    ((10.0 + run) / u, s0 + 10.0 - run, lane_w - p["intrusion_m"]),
+                    (t_run, s0 - run - 20.0, lane_w)]
+            new.append(ScriptedActor(f"ev{i}_oncoming", "car", np.array(keys), hold=False))
+        elif plan.type in ("red_light_runner", "crossing_traffic"):
+            sign = 1.0 if p["side"] == "left" else -1.0
+            eta = max(1.5, (plan.place_m - ego_front) / v)
+            d0 = sign * p["speed_mps"] * eta
+            keys = [(0.0, plan.place_m, d0), (2.0 * eta, plan.place_m, -d0)]
+            new.append(ScriptedActor(f"ev{i}_crosser", "car", np.array(keys), hold=False))
+        elif plan.type == "cut_in":
+            sign = -1.0 if p["side"] == "right" else 1.0
+            u = v + p["speed_gain_mps"]
+            s0 = ego_front + p["ahead_m"] - 5.0
+            tm = p["merge_s"]
+            keys = [(0.0, s0, sign * 3.3), (1.0, s0 + u, sign * 3.3), (1.0 + tm, s0 + u * (1 + tm), 0.0),
+                    (30.0, s0 + u * (1 + tm) + (30.0 - 1 - tm) * v, 0.0)]
+            new.append(ScriptedActor(f"ev{i}_cutin", "car", np.array(keys), hold=False))
+        for a in new:
+            a.keys[:, 0] += world.t  # absolute times
+            self._spawn(world, a)
+            entry["actors"].append(a.sumo_id)
+        self.actors.extend(new)
+
+    # ------------------------------------------------------------ motion
+    def _pose(self, world, a: ScriptedActor) -> tuple[float, float, float, float] | None:
+        keys = a.keys
+        t = world.t
+        if t > keys[-1, 0] and not a.hold:
+            return None
+        s = float(np.interp(t, keys[:, 0], keys[:, 1]))
+        d = float(np.interp(t, keys[:, 0], keys[:, 2]))
+        x, y, yaw_route = world.route_frame_to_map(s, d)
+        dt = 0.1
+        s2 = float(np.interp(t + dt, keys[:, 0], keys[:, 1]))
+        d2 = float(np.interp(t + dt, keys[:, 0], keys[:, 2]))
+        x2, y2, _ = world.route_frame_to_map(s2, d2)
+        speed = math.hypot(x2 - x, y2 - y) / dt
+        if a.yaw is not None:
+            yaw = a.yaw
+        elif speed > 0.05:
+            yaw = math.atan2(y2 - y, x2 - x)
+        else:
+            yaw = a.last_yaw if a.last_xy is not None else yaw_route
+        return x, y, yaw, speed
+
+    def _spawn(self, world, a: ScriptedActor) -> None:
+        pose = self._pose(world, a)
+        sim = world.sim
+        x, y, yaw, speed = pose if pose else (0.0, 0.0, 0.0, 0.0)
+        vtype, length, _ = _KINDS[a.kind]
+        if a.kind == "walker":
+            edge = world.route.edges[0]
+            sim.person.add(a.sumo_id, edge, 0.0, depart=-3, typeID=vtype)
+            sim.person.appendWaitingStage(a.sumo_id, 3600.0)
+        else:
+            sim.vehicle.add(a.sumo_id, "ego_route", typeID=vtype, depart="now", departPos="0")
+            sim.vehicle.setSpeedMode(a.sumo_id, 0)
+            sim.vehicle.setLaneChangeMode(a.sumo_id, 0)
+        self._move(world, a)
+
+    def _move(self, world, a: ScriptedActor) -> None:
+        if a.gone:
+            return
+        pose = self._pose(world, a)
+        sim = world.sim
+        if pose is None:
+            try:
+                (sim.person.remove if a.kind == "walker" else sim.vehicle.remove)(a.sumo_id)
+            except sim.TraCIException:
+                pass
+            a.gone = True
+            return
+        x, y, yaw, speed = pose
+        a.last_xy, a.last_yaw, a.speed = (x, y), yaw, speed
+        _, length, _ = _KINDS[a.kind]
+        try:
+            if a.kind == "walker":
+                sim.person.moveToXY(a.sumo_id, "", x, y, coupling.yaw_to_sumo_angle(yaw), 2)
+            else:
+                fx, fy = coupling.point_to_front(x, y, yaw, length / 2.0)
+                sim.vehicle.moveToXY(a.sumo_id, "", -1, fx, fy, coupling.yaw_to_sumo_angle(yaw), keepRoute=2)
+                sim.vehicle.setSpeed(a.sumo_id, speed)
+        except sim.TraCIException:
+            a.gone = True  # SUMO refused the placement: the actor leaves

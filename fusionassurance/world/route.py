@@ -221,6 +221,8 @@ class PlannedRoute:
     lights: list[RouteLight] = field(default_factory=list)
     stops: list[RouteStop] = field(default_factory=list)
     junctions: list[RouteJunction] = field(default_factory=list)
+    events: list = field(default_factory=list)
+    """scripted events resolved onto the route (world.events.EventPlan)"""
 
     @property
     def length_m(self) -> float:
@@ -361,6 +363,9 @@ def plan_route(spec: RouteSpec, net: RoadNetwork) -> PlannedRoute:
                                                  conn.getTLSID() or "", conn.getTLLinkIndex() if conn.getTLSID() else -1))
     route.lights = [l for l in route.lights if 0 <= l.s <= route.length_m + 1]
     route.stops = [x for x in route.stops if 0 <= x.s <= route.length_m + 1]
+    from .events import resolve  # events need the planned route (junctions, length)
+
+    route.events = resolve(spec.events, route, spec.source)
     return route
 
 
@@ -378,6 +383,18 @@ def _blend(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def route_length_m(spec: RouteSpec, net: RoadNetwork) -> float:
     return plan_route(spec, net).length_m
+
+
+def route_to_map(route: PlannedRoute, s: float, d: float) -> tuple[float, float, float]:
+    """Route frame (arc length s, lateral offset d, left +) -> map x, y and
+    the route's heading there. Beyond the ends the route is extended straight."""
+    pts, ss = route.points, route.s
+    i = int(np.clip(np.searchsorted(ss, s) - 1, 0, len(ss) - 2))
+    seg = pts[i + 1] - pts[i]
+    length = float(np.hypot(*seg)) or 1e-9
+    u = seg / length
+    base = pts[i] + u * (s - ss[i])
+    return float(base[0] - d * u[1]), float(base[1] + d * u[0]), math.atan2(u[1], u[0])
 
 
 def heading_at(route: PlannedRoute, s: float) -> float:

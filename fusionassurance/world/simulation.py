@@ -18,7 +18,8 @@ from .network import RoadNetwork
 from .observation import (BICYCLE, PEDESTRIAN, VEHICLE, Actor, EgoState, JunctionAhead, LightAhead,
                           Observation, StopAhead)
 from .plant import EgoPlant
-from .route import PlannedRoute
+from .events import EventRunner
+from .route import PlannedRoute, route_to_map
 from .town import TownInfo
 from .traffic import TrafficManager, counts_for
 
@@ -80,6 +81,7 @@ class World:
         self.actors: list[Actor] = []
         self._person_dims: dict[str, tuple[float, float, float]] = {}
         self.traffic: TrafficManager | None = None
+        self.events = EventRunner(list(route.events))
         self._started = False
 
     # ------------------------------------------------------------ setup
@@ -182,9 +184,11 @@ class World:
         self._update_progress()
 
     def step(self, cmd: Command) -> None:
-        """One SUMO step (0.05 s): plant, moveToXY, traffic, SUMO."""
-        self.plant.step(cmd, self.cfg.step_s)
+        """One SUMO step (0.05 s): plant, moveToXY, events, traffic, SUMO."""
+        accel, steer = self.events.perturb(self, cmd.accel, cmd.steer)
+        self.plant.step(Command(accel, steer) if (accel, steer) != (cmd.accel, cmd.steer) else cmd, self.cfg.step_s)
         self._push_ego()
+        self.events.update(self)
         x0, y0 = self.plant.box_centre()
         self.traffic.topup(self.t, np.array([x0, y0]))
         self._sumo_step()
@@ -215,8 +219,10 @@ class World:
         s = self.sim
         out: list[Actor] = []
         res = s.vehicle.getContextSubscriptionResults(EGO_ID) or {}
+        scripted = self.events.observed() if self.events.actors else []
+        scripted_ids = {a.id for a in scripted}
         for aid in sorted(res):
-            if aid == EGO_ID:
+            if aid == EGO_ID or aid in scripted_ids:
                 continue
             r = res[aid]
             if s.VAR_POSITION not in r:
@@ -235,6 +241,9 @@ class World:
                 cls, lane = PEDESTRIAN, ""
             cx, cy, yaw = coupling.sumo_vehicle_to_centre(px, py, r[s.VAR_ANGLE], length)
             out.append(Actor(aid, cls, cx, cy, yaw, length, width, height, r[s.VAR_SPEED], r[s.VAR_TYPE], lane))
+        ex, ey = self.plant.box_centre()
+        r2 = self.cfg.sense_radius_m ** 2
+        out.extend(a for a in scripted if (a.x - ex) ** 2 + (a.y - ey) ** 2 <= r2)
         self.actors = out
 
     def _update_progress(self) -> None:
@@ -245,6 +254,14 @@ class World:
         self._route_idx = seg
         self.route_s = s
         self.lateral_m = lat
+
+    def route_frame_to_map(self, s: float, d: float) -> tuple[float, float, float]:
+        return route_to_map(self.route, s, d)
+
+    def event_log(self) -> list[dict]:
+        """One entry per scripted event: id, type, ability, trigger_m,
+        place_m, triggered_t (None until triggered), actors (SUMO ids)."""
+        return self.events.log
 
     # ------------------------------------------------------ observation
     def ego_state(self) -> EgoState:

@@ -47,6 +47,12 @@ class ExpertConfig:
     predict_s: tuple[float, ...] = (0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0)
     """times at which walkers and crossing vehicles are extrapolated [s]"""
     horizon_m: float = 50.0
+    overtake_wait_s: float = 3.0
+    """a vehicle standing in our lane this long (away from signals) is passed [s]"""
+    overtake_clear_m: float = 80.0
+    """the opposite lane must be free of oncoming traffic this far [m]"""
+    evade_offset_m: float = 1.0
+    """move this far right for a vehicle coming at us in our lane [m]"""
 
 
 @dataclass
@@ -67,10 +73,17 @@ class ExpertAgent(Agent):
         self._stopped_at: dict[str, float] = {}
         self._still_since: float | None = None
         self._prev_yaw: dict[str, tuple[float, float]] = {}
+        self._standing_since: dict[str, float] = {}
+        self._offset_target = 0.0
+        self._passing: str | None = None
+        self._path: np.ndarray | None = None
         self.last: dict = {}
 
     def reset(self, route, seed: int) -> None:
         self._prev_yaw = {}
+        self._standing_since = {}
+        self._offset_target = 0.0
+        self._passing = None
         self._stopped_at = {}
         self._still_since = None
 
@@ -80,6 +93,7 @@ class ExpertAgent(Agent):
             self._still_since = obs.t if self._still_since is None else self._still_since
         else:
             self._still_since = None
+        self._path = self._lateral_plan(obs)
         steer = self._steer(obs)
         v_des, why, stop_d = self._desired_speed(obs)
         v = obs.ego.vx
@@ -90,7 +104,7 @@ class ExpertAgent(Agent):
             if stop_d is not None and v > 0.1:  # the deceleration that stops us in time
                 accel = min(accel, -v * v / (2.0 * max(stop_d, 0.2)))
             accel = min(max(accel, self.veh.accel_min_mps2), self.cfg.accel_max_mps2)
-        self.last = {"v_des": round(v_des, 3), "reason": why}
+        self.last = {"v_des": round(v_des, 3), "reason": why, "offset_m": round(self._offset_target, 2)}
         return Command(accel, steer)
 
     def _waited_s(self, obs: Observation) -> float:
@@ -105,7 +119,12 @@ class ExpertAgent(Agent):
         ld = max(self.cfg.lookahead_min_m, self.cfg.lookahead_gain_s * ego.vx)
         rear = np.array([ego.x - self.veh.lr_m * math.cos(ego.yaw), ego.y - self.veh.lr_m * math.sin(ego.yaw)])
         s_rear = obs.route_s - self.veh.cog_to_centre_m - self.veh.lr_m
-        target = route.points[route.index_at(s_rear + ld)]
+        if self._path is not None and len(self._path) > 2 and abs(self._offset_target) + abs(obs.lateral_offset_m) > 0.05:
+            s0 = float(route.s[route.index_at(obs.route_s)]) - 1.0  # route_ahead starts about here
+            k = int(np.clip(round(s_rear + ld - s0), 0, len(self._path) - 1))
+            target = self._path[k]
+        else:
+            target = route.points[route.index_at(s_rear + ld)]
         d = target - rear
         alpha = math.atan2(d[1], d[0]) - ego.yaw
         dist = max(float(np.hypot(*d)), 1.0)
@@ -175,7 +194,7 @@ class ExpertAgent(Agent):
         (now, and extrapolated at constant velocity for moving actors)."""
         cfg = self.cfg
         ego = obs.ego
-        ahead = obs.route_ahead[: int(cfg.horizon_m) + 1]
+        ahead = (self._path if self._path is not None else obs.route_ahead)[: int(cfg.horizon_m) + 1]
         out: list[_Constraint] = []
         junction = next((j for j in obs.junctions if j.exit_m > -ego.length), None)
         # minor link (give way), or a permissive green 'g' (turn across traffic)
@@ -216,14 +235,86 @@ class ExpertAgent(Agent):
                     want = cfg.follow_gap_m + cfg.time_gap_s * along
                     return _Constraint("leader", gap - want + along**2 / (2 * cfg.decel_mps2), 0.0, a.id)
                 return _Constraint("obstacle", gap - cfg.stop_margin_m, 0.0, a.id)
-            if a.cls == VEHICLE and not minor and not a.lane_id.startswith(":"):
-                return None  # we have the right of way; SUMO's foe yields to us
+            crossing = math.radians(40) < rel < math.radians(140)
+            if crossing and a.cls == VEHICLE and not minor and not a.lane_id.startswith(":"):
+                stop_d = a.speed * a.speed / (2 * 4.5)
+                if stop_d < math.hypot(px - a.x, py - a.y):
+                    return None  # we have the right of way and it can still stop for us
             if rel < math.radians(40):
                 return None  # moving the same way: the t=0 check handles it
             if gap / max(ego.vx, 1.0) < t + 2.0:  # we would meet it there
                 return _Constraint("yield", gap - cfg.follow_gap_m, 0.0, a.id)
             return None
         return None
+
+    # ----------------------------------------------------- lateral plan
+    def _lateral_plan(self, obs: Observation) -> np.ndarray:
+        """Route ahead shifted sideways: to pass a vehicle standing in our
+        lane (away from signals and junctions) through the opposite lane when
+        it is free, or to move right for a vehicle coming at us in our lane."""
+        cfg, ego = self.cfg, obs.ego
+        ahead = obs.route_ahead
+        if len(ahead) < 3:
+            return ahead
+        s_ahead = geometry.polyline_length(ahead)
+        front = ego.length / 2.0
+        lane_w = obs.lane_width_m or 3.3
+        blockers, oncoming_near, opposite_busy = [], False, False
+        for a in obs.actors:
+            if a.cls == PEDESTRIAN:
+                continue
+            s_a, lat, seg = geometry.project(ahead, s_ahead, np.array([a.x, a.y]))
+            if s_a <= 0.0 or s_a >= s_ahead[-1] - 1e-6:
+                continue
+            d = np.diff(ahead[seg:seg + 2], axis=0)[0]
+            rel = abs(geometry.wrap_angle(a.yaw - math.atan2(d[1], d[0])))
+            if a.speed < 0.5:
+                self._standing_since.setdefault(a.id, obs.t)
+            else:
+                self._standing_since.pop(a.id, None)
+            in_lane = abs(lat) < lane_w / 2.0
+            if in_lane and a.speed < 0.5 and obs.t - self._standing_since[a.id] >= cfg.overtake_wait_s:
+                blockers.append((s_a, a))
+            if rel > math.radians(140) and a.speed > 0.5:
+                if -lane_w / 2.0 - 0.5 < lat < lane_w / 2.0 + 0.3 + 0.5 * lane_w and s_a < 40.0:
+                    oncoming_near = oncoming_near or lat < lane_w - a.width / 2.0 - 0.2 and s_a < 40.0
+                if lat > 0.0 and s_a < cfg.overtake_clear_m:
+                    opposite_busy = a.id
+            elif lane_w / 2.0 < lat < 1.5 * lane_w and s_a < 60.0 and a.speed > 0.5:
+                opposite_busy = a.id  # someone overtaking or in the opposite lane
+        target = 0.0
+        blockers.sort(key=lambda b: b[0])
+        signals = [l.distance_m for l in obs.lights] + [x.distance_m for x in obs.stops] + \
+                  [j.entry_m for j in obs.junctions]
+        if self._passing is not None:
+            still = [b for b in blockers if b[1].id == self._passing]
+            passed = not still and all(a.id != self._passing for a in obs.actors if a.speed < 0.5)
+            behind = still and still[0][0] < front - still[0][1].length / 2.0 - 6.0
+            if passed or behind:
+                self._passing = None
+            else:
+                target = lane_w
+        elif blockers and not opposite_busy:
+            s_b, b = blockers[0]
+            gap = s_b - front - b.length / 2.0
+            near_signal = any(-5.0 < d < gap + b.length + 15.0 for d in signals)
+            if gap < 25.0 and not near_signal and not obs.in_junction:
+                self._passing = b.id
+                target = lane_w
+        if oncoming_near and self._passing is None:
+            target = -cfg.evade_offset_m
+        self._offset_target = target
+        self.last_plan = {"blockers": [b[1].id for b in blockers], "opposite_busy": opposite_busy,
+                          "oncoming_near": oncoming_near}
+        cur = obs.lateral_offset_m
+        ramp = max(6.0 if self._passing else 12.0, 1.5 * ego.vx)
+        w = np.clip(s_ahead / ramp, 0.0, 1.0)
+        w = w * w * (3 - 2 * w)
+        offs = cur + (target - cur) * w
+        seg = np.diff(ahead, axis=0)
+        seg = np.vstack([seg, seg[-1:]])
+        n = np.stack([-seg[:, 1], seg[:, 0]], axis=1) / np.maximum(np.hypot(seg[:, 0], seg[:, 1]), 1e-9)[:, None]
+        return ahead + n * offs[:, None]
 
     def _yaw_rate(self, t: float, a) -> float:
         """Actor yaw rate from the previous observation (turning vehicles)."""

@@ -1,6 +1,6 @@
 """The oracle adapter (ground truth -> PlannerOutput, no network), optionally
 degraded, and the agents that pair it with each controller preset:
-``oracle-pid``, ``oracle-interfuser``, ``oracle-mpc``, ``oracle-mpc_pf``.
+``oracle-pid``, ``oracle-interfuser``, ``oracle-mpc``, ``oracle-mpc-pf``.
 
 Waypoints follow ``obs.route_ahead`` at a speed profile that respects red
 lights, stop signs (one full stop each) and actors on the route (a simple
@@ -319,4 +319,4 @@ class OracleMpcAgent(OracleAgent):
 
 
 class OracleMpcPfAgent(OracleAgent):
-    name, default_preset = "oracle-mpc_pf", "mpc_pf"
+    name, default_preset = "oracle-mpc-pf", "mpc_pf"

@@ -19,7 +19,7 @@ _AGENTS: dict[str, tuple[str, str, str]] = {
                           "oracle perception + InterFuser's rule-based safety controller"),
     "oracle-mpc": ("fusionassurance.agents.oracle", "OracleMpcAgent",
                    "oracle perception + MPC without potential fields"),
-    "oracle-mpc_pf": ("fusionassurance.agents.oracle", "OracleMpcPfAgent",
+    "oracle-mpc-pf": ("fusionassurance.agents.oracle", "OracleMpcPfAgent",
                       "oracle perception + MPC with potential fields and ACC (the paper's controller)"),
 }
 

@@ -185,7 +185,7 @@ class InterfuserConfig:
 # ------------------------------------------------------------------------ MPC
 @dataclass(frozen=True)
 class HorizonConfig:
-    steps: int = _f(15, lo=2, hi=60)
+    steps: int = _f(20, lo=2, hi=60)
     """N, the receding horizon [steps]"""
     dt_s: float = _f(0.1, lo=0.01, hi=0.5)
     """time per horizon step [s]"""
@@ -261,7 +261,7 @@ class PotentialFieldConfig:
     """added to the ellipse distance so F_O stays finite at the centre"""
     range_m: float = _f(30.0, lo=0.0, lo_open=True)
     """obstacles farther than this from the ego are left out [m]"""
-    max_obstacles: int = _f(8, lo=0, hi=64)
+    max_obstacles: int = _f(20, lo=0, hi=64)
     """the solver's obstacle slots (nearest first)"""
     acc_gain_kc: float = _f(10.0, lo=0.0)
     """K_c of eq. (4)"""
@@ -269,6 +269,19 @@ class PotentialFieldConfig:
     """an obstacle whose centre is within this of the reference path is 'on the path' [m]"""
     acc_range_m: float = _f(30.0, lo=0.0)
     """ACC looks this far along the path [m]"""
+    acc_follow: bool = _f(True)
+    """cap the reference speed behind a MOVING obstacle on the path, so the
+    ego keeps a time gap even when the waypoints run into the leader
+    (static obstacles are left to F_O: go around or stop)"""
+    acc_min_gap_m: float = _f(2.0, lo=0.0)
+    """bumper gap kept at standstill behind the leader [m]"""
+    acc_time_gap_s: float = _f(1.0, lo=0.0, lo_open=True)
+    """plus the leader's speed times this [s]"""
+    acc_decel_mps2: float = _f(2.0, lo=0.0, lo_open=True)
+    """the cap lets the ego close a larger gap at a speed it can brake from
+    at this rate to the leader's speed: v <= sqrt(v_lead^2 + 2 b (gap - d_safe)) [m/s^2]"""
+    acc_min_lead_speed_mps: float = _f(1.0, lo=0.0)
+    """obstacles moving slower than this along the path are not followed [m/s]"""
     obstacle_threshold: float = _f(0.5, lo=0.0, hi=1.0)
     """BEV cells with P above this are obstacles"""
 
@@ -297,14 +310,23 @@ class TrafficConfig:
 
 @dataclass(frozen=True)
 class SolverConfig:
-    name: str = _f("ipopt", choices=("ipopt", "sqpmethod"))
-    """casadi nlpsol plugin"""
+    """How eq. (6) is solved, and what happens when a solve fails."""
+
+    name: str = _f("sqp_fast", choices=("sqp_fast", "ipopt", "sqpmethod"))
+    """``sqp_fast``: condensed SQP on generated C code (control/fast_mpc.py);
+    ``ipopt`` (the reference) or ``sqpmethod``: casadi nlpsol plugins"""
     max_iter: int = _f(30, lo=1)
     """iteration cap per solve"""
     tol: float = _f(1e-4, lo=0.0, lo_open=True)
-    """convergence tolerance"""
+    """convergence tolerance (sqp_fast: relative cost decrease of a full step)"""
     warm_start: bool = _f(True)
     """initialise from the shifted previous solution"""
+    max_time_ms: float = _f(50.0, lo=0.0, lo_open=True)
+    """a solve that takes longer than this counts as failed [ms] (the agent
+    acts every 100 ms)"""
+    fallback_brake_mps2: float = _f(3.0, lo=0.0, lo_open=True)
+    """with no usable solution (failed, timed out or non-finite, and the
+    previous solution used up) brake at this rate, steering held [m/s^2]"""
 
 
 @dataclass(frozen=True)

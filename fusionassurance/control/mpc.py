@@ -12,6 +12,8 @@ problem."""
 
 from __future__ import annotations
 
+import dataclasses
+import math
 import time
 from dataclasses import dataclass
 from enum import IntEnum
@@ -64,6 +66,8 @@ class MpcProblemSpec:
     steer_rate_max: float
     ego_points_m: tuple[float, ...] = (0.0,)
     """offsets forward from the centre of mass where F_O is evaluated [m]"""
+    max_time_ms: float = math.inf
+    """a solve slower than this is a failure (IPOPT also stops at it)"""
 
     @classmethod
     def from_config(cls, cfg: MpcConfig, vehicle: VehicleParams) -> "MpcProblemSpec":
@@ -71,7 +75,7 @@ class MpcProblemSpec:
         return cls(cfg.horizon.steps, cfg.horizon.dt_s, vehicle, pf.max_obstacles if pf.enabled else 0,
                    pf.enabled and pf.acc_gain_kc > 0.0, pf.epsilon, cfg.solver.name, cfg.solver.max_iter,
                    cfg.solver.tol, cfg.accel_rate_max_mps2_per_step, cfg.steer_rate_max_rad_per_step,
-                   tuple(vehicle.cog_to_centre_m + d for d in pf.ego_points_m))
+                   tuple(vehicle.cog_to_centre_m + d for d in pf.ego_points_m), cfg.solver.max_time_ms)
 
 
 @dataclass
@@ -146,6 +150,8 @@ class MpcProblem:
                     "ipopt.acceptable_iter": 3, "ipopt.warm_start_init_point": "yes",
                     "ipopt.warm_start_bound_push": 1e-6, "ipopt.warm_start_mult_bound_push": 1e-6,
                     "ipopt.mu_init": 1e-2, "ipopt.linear_solver": "mumps"}
+            if math.isfinite(spec.max_time_ms):
+                opts["ipopt.max_wall_time"] = spec.max_time_ms / 1e3
         else:
             opts = {"qpsol": "qrqp", "print_time": False, "print_header": False, "print_iteration": False,
                     "print_status": False, "max_iter": spec.max_iter, "tol_pr": spec.tol, "tol_du": spec.tol,
@@ -220,8 +226,15 @@ class MpcProblem:
         z = np.asarray(res["x"]).ravel()
         X = z[:NX * (n + 1)].reshape((NX, n + 1), order="F")
         U = z[NX * (n + 1):].reshape((NU, n), order="F")
-        ok = bool(stats.get("success", False)) or stats.get("return_status") in (
-            "Solved_To_Acceptable_Level", "Maximum_Iterations_Exceeded", "SOLVE_SUCCESS", "Search_Direction_Becomes_Too_Small")
+        status = str(stats.get("return_status", ""))
+        # an iteration-capped or "acceptable" IPOPT point is used only if it satisfies the dynamics
+        g_val = np.asarray(res["g"]).ravel()
+        violation = float(np.max(np.maximum(self._lbg - g_val, g_val - self._ubg), initial=0.0))
+        ok = (bool(stats.get("success", False)) or status in (
+            "Solved_To_Acceptable_Level", "Maximum_Iterations_Exceeded", "SOLVE_SUCCESS",
+            "Search_Direction_Becomes_Too_Small")) and violation <= 1e-3
+        if dt_ms > spec.max_time_ms:
+            ok, status = False, "Maximum_WallTime_Exceeded"
         finite = bool(np.isfinite(z).all())
         if finite:
             self._warm = {"X": X, "U": U, "lam_x": np.asarray(res["lam_x"]).ravel(),
@@ -230,7 +243,7 @@ class MpcProblem:
             self._warm = None
         return MpcSolution(u0=U[:, 0].copy(), x=X.T.copy(), u=U.T.copy(), cost=float(res["f"]),
                            success=ok and finite, iterations=int(stats.get("iter_count", -1)),
-                           solve_time_ms=dt_ms, status=str(stats.get("return_status", "")))
+                           solve_time_ms=dt_ms, status=status)
 
 
 @lru_cache(maxsize=16)
@@ -238,10 +251,19 @@ def _cached_problem(spec: MpcProblemSpec) -> MpcProblem:
     return MpcProblem(spec)
 
 
-def make_problem(cfg: MpcConfig, vehicle: VehicleParams) -> MpcProblem:
+def make_problem(cfg: MpcConfig, vehicle: VehicleParams, solver: str | None = None):
     """A fresh solver state on a cached problem structure (building the NLP
-    takes far longer than a solve)."""
-    base = _cached_problem(MpcProblemSpec.from_config(cfg, vehicle))
+    takes far longer than a solve). ``solver`` overrides ``cfg.solver.name``:
+    ``sqp_fast`` gives a ``fast_mpc.FastMpcProblem``, ``ipopt`` /
+    ``sqpmethod`` an ``MpcProblem``; both have the same ``solve``."""
+    spec = MpcProblemSpec.from_config(cfg, vehicle)
+    if solver is not None:
+        spec = dataclasses.replace(spec, solver=solver)
+    if spec.solver == "sqp_fast":
+        from .fast_mpc import FastMpcProblem
+
+        return FastMpcProblem(spec, spec.max_time_ms)
+    base = _cached_problem(spec)
     prob = object.__new__(MpcProblem)
     prob.__dict__.update(base.__dict__)
     prob._warm = None

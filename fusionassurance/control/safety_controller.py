@@ -55,6 +55,24 @@ def front_obstacle(obstacles_ego: list[Obstacle], path_ego: np.ndarray, half_wid
     return best
 
 
+def acc_follow_speed(gap_m: float, v_lead_mps: float, min_gap_m: float, time_gap_s: float,
+                     decel_mps2: float) -> float:
+    """Reference-speed cap behind a moving leader (constant time-gap policy):
+    d_safe = min_gap + time_gap * v_lead; beyond it the ego may close at a
+    speed it can brake from to v_lead within the excess gap; inside it the
+    cap falls linearly from v_lead (at d_safe) to 0 (at min_gap)."""
+    d_safe = min_gap_m + time_gap_s * v_lead_mps
+    if gap_m >= d_safe:
+        return math.sqrt(v_lead_mps**2 + 2.0 * decel_mps2 * (gap_m - d_safe))
+    return v_lead_mps * max(0.0, gap_m - min_gap_m) / max(d_safe - min_gap_m, 1e-6)
+
+
+def _failed(n: int, status: str) -> MpcSolution:
+    nan = math.nan
+    return MpcSolution(u0=np.full(2, nan), x=np.full((n + 1, len(StateIndex)), nan), u=np.full((n, 2), nan),
+                       cost=nan, success=False, iterations=0, solve_time_ms=0.0, status=status)
+
+
 class MpcController(Controller):
     """MPC (+ potential fields) safety controller."""
 
@@ -75,6 +93,9 @@ class MpcController(Controller):
         self.yaw_unwrapped: float | None = None
         self.stop_served = False
         self.last_solution: MpcSolution | None = None
+        self.plan: np.ndarray | None = None
+        """(N, 2) inputs of the last usable solution, for the fallback"""
+        self.plan_age = 0
 
     # ---------------------------------------------------------------- helpers
     def _stop_sign_cap(self, p_stop: float, speed: float) -> tuple[float | None, bool]:
@@ -103,10 +124,56 @@ class MpcController(Controller):
         out[WeightIndex.RD_ACCEL], out[WeightIndex.RD_STEER] = w.rd_accel, w.rd_steer
         return out
 
+    # --------------------------------------------------------------- solving
+    def _solve(self, x0: np.ndarray, xref: np.ndarray, weights: np.ndarray, rows: np.ndarray, front: np.ndarray,
+               accel_cap: float | None, shift: int) -> MpcSolution:
+        """One solve; a solver exception or non-finite input is a failed solution."""
+        n = self.cfg.horizon.steps
+        args = (x0, self.u_prev, xref, weights, rows, front)
+        if not all(np.isfinite(np.asarray(a, dtype=np.float64)).all() for a in args):
+            return _failed(n, "NonFinite_Input")
+        try:
+            return self.problem.solve(x0, self.u_prev, xref, weights, rows, front, accel_max_mps2=accel_cap,
+                                      shift=shift, warm_start=self.cfg.solver.warm_start)
+        except Exception as err:  # noqa: BLE001 - any solver error is handled by the fallback
+            return _failed(n, f"Error({type(err).__name__}: {str(err)[:60]})")
+
+    def _first_input(self, sol: MpcSolution, shift: int) -> tuple[float, float, str]:
+        """(accel, steer, fallback): 'none' with a usable solution, 'shifted'
+        when the previous usable solution still covers this step, 'brake'
+        otherwise."""
+        usable = sol.success and np.isfinite(sol.u).all() and np.isfinite(sol.x).all()
+        if usable:
+            self.plan, self.plan_age = sol.u.copy(), 0
+            return float(sol.u0[InputIndex.ACCEL]), float(sol.u0[InputIndex.STEER]), "none"
+        self.problem.reset()  # never warm-start from a failed solve
+        if self.plan is not None and self.plan_age + shift < len(self.plan):
+            self.plan_age += shift
+            u = self.plan[self.plan_age]
+            return float(u[InputIndex.ACCEL]), float(u[InputIndex.STEER]), "shifted"
+        self.plan = None
+        steer = float(self.u_prev[InputIndex.STEER]) if np.isfinite(self.u_prev).all() else 0.0
+        return -self.cfg.solver.fallback_brake_mps2, steer, "brake"
+
+    def _fallback_only(self, status: str, dt_s: float) -> Command:
+        """A step without a solve (unusable input): the fallback alone."""
+        shift = max(1, int(round(dt_s / self.cfg.horizon.dt_s)))
+        sol = _failed(self.cfg.horizon.steps, status)
+        accel, steer, fallback = self._first_input(sol, shift)
+        veh = self.vehicle
+        accel = float(np.clip(accel, veh.accel_min_mps2, veh.accel_max_mps2))
+        steer = float(np.clip(steer, -veh.steer_max_rad, veh.steer_max_rad))
+        self.u_prev = np.array([accel, steer])
+        self._debug = {"solve_ms": 0.0, "iters": 0.0, "status": status, "solver_ok": 0.0, "fallback": fallback}
+        return Command(accel=accel, steer=steer)
+
     # ------------------------------------------------------------------- step
     def step(self, plan: PlannerOutput, ego: EgoMeasurement, dt_s: float = CONTROL_DT_S) -> Command:
         cfg, veh = self.cfg, self.vehicle
         n, h_dt = cfg.horizon.steps, cfg.horizon.dt_s
+        if not (np.isfinite([ego.x, ego.y, ego.yaw, ego.speed, ego.vy, ego.omega]).all()
+                and np.isfinite(plan.waypoints_m).all()):
+            return self._fallback_only("NonFinite_Input", dt_s)
         pf, traffic = cfg.potential_field, cfg.traffic
         p_on_road = float(np.clip(plan.p_on_road, 0.0, 1.0))
         speed = max(0.0, ego.speed)
@@ -133,6 +200,25 @@ class MpcController(Controller):
         stop_cap, stop_brake = self._stop_sign_cap(plan.p_stop_sign, speed)
         accel_cap = 0.0 if red or stop_brake else None
 
+        # 3a. the obstacle on the ego's path: D_safety of the ACC term (eq. (4)) and,
+        #     behind a moving leader, a time-gap cap on the reference speed
+        front = np.zeros(OBSTACLE_PARAMS)  # only A (D_safety [m]) and GAIN (K_c, 0 = none) are used
+        front[ObstacleParam.A] = 1e3
+        gap_m, follow_cap = math.inf, math.inf
+        if pf.enabled:
+            hit = front_obstacle(obstacles_ego, plan.waypoints_m, pf.acc_corridor_half_width_m, pf.acc_range_m)
+            if hit is not None:
+                ob_ego = hit[0]
+                ob = obstacles_rel[obstacles_ego.index(ob_ego)]
+                # D_safety: bumper-to-bumper euclidean distance now (the paper's simplification)
+                gap_m = max(0.0, math.hypot(ob.x, ob.y) - 0.5 * (veh.length_m + ob.length))
+                front[ObstacleParam.A] = gap_m
+                front[ObstacleParam.GAIN] = pf.acc_gain_kc
+                v_lead = ob_ego.speed * math.cos(ob_ego.yaw)  # along the ego's heading
+                if pf.acc_follow and v_lead >= pf.acc_min_lead_speed_mps:
+                    follow_cap = acc_follow_speed(gap_m, v_lead, pf.acc_min_gap_m, pf.acc_time_gap_s,
+                                                  pf.acc_decel_mps2)
+
         # 3. reference trajectory: spline through the waypoints (eq. (5)'s x_ref,k)
         path = np.vstack([np.zeros((1, 2)), waypoints_map])
         spline = PathSpline(path)
@@ -146,6 +232,7 @@ class MpcController(Controller):
             v_plan[:] = 0.0
         elif stop_cap is not None:
             v_plan = np.minimum(v_plan, stop_cap)
+        v_plan = np.minimum(v_plan, follow_cap)
         v_ref = reference_speeds(speed, v_plan, h_dt, SpeedProfile(cfg.reference.ramp_accel_mps2,
                                                                    cfg.reference.ramp_decel_mps2))
         xref = build_reference(spline, np.zeros(2), yaw, v_ref, h_dt)
@@ -155,32 +242,17 @@ class MpcController(Controller):
         rows = obstacle_rows(obstacles_rel, np.zeros(2), p_on_road, pf, traffic.on_road_modulation) \
             if pf.enabled and pf.max_obstacles else np.zeros((0, OBSTACLE_PARAMS))
 
-        # 5. ACC term (eq. (4)) for the obstacle on the ego's path
-        front = np.zeros(OBSTACLE_PARAMS)  # only A (D_safety [m]) and GAIN (K_c, 0 = none) are used
-        front[ObstacleParam.A] = 1e3
-        gap_m = math.inf
-        if pf.enabled:
-            hit = front_obstacle(obstacles_ego, plan.waypoints_m, pf.acc_corridor_half_width_m, pf.acc_range_m)
-            if hit is not None:
-                ob = obstacles_rel[obstacles_ego.index(hit[0])]
-                # D_safety: bumper-to-bumper euclidean distance now (the paper's simplification)
-                gap_m = max(0.0, math.hypot(ob.x, ob.y) - 0.5 * (veh.length_m + ob.length))
-                front[ObstacleParam.A] = gap_m
-                front[ObstacleParam.GAIN] = pf.acc_gain_kc
-
         # 6. solve eq. (6), warm-started from the shifted previous solution
         x0 = np.zeros(len(StateIndex))
         x0[StateIndex.PHI], x0[StateIndex.VX] = yaw, speed
         x0[StateIndex.VY], x0[StateIndex.OMEGA] = ego.vy, ego.omega
-        sol = self.problem.solve(x0, self.u_prev, xref, weights, rows, front, accel_max_mps2=accel_cap,
-                                 shift=max(1, int(round(dt_s / h_dt))), warm_start=cfg.solver.warm_start)
+        shift = max(1, int(round(dt_s / h_dt)))
+        sol = self._solve(x0, xref, weights, rows, front, accel_cap, shift)
         self.last_solution = sol
 
-        # 7. command = first input; red light / stop: braking applied
-        if sol.success or np.isfinite(sol.u0).all():
-            accel, steer = float(sol.u0[InputIndex.ACCEL]), float(sol.u0[InputIndex.STEER])
-        else:
-            accel, steer = veh.accel_min_mps2 * 0.5, float(self.u_prev[InputIndex.STEER])
+        # 7. command = first input of a usable solution, else the shifted
+        #    previous solution, else a controlled brake (never a NaN)
+        accel, steer, fallback = self._first_input(sol, shift)
         if red:
             accel = min(accel, -traffic.red_light_brake_mps2 if speed > 0.05 else 0.0)
         if stop_brake:
@@ -189,9 +261,11 @@ class MpcController(Controller):
         steer = float(np.clip(steer, -veh.steer_max_rad, veh.steer_max_rad))
         self.u_prev = np.array([accel, steer])
         self._debug = {
-            "solve_ms": sol.solve_time_ms, "iterations": float(sol.iterations), "solver_ok": float(sol.success),
-            "status": sol.status, "v_ref_mps": float(v_ref[min(1, n)]), "red": float(red),
+            "solve_ms": sol.solve_time_ms, "iters": float(sol.iterations), "status": sol.status,
+            "solver_ok": float(sol.success), "fallback": fallback, "cost": sol.cost,
+            "v_ref_mps": float(v_ref[min(1, n)]), "red": float(red),
             "stop_brake": float(stop_brake), "obstacles": float(len(obstacles_rel)), "front_gap_m": gap_m,
+            "follow_cap_mps": follow_cap,
             "potential": float(field_value(np.zeros((1, 2)), rows, 0.0, pf.epsilon)[0]) if len(rows) else 0.0,
         }
         return Command(accel=accel, steer=steer)

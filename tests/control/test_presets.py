@@ -12,7 +12,7 @@ def test_every_shipped_preset_loads():
     assert isinstance(load_preset("interfuser"), InterfuserConfig)
     mpc, pf = load_preset("mpc"), load_preset("mpc_pf")
     assert isinstance(mpc, MpcConfig) and not mpc.potential_field.enabled
-    assert pf.potential_field.enabled and pf.horizon.steps == 15 and pf.horizon.dt_s == pytest.approx(0.1)
+    assert pf.potential_field.enabled and pf.horizon.steps == 20 and pf.potential_field.max_obstacles == 20 and pf.horizon.dt_s == pytest.approx(0.1)
 
 
 def test_shipped_mpc_pf_matches_defaults():

@@ -1,0 +1,84 @@
+"""Compile casadi Functions to C once and cache the shared library.
+
+``compiled(fn, key)`` writes ``fn`` as C with casadi's code generator,
+builds it with the system C compiler (``cc``/``gcc``, ``-O2``) into a
+per-user cache directory, keyed by a hash of the generated source, and
+loads it back with ``casadi.external``. The next process finds the library
+and loads it in milliseconds. Without a compiler (or when the build fails)
+the casadi Function itself is returned, which gives the same numbers,
+only slower; ``last_status()`` says which happened.
+
+Cache directory: ``$FUSIONASSURANCE_CACHE`` or ``$XDG_CACHE_HOME`` /
+``~/.cache``, then ``fusionassurance/codegen``. ``FUSIONASSURANCE_NO_CODEGEN=1``
+disables compilation (the interpreted Function is used).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import casadi as ca
+
+_STATUS: dict[str, str] = {}
+
+
+def cache_dir() -> Path:
+    root = os.environ.get("FUSIONASSURANCE_CACHE")
+    if root:
+        return Path(root)
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    return Path(base) / "fusionassurance" / "codegen"
+
+
+def compiler() -> str | None:
+    for name in (os.environ.get("CC"), "cc", "gcc", "clang"):
+        if name and shutil.which(name):
+            return shutil.which(name)
+    return None
+
+
+def last_status(name: str) -> str:
+    """'compiled', 'cached', 'interpreted (<why>)' for the Function ``name``."""
+    return _STATUS.get(name, "unknown")
+
+
+def compiled(fns: list[ca.Function], name: str, flags: tuple[str, ...] = ("-O2",)) -> list[ca.Function]:
+    """The Functions ``fns`` compiled into one library ``name`` (cached)."""
+    if os.environ.get("FUSIONASSURANCE_NO_CODEGEN"):
+        _STATUS[name] = "interpreted (FUSIONASSURANCE_NO_CODEGEN)"
+        return fns
+    cc = compiler()
+    if cc is None:
+        _STATUS[name] = "interpreted (no C compiler)"
+        return fns
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            gen = ca.CodeGenerator(f"{name}.c", {"with_header": False, "casadi_real": "double"})
+            for f in fns:
+                gen.add(f)
+            src_path = Path(gen.generate(tmp + os.sep))
+            source = src_path.read_bytes()
+        digest = hashlib.sha256(source + " ".join(flags).encode() + ca.__version__.encode()).hexdigest()[:16]
+        out_dir = cache_dir()
+        lib = out_dir / f"{name}_{digest}.so"
+        if lib.is_file():
+            _STATUS[name] = "cached"
+        else:
+            out_dir.mkdir(parents=True, exist_ok=True)
+            with tempfile.TemporaryDirectory(dir=out_dir) as tmp:
+                c_file = Path(tmp) / f"{name}.c"
+                c_file.write_bytes(source)
+                tmp_lib = Path(tmp) / lib.name
+                subprocess.run([cc, *flags, "-fPIC", "-shared", str(c_file), "-o", str(tmp_lib), "-lm"],
+                               check=True, capture_output=True, timeout=600)
+                os.replace(tmp_lib, lib)  # atomic: concurrent processes never see half a library
+            _STATUS[name] = "compiled"
+        return [ca.external(f.name(), str(lib)) for f in fns]
+    except (OSError, subprocess.SubprocessError, RuntimeError) as err:
+        _STATUS[name] = f"interpreted ({type(err).__name__}: {str(err)[:200]})"
+        return fns

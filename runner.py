@@ -58,18 +58,33 @@ def cmd_evaluate(args) -> int:
     from fusionassurance.evaluation.summary import write_summary
 
     specs = _specs(args)
-    batch.validate(specs, args.agent)  # bad input stops here, before any simulation
-    out = Path(args.out) if args.out else RESULTS_DIR / args.agent
-    tasks = batch.plan_tasks(specs, args.agent, args.seeds, args.density if not args.net else None, out,
-                             traces=not args.no_traces)
+    agents = batch.agent_list(args.agent)
+    batch.validate(specs, agents)  # bad input stops here, before any simulation
+    out = Path(args.out) if args.out else RESULTS_DIR / "_".join(agents)
+    tasks = batch.plan_tasks(specs, agents, args.seeds, args.density if not args.net else None, out,
+                             traces=not args.no_traces, fcd=args.fcd)
     if args.gui:
         return _gui(tasks[0])
+    existing = [t for t in tasks if Path(t.record_path).exists()]
+    if existing and not (args.resume or args.overwrite):
+        raise ConfigError("--out", None, f"{out} already holds {len(existing)} record(s) of this batch; pass --resume "
+                                         "to finish it (failed and missing routes rerun) or --overwrite to rerun all")
+    workers = args.workers or os.cpu_count() or 1
     out.mkdir(parents=True, exist_ok=True)
-    write_json_atomic(out / "config.json", batch.run_config(sys.argv[1:], tasks, args.workers))
-    print(f"evaluating {len(specs)} route(s) x {args.seeds} seed(s) with agent '{args.agent}' -> {out}")
-    batch.run_local(tasks, args.workers, overwrite=args.overwrite, route_wall_s=args.route_wall_s)
-    glob = write_summary(out, title=f"agent {args.agent}")
-    print(json.dumps(glob, indent=1))
+    cfg = batch.run_config(sys.argv[1:], tasks, workers, args.backend)
+    write_json_atomic(out / "config.json", cfg)
+    with open(out / "runs.jsonl", "a") as fh:  # every invocation, for the audit trail
+        fh.write(json.dumps({k: cfg[k] for k in ("command", "versions", "backend", "workers")}) + "\n")
+    print(f"evaluating {len(specs)} route(s) x {args.seeds} seed(s) with {', '.join(agents)} -> {out}", flush=True)
+    run = dict(overwrite=args.overwrite, route_wall_s=args.route_wall_s)
+    if args.backend == "ray":
+        batch.run_ray(tasks, args.workers, address=args.address, **run)
+    else:
+        batch.run_local(tasks, workers, **run)
+    summary = write_summary(out, title=f"{', '.join(agents)} ({out.name})")
+    print(json.dumps({a: {k: g[k] for k in ("n", "route_completion", "infraction_score", "driving_score",
+                                            "success_rate", "outcomes")}
+                      for a, g in summary["agents"].items()}, indent=1))
     print(f"table: {out / 'summary.md'}")
     return 0 if batch.expected_complete(tasks) else 1
 
@@ -80,7 +95,8 @@ def _gui(task) -> int:
     if not os.environ.get("DISPLAY"):
         raise ConfigError("--gui", None, "no display ($DISPLAY is not set); sumo-gui needs one")
     rec = run_episode(setup_route(task.spec), task.agent, task.seed, task.density, gui=True)
-    print(json.dumps({k: rec[k] for k in ("route_id", "outcome", "route_completion")}, indent=1))
+    print(json.dumps({k: rec[k] for k in ("route_id", "status", "route_completion", "infraction_score",
+                                          "driving_score")}, indent=1))
     return 0
 
 
@@ -104,6 +120,10 @@ def cmd_bench(args) -> int:
         from fusionassurance.control.bench import run_benchmark
 
         result = run_benchmark(n_steps=args.steps, seed=args.seed)
+    elif args.what == "sim":
+        from fusionassurance.evaluation.bench import bench_sim
+
+        result = bench_sim(args.route, args.agent, args.density, args.sim_s, scenarios=args.scenarios)
     print(json.dumps(result, indent=None if args.json else 1))
     return 0
 
@@ -111,7 +131,18 @@ def cmd_bench(args) -> int:
 def cmd_summarize(args) -> int:
     from fusionassurance.evaluation.summary import write_summary
 
-    print(json.dumps(write_summary(Path(args.dir)), indent=1))
+    summary = write_summary(Path(args.dir))
+    print(json.dumps({"n": summary["n"], "agents": {a: {k: g[k] for k in ("n", "route_completion", "infraction_score",
+                                                                           "driving_score", "success_rate")}
+                                                    for a, g in summary["agents"].items()}}, indent=1))
+    return 0
+
+
+def cmd_report(args) -> int:
+    from fusionassurance.evaluation.report import report
+
+    md, _ = report([Path(d) for d in args.dirs], Path(args.out) if args.out else None)
+    print(md)
     return 0
 
 
@@ -136,14 +167,22 @@ def parser() -> argparse.ArgumentParser:
     sp = sub.add_parser("agents", help="list the agents")
     sp.set_defaults(func=cmd_agents)
 
-    sp = sub.add_parser("evaluate", help="drive routes and write one record per route and seed")
-    sp.add_argument("--agent", default="expert")
+    sp = sub.add_parser("evaluate", help="drive routes and write one record per route, agent and seed")
+    sp.add_argument("--agent", default="expert", help="agent name, or several: NAME,NAME,...")
     route_args(sp)
     sp.add_argument("--seeds", type=int, default=1, help="repetitions per route (seed + 1000 k)")
     sp.add_argument("--density", type=float, default=None, help="traffic density multiplier (overrides the route's)")
-    sp.add_argument("--out", default=None, help="batch directory (default results/AGENT)")
-    sp.add_argument("--workers", type=int, default=os.cpu_count() or 1)
-    sp.add_argument("--overwrite", action="store_true", help="rerun routes whose record exists")
+    sp.add_argument("--out", default=None, help="batch directory (default results/AGENT[_AGENT...])")
+    sp.add_argument("--workers", type=int, default=None,
+                    help="simulations at once (default: the CPU count; with --backend ray: the cluster's CPUs)")
+    sp.add_argument("--resume", action="store_true",
+                    help="continue a batch in DIR: finished records are kept, failed or missing ones rerun")
+    sp.add_argument("--overwrite", action="store_true", help="rerun every route, replacing existing records")
+    sp.add_argument("--backend", choices=["local", "ray"], default="local",
+                    help="local processes (default), or a Ray cluster")
+    sp.add_argument("--address", default=None, help="with --backend ray: the cluster (ray.init address, e.g. auto); "
+                                                    "default: start a local Ray")
+    sp.add_argument("--fcd", action="store_true", help="also write SUMO's FCD output per route (DIR/fcd/*.xml.gz)")
     sp.add_argument("--no-traces", action="store_true")
     sp.add_argument("--route-wall-s", type=float, default=3600.0, help="kill a route after this wall time")
     sp.add_argument("--gui", action="store_true", help="watch the first route in sumo-gui (needs a display)")
@@ -155,15 +194,25 @@ def parser() -> argparse.ArgumentParser:
     sp.set_defaults(func=cmd_build_nets)
 
     sp = sub.add_parser("bench", help="benchmarks that print JSON")
-    sp.add_argument("what", choices=["controller"])
+    sp.add_argument("what", choices=["controller", "sim"])
     sp.add_argument("--json", action="store_true", help="one line of JSON")
     sp.add_argument("--steps", type=int, default=200)
     sp.add_argument("--seed", type=int, default=0)
+    sp.add_argument("--route", default="town01_01", help="sim: the route")
+    sp.add_argument("--agent", default="expert", help="sim: the agent")
+    sp.add_argument("--density", type=float, default=1.0, help="sim: traffic density")
+    sp.add_argument("--sim-s", type=float, default=60.0, help="sim: simulated seconds")
+    sp.add_argument("--scenarios", default=str(ROUTES_DIR), help="sim: folder of route files")
     sp.set_defaults(func=cmd_bench)
 
     sp = sub.add_parser("summarize", help="rewrite the summary tables of a batch directory")
     sp.add_argument("dir")
     sp.set_defaults(func=cmd_summarize)
+
+    sp = sub.add_parser("report", help="rebuild summaries from records and compare batch directories")
+    sp.add_argument("dirs", nargs="+", metavar="DIR")
+    sp.add_argument("--out", default=None, help="folder for report.md/.json and figures (default: DIR if only one)")
+    sp.set_defaults(func=cmd_report)
     return p
 
 

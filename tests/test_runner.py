@@ -100,12 +100,14 @@ def test_evaluate_writes_record(batch_dir):
     rec = json.loads(recs[0].read_text())
     assert rec["route_id"] == "town01_01" and rec["agent"] == "expert" and rec["seed"] == 1
     assert rec["density"] == 0.5  # the command line overrides the route's 1.0
-    assert rec["outcome"] in ("completed", "blocked", "timeout", "deviation", "error")
-    assert rec["outcome"] != "error", rec.get("error")
+    assert rec["status"] in ("completed", "blocked", "deadlock", "timeout", "deviated", "failed")
+    assert rec["status"] != "failed", rec.get("error")
     assert 0.0 <= rec["route_completion"] <= 100.0
     assert rec["route_completion"] > 50.0  # the expert gets well along a 770 m route
+    assert rec["driving_score"] == pytest.approx(rec["route_completion"] * rec["infraction_score"], abs=1e-3)
     assert rec["sim_time_s"] > 0 and rec["steps"] == round(rec["sim_time_s"] / 0.05)
-    assert isinstance(rec["collisions"], list)
+    assert isinstance(rec["infractions"], list) and isinstance(rec["events"], list)
+    assert {"min_ttc_s", "min_distance_m", "drivable_area_compliant", "comfortable", "progress_m"} <= set(rec["metrics"])
     assert len(rec["trace_sha256"]) == 64
     assert (out / "traces" / "town01_01__expert__s1.parquet").is_file()
     # no temporary files left from the atomic write
@@ -119,26 +121,31 @@ def test_evaluate_writes_summaries(batch_dir):
         rows = list(csv.DictReader(fh))
     assert len(rows) == 1
     row = rows[0]
-    assert row["route_id"] == "town01_01" and row["outcome"] == rec["outcome"]
+    assert row["route_id"] == "town01_01" and row["status"] == rec["status"]
     assert float(row["route_completion"]) == pytest.approx(rec["route_completion"])
-    assert int(row["collisions"]) == len(rec["collisions"])
+    assert int(row["infractions"]) == len(rec["infractions"])
     md = (out / "summary.md").read_text()
-    assert "| route_id |" in md and "town01_01" in md
-    glob = json.loads((out / "summary.json").read_text())
-    assert glob["n"] == 1 and glob["route_completion_mean"] == pytest.approx(rec["route_completion"], abs=1e-3)
+    assert "| agent | n | RC | IS | DS |" in md and "town01_01" in md and "## Per town: expert" in md
+    summary = json.loads((out / "summary.json").read_text())
+    g = summary["agents"]["expert"]
+    assert summary["n"] == 1 and g["route_completion"] == pytest.approx(rec["route_completion"], abs=1e-3)
+    assert g["driving_score"] == pytest.approx(rec["driving_score"], abs=1e-3)
     cfg = json.loads((out / "config.json").read_text())
     assert [t["route_id"] for t in cfg["tasks"]] == ["town01_01"] and cfg["tasks"][0]["density"] == 0.5
-    assert f"town01_01 seed 1: {rec['outcome']}" in proc.stdout
+    assert f"town01_01 expert seed 1: {rec['status']}" in proc.stdout
 
 
-def test_evaluate_skips_existing_records(batch_dir, cli):
+def test_evaluate_resumes_only_when_asked(batch_dir, cli):
     out, _ = batch_dir
     rec_path = next((out / "records").glob("*.json"))
     before = rec_path.read_text()
-    proc = cli("evaluate", "--agent", "expert", "--routes", "town01_01", "--out", out, "--density", "0.5",
-               "--workers", "1")
+    args = ("evaluate", "--agent", "expert", "--routes", "town01_01", "--out", out, "--density", "0.5", "--workers", "1")
+    proc = cli(*args)
+    assert proc.returncode == 2
+    assert "already holds 1 record(s) of this batch; pass --resume" in proc.stderr
+    proc = cli(*args, "--resume")
     assert proc.returncode == 0
-    assert "1 record(s) exist already; running 0" in proc.stdout
+    assert "1 record(s) finished already; running 0" in proc.stdout
     assert rec_path.read_text() == before
 
 
@@ -170,14 +177,14 @@ def test_batch_keeps_other_records_when_a_route_fails(tmp_path, cli):
     assert proc.returncode == 0, proc.stdout + proc.stderr  # every expected record exists
     recs = {json.loads(p.read_text())["route_id"]: json.loads(p.read_text()) for p in (out / "records").glob("*.json")}
     assert set(recs) == {"ok_short", "broken"}
-    assert recs["broken"]["outcome"] == "error"
+    assert recs["broken"]["status"] == "failed"
     assert "SUMO failed to start" in recs["broken"]["error"]
     assert recs["broken"]["route_completion"] == 0.0
-    assert recs["ok_short"]["outcome"] == "completed", recs["ok_short"]
+    assert recs["ok_short"]["status"] == "completed", recs["ok_short"]
     assert recs["ok_short"]["route_completion"] == 100.0
     with open(out / "summary.csv") as fh:
-        outcomes = {r["route_id"]: r["outcome"] for r in csv.DictReader(fh)}
-    assert outcomes == {"broken": "error", "ok_short": "completed"}
+        outcomes = {r["route_id"]: r["status"] for r in csv.DictReader(fh)}
+    assert outcomes == {"broken": "failed", "ok_short": "completed"}
     assert not (out / "traces").exists()
 
 
@@ -186,7 +193,7 @@ def test_summarize_rewrites_tables(batch_dir, cli):
     (out / "summary.csv").unlink()
     proc = cli("summarize", out)
     assert proc.returncode == 0
-    assert json.loads(proc.stdout)["n"] == 1
+    assert json.loads(proc.stdout)["n"] == 1 and "expert" in json.loads(proc.stdout)["agents"]
     assert (out / "summary.csv").is_file()
 
 
@@ -194,3 +201,70 @@ def test_density_zero_on_user_net(cli):
     proc = cli("routes", "--net", TOWN01_NET, "--random-routes", "1", "--density", "0", "--json")
     assert proc.returncode == 0, proc.stderr
     assert json.loads(proc.stdout)[0]["density"] == 0.0
+
+
+def _short_routes(folder: Path, n: int) -> Path:
+    folder.mkdir()
+    for i in range(n):
+        (folder / f"short{i}.toml").write_text(f'id = "short{i}"\ntown = "town01"\nvia_edges = ["sw_s", "s_c"]\n'
+                                               f'depart_pos_m = 120.0\ndensity = 0.0\nseed = {i}\n')
+    return folder
+
+
+def test_resume_after_kill_loses_nothing(tmp_path, cli):
+    """kill -9 of the whole batch (runner and its worker) mid-run; the
+    finished records survive intact and --resume runs only the rest."""
+    import os
+    import signal
+    import subprocess
+    import sys
+
+    scen, out = _short_routes(tmp_path / "scen", 4), tmp_path / "out"
+    args = ["evaluate", "--agent", "expert", "--scenarios", str(scen), "--out", str(out), "--workers", "1",
+            "--no-traces"]
+    proc = subprocess.Popen([sys.executable, "runner.py", *args], cwd=REPO_ROOT, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, start_new_session=True)
+    t0 = time.monotonic()
+    while len(list((out / "records").glob("*.json"))) < 2 and time.monotonic() - t0 < 120:
+        time.sleep(0.05)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    done = {p.name: p.read_text() for p in (out / "records").glob("*.json")}
+    assert 2 <= len(done) < 4, "the batch must be killed mid-run"
+    assert all(json.loads(t)["status"] == "completed" for t in done.values())  # whole, valid records
+    resumed = cli(*args, "--resume", timeout=300)
+    assert resumed.returncode == 0, resumed.stdout + resumed.stderr
+    assert f"{len(done)} record(s) finished already; running {4 - len(done)}" in resumed.stdout
+    after = {p.name: p.read_text() for p in (out / "records").glob("*.json")}
+    assert len(after) == 4 and all(after[k] == v for k, v in done.items())
+    assert not list((out / "records").glob("*.tmp"))
+    assert len((out / "runs.jsonl").read_text().splitlines()) == 2
+
+
+def test_report_compares_runs(batch_dir, tmp_path, cli):
+    out, _ = batch_dir
+    scen = _short_routes(tmp_path / "scen", 1)
+    other = tmp_path / "cruise"
+    proc = cli("evaluate", "--agent", "expert,oracle-pid", "--scenarios", scen, "--out", other, "--workers", "2",
+               "--no-traces", timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert len(list((other / "records").glob("*.json"))) == 2
+    rep = tmp_path / "rep"
+    proc = cli("report", out, other, "--out", rep)
+    assert proc.returncode == 0, proc.stderr
+    assert "| expert / expert | 1 |" in proc.stdout and "| cruise / oracle-pid | 1 |" in proc.stdout
+    assert "| cruise / oracle-pid | 1 |" in (rep / "report.md").read_text()
+    data = json.loads((rep / "report.json").read_text())
+    assert set(data) == {"expert", "cruise"} and set(data["cruise"]["agents"]) == {"expert", "oracle-pid"}
+    assert (rep / "ds.svg").read_text().startswith("<svg") and (rep / "ds_per_town.svg").is_file()
+    assert cli("report", tmp_path / "nope").returncode == 2
+
+
+def test_bench_sim_json(cli):
+    proc = cli("bench", "sim", "--sim-s", "5", "--density", "0.5", "--json", timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    res = json.loads(proc.stdout)
+    assert res["route"] == "town01_01" and res["sim_s"] == pytest.approx(5.0) and res["steps"] == 100
+    assert res["real_time_factor"] > 0
+    assert set(res["split_s"]) == {"sumo", "observation", "agent", "scoring", "setup_and_other"}
+    assert sum(res["split_share"].values()) <= 1.0

@@ -1,6 +1,9 @@
-"""Batch evaluation: every (route, seed) in its own process (libsumo hosts
-one simulation per process), a few at a time. A crash or hang in one route
-is recorded as that route's error; the others' records are kept."""
+"""Batch evaluation: every (route, agent, seed) in its own process (libsumo
+hosts one simulation per process), a few at a time, on this machine or on a
+Ray cluster. A crash, a hang or an error in one route is that route's
+'failed' record; the other records are kept. Records are written
+atomically, so an interrupted batch loses nothing that had finished, and a
+rerun with resume skips what finished and reruns what failed or is missing."""
 
 from __future__ import annotations
 
@@ -8,20 +11,24 @@ import json
 import multiprocessing as mp
 import os
 import platform
-import subprocess
 import sys
+import tempfile
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
+from typing import Callable, Iterable
 
 from ..agents.registry import check_name
-from ..paths import REPO_ROOT
 from ..world.route import RouteSpec
 from ..world.town import net_name
-from .episode import run_episode, setup_route
-from .records import read_records, record_name, write_json_atomic
+from .episode import RECORD_VERSION, run_episode, setup_route
+from .progress import Progress
+from .records import read_records, record_name, software_versions, write_json_atomic
+from .scoring import FAILED, counts_by_type
 
 DEFAULT_ROUTE_WALL_S = 3600.0
+"""a route still running after this much wall time is killed and recorded failed [s]"""
+POLL_S = 0.05
 
 
 @dataclass(frozen=True)
@@ -33,6 +40,21 @@ class Task:
     density: float | None
     record_path: str
     trace_path: str | None
+    fcd_path: str | None = None
+
+    @property
+    def label(self) -> str:
+        return f"{self.spec.id} {self.agent} seed {self.seed}"
+
+
+def agent_list(agents: str | Iterable[str]) -> list[str]:
+    """'a,b' or ['a', 'b'] -> ['a', 'b'] (order kept, duplicates dropped)."""
+    items = agents.split(",") if isinstance(agents, str) else list(agents)
+    out: list[str] = []
+    for a in (x.strip() for x in items):
+        if a and a not in out:
+            out.append(a)
+    return out
 
 
 def seeds_for(spec: RouteSpec, n: int) -> list[int]:
@@ -40,21 +62,26 @@ def seeds_for(spec: RouteSpec, n: int) -> list[int]:
     return [spec.seed + 1000 * k for k in range(n)]
 
 
-def plan_tasks(specs: list[RouteSpec], agent: str, n_seeds: int, density: float | None, out_dir: Path,
-               traces: bool = True) -> list[Task]:
+def plan_tasks(specs: list[RouteSpec], agent: str | Iterable[str], n_seeds: int, density: float | None,
+               out_dir: Path, traces: bool = True, fcd: bool = False) -> list[Task]:
+    out_dir = Path(out_dir)
     tasks = []
-    for spec in specs:
-        for k, seed in enumerate(seeds_for(spec, n_seeds)):
-            name = record_name(spec.id, agent, seed)
-            tasks.append(Task(spec, agent, seed, k, density, str(out_dir / "records" / name),
-                              str(out_dir / "traces" / name.replace(".json", ".parquet")) if traces else None))
+    for name in agent_list(agent):
+        for spec in specs:
+            for k, seed in enumerate(seeds_for(spec, n_seeds)):
+                rec = record_name(spec.id, name, seed)
+                stem = rec[:-len(".json")]
+                tasks.append(Task(spec, name, seed, k, density, str(out_dir / "records" / rec),
+                                  str(out_dir / "traces" / f"{stem}.parquet") if traces else None,
+                                  str(out_dir / "fcd" / f"{stem}.fcd.xml.gz") if fcd else None))
     return tasks
 
 
-def validate(specs: list[RouteSpec], agent: str) -> None:
+def validate(specs: list[RouteSpec], agent: str | Iterable[str]) -> None:
     """Everything that can be checked before a simulation starts: the agent
-    name, each network and each route on it (ConfigError names file/field)."""
-    check_name(agent)
+    names, each network and each route on it (ConfigError names file/field)."""
+    for name in agent_list(agent) or [""]:
+        check_name(name)
     nets: dict = {}
     for spec in specs:
         key = str(spec.net_path)
@@ -62,79 +89,243 @@ def validate(specs: list[RouteSpec], agent: str) -> None:
         nets[key] = setup.network
 
 
-def _run_task(task: Task) -> None:
-    """Child process body."""
+# ------------------------------------------------------------- one task
+def execute(task: Task) -> dict:
+    """Run one task in this process and return its record (never raises)."""
+    t0 = time.perf_counter()
     try:
         setup = setup_route(task.spec)
+        profile: dict = {}
         rec = run_episode(setup, task.agent, task.seed, task.density,
-                          trace_path=Path(task.trace_path) if task.trace_path else None)
+                          trace_path=Path(task.trace_path) if task.trace_path else None,
+                          fcd_path=Path(task.fcd_path) if task.fcd_path else None, profile=profile)
+        rec["wall_split_s"] = profile
     except Exception as exc:  # noqa: BLE001 - anything here is this route's error
-        rec = _error_record(task, f"{type(exc).__name__}: {exc}")
+        rec = error_record(task, f"{type(exc).__name__}: {exc}")
+        rec["wall_time_s"] = round(time.perf_counter() - t0, 3)
     rec["repetition"] = task.repetition
-    write_json_atomic(Path(task.record_path), rec)
+    return rec
 
 
-def _error_record(task: Task, error: str) -> dict:
-    return {"version": 1, "route_id": task.spec.id, "town": task.spec.town or net_name(task.spec.net_path),
-            "agent": task.agent, "seed": task.seed, "repetition": task.repetition,
+def _run_task(task: Task) -> None:
+    """Child process body: the record on disk is the only output."""
+    write_json_atomic(Path(task.record_path), execute(task))
+
+
+def error_record(task: Task, error: str) -> dict:
+    """The record of a route that could not be driven to its end by the
+    evaluator (crash, hang, SUMO error): RC 0, DS 0, its events failed."""
+    from ..world.events import EVENT_TYPES
+
+    events = [{"id": f"{e.get('type')}_{i}", "type": e.get("type"), "ability": EVENT_TYPES.get(e.get("type")),
+               "trigger_m": e.get("at_m"), "triggered_t": None, "actors": [], "success": False,
+               "why": "route failed"} for i, e in enumerate(task.spec.events)]
+    return {"version": RECORD_VERSION, "route_id": task.spec.id,
+            "town": task.spec.town or net_name(task.spec.net_path), "agent": task.agent,
+            "agent_config_hash": None, "seed": task.seed, "repetition": task.repetition,
             "density": task.spec.density if task.density is None else task.density,
-            "weather": task.spec.weather, "daylight": task.spec.daylight, "outcome": "error", "reason": error,
-            "route_completion": 0.0, "collisions": [], "error": error}
+            "weather": task.spec.weather, "daylight": task.spec.daylight, "route_length_m": None,
+            "status": FAILED, "reason": error, "route_completion": 0.0, "infraction_score": 1.0,
+            "driving_score": 0.0, "infractions": [], "infraction_counts": counts_by_type([]),
+            "outside_lanes_pct": 0.0, "blocked_by": [], "metrics": {}, "events": events,
+            "sim_time_s": None, "steps": None, "wall_time_s": None, "versions": software_versions(),
+            "error": error}
 
 
+# --------------------------------------------------------------- resume
+def finished(task: Task) -> bool:
+    """The task's record exists, is readable, is of this task (density,
+    agent, seed) and did not fail: a resumed batch skips it."""
+    p = Path(task.record_path)
+    if not p.is_file():
+        return False
+    try:
+        rec = json.loads(p.read_text())
+    except (OSError, ValueError):
+        return False
+    want_density = task.spec.density if task.density is None else task.density
+    return (rec.get("status") not in (None, FAILED) and rec.get("agent") == task.agent
+            and rec.get("seed") == task.seed and rec.get("density") == want_density)
+
+
+def to_run(tasks: list[Task], overwrite: bool = False) -> list[Task]:
+    return list(tasks) if overwrite else [t for t in tasks if not finished(t)]
+
+
+def _line(task: Task, rec: dict, wall_s: float) -> str:
+    n_inf = len(rec.get("infractions") or [])
+    return (f"{task.label}: {rec.get('status')} RC {rec.get('route_completion', 0.0):.1f}% "
+            f"DS {rec.get('driving_score', 0.0):.1f} infractions {n_inf} ({wall_s:.1f} s)")
+
+
+def _reporter(tasks: list[Task], progress) -> Progress:
+    return Progress(len(tasks), line=progress)
+
+
+# ---------------------------------------------------------------- local
 def run_local(tasks: list[Task], workers: int, overwrite: bool = False, route_wall_s: float = DEFAULT_ROUTE_WALL_S,
-              progress=print) -> None:
-    """Run tasks in spawned processes, at most `workers` at once."""
-    todo = [t for t in tasks if overwrite or not Path(t.record_path).exists()]
+              progress: Callable[[str], None] | None = None) -> list[dict]:
+    """Run tasks in spawned processes, at most `workers` at once; returns
+    the records written. ``progress`` receives one line per finished route
+    (default: stdout, with a live bar and ETA when it is a terminal)."""
+    todo = to_run(tasks, overwrite)
+    rep = _reporter(todo, progress)
     if len(todo) < len(tasks):
-        progress(f"{len(tasks) - len(todo)} record(s) exist already; running {len(todo)}")
+        rep.message(f"{len(tasks) - len(todo)} record(s) finished already; running {len(todo)}")
     ctx = mp.get_context("spawn")
     running: list[tuple[Task, mp.Process, float]] = []
-    done = 0
     queue = list(todo)
-    while queue or running:
-        while queue and len(running) < max(1, workers):
-            task = queue.pop(0)
-            Path(task.record_path).unlink(missing_ok=True)
-            proc = ctx.Process(target=_run_task, args=(task,), daemon=False)
-            proc.start()
-            running.append((task, proc, time.monotonic()))
-        time.sleep(0.05)
-        still = []
-        for task, proc, t0 in running:
-            if proc.is_alive() and time.monotonic() - t0 > route_wall_s:
+    out = []
+    try:
+        while queue or running:
+            while queue and len(running) < max(1, workers):
+                task = queue.pop(0)
+                Path(task.record_path).unlink(missing_ok=True)
+                proc = ctx.Process(target=_run_task, args=(task,), daemon=False)
+                proc.start()
+                running.append((task, proc, time.monotonic()))
+                rep.started(task.record_path, task.label)
+            time.sleep(POLL_S)
+            still = []
+            for task, proc, t0 in running:
+                if proc.is_alive() and time.monotonic() - t0 > route_wall_s:
+                    proc.kill()
+                    proc.join()
+                    write_json_atomic(Path(task.record_path),
+                                      error_record(task, f"killed after {route_wall_s:.0f} s wall time"))
+                elif proc.is_alive():
+                    still.append((task, proc, t0))
+                    continue
+                else:
+                    proc.join()
+                    if not Path(task.record_path).exists():
+                        write_json_atomic(Path(task.record_path),
+                                          error_record(task, f"worker process died (exit code {proc.exitcode})"))
+                rec = json.loads(Path(task.record_path).read_text())
+                out.append(rec)
+                rep.finished(task.record_path, _line(task, rec, time.monotonic() - t0))
+            running = still
+            rep.tick()
+    finally:
+        for _, proc, _ in running:  # Ctrl-C: no orphan simulations
+            if proc.is_alive():
                 proc.kill()
                 proc.join()
-                write_json_atomic(Path(task.record_path), _error_record(task, f"killed after {route_wall_s:.0f} s wall time"))
-            elif proc.is_alive():
-                still.append((task, proc, t0))
-                continue
-            else:
-                proc.join()
-                if not Path(task.record_path).exists():
-                    write_json_atomic(Path(task.record_path),
-                                      _error_record(task, f"worker process died (exit code {proc.exitcode})"))
-            done += 1
-            rec = json.loads(Path(task.record_path).read_text())
-            progress(f"[{done}/{len(todo)}] {task.spec.id} seed {task.seed}: {rec['outcome']} "
-                     f"RC {rec['route_completion']:.1f}% collisions {len(rec.get('collisions', []))}"
-                     f" ({time.monotonic() - t0:.1f} s)")
-        running = still
+        rep.close()
+    return out
 
 
-def run_config(argv: list[str], tasks: list[Task], workers: int) -> dict:
+# ------------------------------------------------------------------ ray
+def _ray_task(task: Task) -> dict:
+    """Ray worker body: run with local temporary outputs and ship them back
+    (a cluster node need not share the driver's disk)."""
+    with tempfile.TemporaryDirectory(prefix="fa_ray_") as tmp:
+        local = replace(task, record_path=os.path.join(tmp, "record.json"),
+                        trace_path=os.path.join(tmp, "trace.parquet") if task.trace_path else None,
+                        fcd_path=os.path.join(tmp, "fcd.xml.gz") if task.fcd_path else None)
+        rec = execute(local)
+        rec["host"] = platform.node()
+        blobs = {}
+        for key in ("trace_path", "fcd_path"):
+            p = getattr(local, key)
+            if p and os.path.isfile(p):
+                with open(p, "rb") as fh:
+                    blobs[key] = fh.read()
+    return {"record": rec, "files": blobs}
+
+
+def run_ray(tasks: list[Task], workers: int | None = None, address: str | None = None, overwrite: bool = False,
+            route_wall_s: float = DEFAULT_ROUTE_WALL_S, progress: Callable[[str], None] | None = None) -> list[dict]:
+    """The same batch on a Ray cluster: ``address`` as for ray.init ('auto',
+    'ray://host:10001', or None for a local Ray started here; an already
+    initialised Ray is used as it is). Each task runs in a fresh worker
+    process (max_calls=1), needing one CPU; at most ``workers`` at once
+    (default: the cluster's CPUs). Records, traces and FCD files come back
+    to this machine and are written here. The nodes need this package
+    installed (same version)."""
+    import ray
+
+    started_here = not ray.is_initialized()
+    if started_here:
+        ray.init(address=address, include_dashboard=False, log_to_driver=False, configure_logging=False)
+    todo = to_run(tasks, overwrite)
+    rep = _reporter(todo, progress)
+    if len(todo) < len(tasks):
+        rep.message(f"{len(tasks) - len(todo)} record(s) finished already; running {len(todo)}")
+    limit = workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
+    remote = ray.remote(num_cpus=1, max_calls=1, max_retries=0)(_ray_task)
+    queue = list(todo)
+    inflight: dict = {}
+    out = []
     try:
-        commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True).stdout.strip()
-    except OSError:
-        commit = ""
-    return {"command": ["runner.py", *argv], "git_commit": commit, "python": sys.version.split()[0],
-            "platform": platform.platform(), "workers": workers, "cpu_count": os.cpu_count(),
+        while queue or inflight:
+            while queue and len(inflight) < limit:
+                task = queue.pop(0)
+                Path(task.record_path).unlink(missing_ok=True)
+                inflight[remote.remote(task)] = (task, time.monotonic())
+                rep.started(task.record_path, task.label)
+            ready, _ = ray.wait(list(inflight), num_returns=1, timeout=0.2)
+            now = time.monotonic()
+            for ref in list(inflight):
+                task, t0 = inflight[ref]
+                if ref in ready:
+                    try:
+                        res = ray.get(ref)
+                        rec = res["record"]
+                        for key, data in res["files"].items():
+                            dest = getattr(task, key)
+                            if dest:
+                                _write_bytes_atomic(Path(dest), data)
+                    except ray.exceptions.RayError as exc:
+                        rec = error_record(task, _ray_error(exc))
+                elif now - t0 > route_wall_s:
+                    ray.cancel(ref, force=True)
+                    rec = error_record(task, f"killed after {route_wall_s:.0f} s wall time")
+                else:
+                    continue
+                del inflight[ref]
+                write_json_atomic(Path(task.record_path), rec)
+                out.append(rec)
+                rep.finished(task.record_path, _line(task, rec, now - t0))
+            rep.tick()
+    finally:
+        for ref in inflight:
+            ray.cancel(ref, force=True)
+        rep.close()
+        if started_here:
+            ray.shutdown()
+    return out
+
+
+def _ray_error(exc: Exception) -> str:
+    import ray
+
+    if isinstance(exc, ray.exceptions.WorkerCrashedError):
+        return "worker process died (Ray worker crashed)"
+    if isinstance(exc, ray.exceptions.RayTaskError):
+        return f"{type(exc.cause).__name__ if exc.cause else 'error'}: {str(exc).splitlines()[-1]}"
+    return f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}"
+
+
+def _write_bytes_atomic(path: Path, data: bytes) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=path.name, suffix=".tmp", dir=path.parent)
+    with os.fdopen(fd, "wb") as fh:
+        fh.write(data)
+    os.replace(tmp, path)
+
+
+# -------------------------------------------------------------- bookkeeping
+def run_config(argv: list[str], tasks: list[Task], workers: int, backend: str = "local") -> dict:
+    return {"command": ["runner.py", *argv], "versions": software_versions(), "python": sys.version.split()[0],
+            "platform": platform.platform(), "workers": workers, "cpu_count": os.cpu_count(), "backend": backend,
             "tasks": [{"route_id": t.spec.id, "seed": t.seed, "agent": t.agent, "density": t.density,
-                       "source": t.spec.source} for t in tasks]}
+                       "repetition": t.repetition, "source": t.spec.source} for t in tasks]}
 
 
 def expected_complete(tasks: list[Task]) -> bool:
     return all(Path(t.record_path).exists() for t in tasks)
 
 
-__all__ = ["Task", "plan_tasks", "run_local", "validate", "read_records", "run_config", "asdict"]
+__all__ = ["Task", "plan_tasks", "run_local", "run_ray", "validate", "read_records", "run_config", "asdict",
+           "execute", "finished", "to_run", "error_record", "agent_list"]

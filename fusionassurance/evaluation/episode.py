@@ -1,8 +1,15 @@
-"""One route, one agent, one seed: the closed loop and its record."""
+"""One route, one agent, one seed: the closed loop and its record.
+
+    every 0.05 s:  [agent step every 2nd]  observe -> agent.act -> trace row
+                   world.step(command)     plant, moveToXY, traffic, SUMO
+                   monitor.update(...)     infractions, termination, safety
+"""
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
+import json
 import math
 import time
 import traceback
@@ -17,11 +24,19 @@ from ..world.network import RoadNetwork
 from ..world.route import PlannedRoute, RouteSpec, plan_route
 from ..world.simulation import SumoError, World, WorldConfig
 from ..world.town import TownInfo, load_town, town_for_net
-from .monitor import ERROR, RouteMonitor
+from .abilities import score_events
+from .metrics import comfort
+from .monitor import FAILED, MonitorConfig, RouteMonitor
+from .records import software_versions
 
 TRACE_COLUMNS = ("t", "x", "y", "yaw", "vx", "vy", "omega", "accel", "steer", "cmd_accel", "cmd_steer",
                  "route_s", "lateral_m", "n_actors")
-RECORD_VERSION = 1
+"""the trace's deterministic core (hashed into trace_sha256); the parquet file
+adds speed_limit_mps, lane_id, wall_*_ms timings and dbg_* agent debug fields"""
+RECORD_VERSION = 2
+WALL_FIELDS = ("wall_time_s", "wall_split_s")
+"""record fields that measure the machine, not the run: excluded when two
+runs of the same seed are compared"""
 
 
 @dataclass
@@ -49,73 +64,191 @@ def trace_digest(trace: np.ndarray) -> str:
     return hashlib.sha256(np.ascontiguousarray(trace, dtype=np.float64).tobytes()).hexdigest()
 
 
+class _EvalWorld(World):
+    """The World with extra SUMO options (e.g. --fcd-output) on its command."""
+
+    def __init__(self, *args, extra_sumo_args: tuple[str, ...] = (), **kwargs):
+        super().__init__(*args, **kwargs)
+        self.extra_sumo_args = tuple(extra_sumo_args)
+
+    def sumo_command(self) -> list[str]:
+        return super().sumo_command() + list(self.extra_sumo_args)
+
+
+def fcd_args(path: Path) -> tuple[str, ...]:
+    """SUMO's own floating-car-data output of every vehicle and person at
+    every step (the ego's id is 'ego'); a name ending in .gz is compressed."""
+    return ("--fcd-output", str(path), "--fcd-output.geo", "false")
+
+
+# ----------------------------------------------------------- agent config
+def _config_of(obj, depth: int = 0) -> dict:
+    out = {}
+    for key, val in sorted(vars(obj).items()):
+        if dataclasses.is_dataclass(val) and not isinstance(val, type):
+            out[key] = dataclasses.asdict(val)
+        elif depth < 1 and type(val).__module__.startswith("fusionassurance") and hasattr(val, "__dict__"):
+            sub = _config_of(val, depth + 1)
+            if sub:
+                out[key] = sub
+    return out
+
+
+def agent_config(agent, kwargs: dict | None = None) -> dict:
+    """What defines an agent's behaviour: its class, the keyword arguments it
+    was made with, and the dataclass settings it (or its parts) hold; an agent
+    may define config() to say it exactly."""
+    cfg = {"class": f"{type(agent).__module__}.{type(agent).__qualname__}", "kwargs": kwargs or {}}
+    if callable(getattr(agent, "config", None)):
+        cfg["config"] = agent.config()
+    else:
+        cfg["config"] = _config_of(agent)
+    return json.loads(json.dumps(cfg, sort_keys=True, default=str))
+
+
+def config_hash(cfg: dict) -> str:
+    return hashlib.sha256(json.dumps(cfg, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+def _scalar(v):
+    if isinstance(v, (bool, np.bool_)):
+        return float(v)
+    if isinstance(v, (int, float, np.integer, np.floating)):
+        return float(v)
+    if isinstance(v, str):
+        return v
+    return None
+
+
+# ---------------------------------------------------------------- episode
 def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float | None = None,
                 gui: bool = False, trace_path: Path | None = None, agent_kwargs: dict | None = None,
-                max_sim_s: float | None = None) -> dict:
+                max_sim_s: float | None = None, fcd_path: Path | None = None,
+                monitor_config: MonitorConfig | None = None, profile: dict | None = None) -> dict:
     """Drive the route; never raises for a SUMO or agent failure mid-route:
-    the record says what happened."""
+    the record says what happened. ``profile``, if given, is filled with the
+    wall-time split (sumo, observation, agent, scoring) [s] and the
+    real-time factor; it is kept out of the record so that the same seed
+    gives the same record."""
     spec, route = setup.spec, setup.route
     density = spec.density if density is None else float(density)
     wall0 = time.perf_counter()
     agent = make_agent(agent_name, **(agent_kwargs or {}))
-    monitor = RouteMonitor(route.length_m)
+    a_cfg = agent_config(agent, agent_kwargs)
+    monitor = RouteMonitor(route.length_m, monitor_config or MonitorConfig(), route=route, network=setup.network)
     rows: list[tuple] = []
+    extra: list[dict] = []
     debug_reasons: dict[str, int] = {}
-    world = World(route, setup.network, setup.town, seed, density, WorldConfig(gui=gui))
+    split = {"sumo_s": 0.0, "observation_s": 0.0, "agent_s": 0.0, "scoring_s": 0.0}
+    if fcd_path is not None:
+        Path(fcd_path).parent.mkdir(parents=True, exist_ok=True)
+    world = _EvalWorld(route, setup.network, setup.town, seed, density, WorldConfig(gui=gui),
+                       extra_sumo_args=fcd_args(Path(fcd_path)) if fcd_path is not None else ())
     error = None
+    events: list[dict] = []
+    pc = time.perf_counter
     try:
         agent.reset(route, seed)
         world.start()
         cmd = Command(0.0, 0.0)
         limit = monitor.timeout_s if max_sim_s is None else min(max_sim_s, monitor.timeout_s)
+        signals = None
         while True:
             if world.step_count % world.cfg.agent_period_steps == 0:
+                t0 = pc()
                 obs = world.observe()
+                t1 = pc()
                 cmd = agent.act(obs)
-                info = agent.debug_info()
+                info = agent.debug_info() or {}
+                t2 = pc()
+                split["observation_s"] += t1 - t0
+                split["agent_s"] += t2 - t1
+                signals = {(l.tls_id, l.link_index): l.state for l in obs.lights}
                 reason = str(info.get("reason", "")).split(":")[0]
                 if reason:
                     debug_reasons[reason] = debug_reasons.get(reason, 0) + 1
                 e = obs.ego
                 rows.append((obs.t, e.x, e.y, e.yaw, e.vx, e.vy, e.omega, e.accel, e.steer, cmd.accel, cmd.steer,
                              obs.route_s, obs.lateral_offset_m, float(len(obs.actors))))
+                row = {"speed_limit_mps": obs.speed_limit_mps, "lane_id": obs.lane_id,
+                       "wall_observe_ms": 1e3 * (t1 - t0), "wall_agent_ms": 1e3 * (t2 - t1)}
+                for k, v in info.items():
+                    sv = _scalar(v)
+                    if sv is not None:
+                        row[f"dbg_{k}"] = sv
+                extra.append(row)
+            t0 = pc()
             world.step(cmd)
-            ego = world.ego_state()
-            if monitor.update(world.t, ego, world.route_s, world.lateral_m, world.actors):
+            t1 = pc()
+            out = monitor.update(world.t, world.ego_state(), world.route_s, world.lateral_m, world.actors, signals)
+            split["sumo_s"] += t1 - t0
+            split["scoring_s"] += pc() - t1
+            signals = None
+            if out:
                 break
-            if world.t >= limit:
-                monitor.fail(f"stopped at max_sim_s={limit}") if max_sim_s is not None else None
+            if world.t >= limit - 1e-9:
+                if max_sim_s is not None and world.t < monitor.timeout_s:
+                    monitor.stop(f"stopped at max_sim_s={max_sim_s}", world.t)
                 break
     except SumoError as exc:
         error = str(exc)
-        monitor.fail(error)
+        monitor.fail(error, world.t)
     except Exception as exc:  # an agent bug must not lose the batch
         error = f"{type(exc).__name__}: {exc}"
-        monitor.fail(error)
+        monitor.fail(error, world.t)
         error += "\n" + traceback.format_exc(limit=8)
     finally:
+        try:
+            events = [dict(e) for e in getattr(world, "event_log", lambda: [])()]
+        except Exception:  # noqa: BLE001 - a broken event log must not lose the record
+            events = []
         world.close()
         agent.close()
     trace = np.array(rows, dtype=np.float64).reshape(-1, len(TRACE_COLUMNS))
     if trace_path is not None and len(trace):
-        import pandas as pd
-
-        trace_path.parent.mkdir(parents=True, exist_ok=True)
-        pd.DataFrame(trace, columns=TRACE_COLUMNS).to_parquet(trace_path, index=False)
-    speeds = trace[:, 4] if len(trace) else np.zeros(1)
+        _write_trace(Path(trace_path), trace, extra)
+    m = monitor.as_dict()
+    speeds = np.hypot(trace[:, 4], trace[:, 5]) if len(trace) else np.zeros(1)
+    metrics = {
+        **m.pop("safety"),
+        **comfort(trace[:, 0], trace[:, 4], trace[:, 5], trace[:, 6], monitor.cfg.bounds),
+        "progress_m": m.pop("progress_m"), "progress_ratio": round(monitor.max_s / max(route.length_m, 1e-9), 4),
+        "distance_driven_m": m.pop("distance_driven_m"), "mean_speed_mps": round(float(np.mean(speeds)), 4),
+    }
+    wall = time.perf_counter() - wall0
     rec = {
         "version": RECORD_VERSION,
-        "route_id": spec.id, "town": setup.town.name, "agent": agent_name, "seed": int(seed),
+        "route_id": spec.id, "town": setup.town.name, "agent": agent_name,
+        "agent_config_hash": config_hash(a_cfg), "agent_config": a_cfg, "seed": int(seed),
         "density": density, "weather": spec.weather, "daylight": spec.daylight,
         "route_length_m": round(route.length_m, 3),
-        **monitor.as_dict(),
+        **m,
+        "metrics": metrics,
+        "events": score_events(events, m["infractions"], m["status"], m["end_t"], m["standing_since_t"]),
         "sim_time_s": round(world.t, 3), "steps": world.step_count,
-        "wall_time_s": round(time.perf_counter() - wall0, 3),
-        "mean_speed_mps": round(float(np.mean(speeds)), 4),
+        "wall_time_s": round(wall, 3),
         "trace_sha256": trace_digest(trace),
         "agent_reasons": dict(sorted(debug_reasons.items())),
+        "versions": software_versions(),
         "error": error,
     }
-    if monitor.outcome == ERROR and not error:
+    if monitor.outcome == FAILED and not error:
         rec["error"] = monitor.reason
+    if profile is not None:
+        profile.update({k: round(v, 4) for k, v in split.items()})
+        profile.update({"wall_s": round(wall, 4), "sim_s": round(world.t, 3), "steps": world.step_count,
+                        "agent_steps": len(rows),
+                        "real_time_factor": round(world.t / wall, 3) if wall > 0 else math.inf})
     return rec
+
+
+def _write_trace(path: Path, trace: np.ndarray, extra: list[dict]) -> None:
+    import pandas as pd
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    df = pd.DataFrame(trace, columns=TRACE_COLUMNS)
+    if extra:
+        df = pd.concat([df, pd.DataFrame(extra)], axis=1)
+    tmp = path.with_name(path.name + ".tmp")
+    df.to_parquet(tmp, index=False)
+    tmp.replace(path)

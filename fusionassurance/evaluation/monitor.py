@@ -1,60 +1,104 @@
-"""Per-route bookkeeping at every SUMO step: route completion, collisions
-(our own oriented-box overlap, never SUMO's), and the terminating events of
-the CARLA Leaderboard 1.0 (shared/reference/scoring.md). Pure: it reads the
-ego box, the actors and the progress, and touches no simulator."""
+"""The scorer of one route, run at every SUMO step: route completion, the
+infraction tests of evaluation.criteria, the terminating events of the
+CARLA Leaderboard 1.0 (shared/reference/scoring.md) plus deadlock, and the
+nuPlan-style safety minima. Pure: it reads the ego box, the actors, the
+progress and the signal states the caller hands it, and touches no
+simulator."""
 
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
+from typing import Mapping
 
-import numpy as np
-
-from ..world import geometry
 from ..world.observation import Actor, EgoState
+from .criteria import (Collision, CollisionRule, CriteriaConfig, DeadlockWatch, OutsideLanesRule, RedLightRule,
+                       StopLine, StopSignRule)
+from .lanes import indices_for
+from .metrics import MetricBounds, SafetyMetrics
+from .scoring import (BLOCKED, COMPLETED, DEADLOCK, DEVIATED, FAILED, STOPPED, TIMEOUT, Infraction, counts_by_type,
+                      driving_score, infraction_score)
 
-COMPLETED, BLOCKED, TIMEOUT, DEVIATION, ERROR = "completed", "blocked", "timeout", "deviation", "error"
+__all__ = ["MonitorConfig", "RouteMonitor", "Collision", "COMPLETED", "BLOCKED", "DEADLOCK", "TIMEOUT", "DEVIATED",
+           "FAILED", "STOPPED"]
 
 
 @dataclass(frozen=True)
 class MonitorConfig:
+    """Termination rules (Leaderboard 1.0 values) and the tests' settings."""
+
     blocked_speed_mps: float = 0.1
     blocked_time_s: float = 180.0
     """agent blocked: speed below blocked_speed_mps this long [s]"""
     timeout_s_per_m: float = 0.8
     timeout_extra_s: float = 5.0
+    """route timeout = timeout_s_per_m * route length + timeout_extra_s [s]"""
     deviation_m: float = 30.0
     """route deviation: ego centre this far from the route [m]"""
+    deviation_far_m: float = 15.0
+    deviation_far_share: float = 0.3
+    """... or driving more than deviation_far_m from it for this share of the route length"""
+    completion_min_pct: float = 99.0
     completion_tol_m: float = 10.0
-    """the route counts complete within this of its end (RC > 99 %)"""
-    collision_repeat_s: float = 5.0
-    collision_repeat_m: float = 3.0
-
-
-@dataclass
-class Collision:
-    t: float
-    actor_id: str
-    actor_class: str
-    x: float
-    y: float
-    ego_speed_mps: float
-    actor_speed_mps: float
-    ego_at_fault: bool
-    """heuristic: the other actor was ahead of the ego's centre line of travel
-    and the ego was moving; a rear-end by a follower is not the ego's fault"""
+    """the route is complete once RC > completion_min_pct and the ego is within completion_tol_m of its end"""
+    deadlock_corridor_m: float = 5.0
+    """deadlock: a standing actor reaching into this much road ahead of the ego's bumper [m]"""
+    deadlock_min_share: float = 0.5
+    """... that has stood there for at least this share of blocked_time_s"""
+    metrics_every: int = 2
+    """safety minima every n-th update (2 = 10 Hz at 20 Hz steps)"""
+    criteria: CriteriaConfig = field(default_factory=CriteriaConfig)
+    bounds: MetricBounds = field(default_factory=MetricBounds)
 
 
 @dataclass
 class RouteMonitor:
+    """Feed it every step with update(); read the verdict with as_dict().
+
+    ``route`` (a PlannedRoute: its lights and stops) and ``network`` (a
+    RoadNetwork: the lanes) switch on the red-light, stop-sign,
+    outside-lanes and drivable-area tests; without them only completion,
+    collisions and the terminating rules run."""
+
     route_length_m: float
     cfg: MonitorConfig = field(default_factory=MonitorConfig)
+    route: object = None
+    network: object = None
     max_s: float = 0.0
-    collisions: list[Collision] = field(default_factory=list)
     still_since: float | None = None
     outcome: str | None = None
     reason: str = ""
-    _last_contact: dict = field(default_factory=dict)
+    end_t: float | None = None
+    infractions: list[Infraction] = field(default_factory=list)
+    blocked_by: list[dict] = field(default_factory=list)
+    distance_driven_m: float = 0.0
+    far_m: float = 0.0
+    """distance driven more than deviation_far_m from the route [m]"""
+
+    def __post_init__(self):
+        c = self.cfg.criteria
+        self._collisions = CollisionRule(c)
+        lights = [StopLine(l.s, l.tls_id, l.link_index, tuple(map(float, l.xy)))
+                  for l in getattr(self.route, "lights", [])]
+        stops = [StopLine(x.s, x.junction_id, -1, tuple(map(float, x.xy))) for x in getattr(self.route, "stops", [])]
+        self._red = RedLightRule(lights, c)
+        self._stop = StopSignRule(stops, c)
+        self._lanes = None
+        self._car_lanes = None
+        if self.network is not None:
+            cars, walks = indices_for(self.network)
+            self._lanes = OutsideLanesRule(cars, walks, c)
+            self._car_lanes = cars
+        self._deadlock = DeadlockWatch(self.cfg.deadlock_corridor_m, self.cfg.blocked_speed_mps)
+        self.safety = SafetyMetrics(self.cfg.bounds)
+        self._front_prev: float | None = None
+        self._t_prev: float | None = None
+        self._n = 0
+
+    # ------------------------------------------------------------ views
+    @property
+    def collisions(self) -> list[Collision]:
+        return self._collisions.collisions
 
     @property
     def timeout_s(self) -> float:
@@ -62,63 +106,102 @@ class RouteMonitor:
 
     @property
     def route_completion(self) -> float:
-        """RC in percent; 100 when the end was reached (RC > 99 % rule)."""
+        """RC in percent; 100 once the route counts complete."""
         if self.outcome == COMPLETED:
             return 100.0
         return float(min(100.0, 100.0 * self.max_s / max(self.route_length_m, 1e-9)))
 
-    def update(self, t: float, ego: EgoState, route_s: float, lateral_m: float, actors: list[Actor]) -> str | None:
-        """One step; returns the outcome when the route ends."""
+    @property
+    def outside_lanes_pct(self) -> float:
+        return self._lanes.pct if self._lanes is not None else 0.0
+
+    @property
+    def infraction_score(self) -> float:
+        return infraction_score(self.infractions, self.outside_lanes_pct)
+
+    @property
+    def driving_score(self) -> float:
+        return driving_score(self.route_completion, self.infraction_score)
+
+    # ------------------------------------------------------------- step
+    def update(self, t: float, ego: EgoState, route_s: float, lateral_m: float, actors: list[Actor],
+               signals: Mapping[tuple[str, int], str] | None = None) -> str | None:
+        """One step. ``signals``: (tls id, link index) -> SUMO signal char of
+        the lights ahead, when known this step (the agent step's ground truth).
+        Returns the outcome when the route ends."""
         if self.outcome:
             return self.outcome
+        cfg = self.cfg
+        dt = 0.0 if self._t_prev is None else max(0.0, t - self._t_prev)
+        self._t_prev = t
+        progress = max(0.0, route_s - self.max_s)
         self.max_s = max(self.max_s, route_s)
-        self._check_collisions(t, ego, actors)
-        if self.route_length_m - self.max_s <= min(self.cfg.completion_tol_m, 0.01 * self.route_length_m + 1.0):
-            return self._end(COMPLETED, "reached the end of the route")
-        if abs(lateral_m) > self.cfg.deviation_m:
-            return self._end(DEVIATION, f"{abs(lateral_m):.1f} m from the route")
-        if ego.speed < self.cfg.blocked_speed_mps:
+        self.distance_driven_m += ego.speed * dt
+        found = self._collisions.update(t, ego, actors)
+        front_s = route_s + ego.length / 2.0
+        front_prev = front_s if self._front_prev is None else self._front_prev
+        self._front_prev = front_s
+        found += self._red.update(t, ego, front_prev, front_s, lateral_m, signals)
+        found += self._stop.update(t, ego, front_prev, front_s, lateral_m)
+        if self._lanes is not None:
+            found += self._lanes.update(t, ego, progress)
+        self.infractions.extend(found)
+        if self._n % max(1, cfg.metrics_every) == 0:
+            self.safety.update(t, ego, actors, self._car_lanes)
+        self._n += 1
+        # terminating rules
+        if (self.route_completion > cfg.completion_min_pct
+                and self.route_length_m - self.max_s <= cfg.completion_tol_m):
+            return self._end(t, COMPLETED, "reached the end of the route")
+        if abs(lateral_m) > cfg.deviation_m:
+            return self._end(t, DEVIATED, f"{abs(lateral_m):.1f} m from the route")
+        if abs(lateral_m) > cfg.deviation_far_m:
+            self.far_m += ego.speed * dt
+            if self.far_m > cfg.deviation_far_share * self.route_length_m:
+                return self._end(t, DEVIATED, f"{self.far_m:.0f} m driven more than {cfg.deviation_far_m:.0f} m "
+                                              f"from the route")
+        if ego.speed < cfg.blocked_speed_mps:
             self.still_since = t if self.still_since is None else self.still_since
-            if t - self.still_since >= self.cfg.blocked_time_s:
-                return self._end(BLOCKED, f"standing since t={self.still_since:.1f}s")
+            self._deadlock.update(t, ego, actors)
+            if t - self.still_since >= cfg.blocked_time_s:
+                self.blocked_by = self._deadlock.blockers(t, cfg.deadlock_min_share * cfg.blocked_time_s)
+                if self.blocked_by:
+                    who = ", ".join(f"{b['actor_id']} ({b['relation']})" for b in self.blocked_by)
+                    return self._end(t, DEADLOCK, f"standing since t={self.still_since:.1f}s, blocked by {who}")
+                return self._end(t, BLOCKED, f"standing since t={self.still_since:.1f}s")
         else:
             self.still_since = None
+            self._deadlock.update(t, ego, actors)
         if t >= self.timeout_s:
-            return self._end(TIMEOUT, f"route timeout {self.timeout_s:.1f}s")
+            return self._end(t, TIMEOUT, f"route timeout {self.timeout_s:.1f}s")
         return None
 
-    def fail(self, reason: str) -> str:
-        return self._end(ERROR, reason)
+    def fail(self, reason: str, t: float | None = None) -> str:
+        return self._end(t, FAILED, reason)
 
-    def _end(self, outcome: str, reason: str) -> str:
+    def stop(self, reason: str, t: float | None = None) -> str:
+        """The caller cut the route short (max_sim_s): not the agent's doing."""
+        return self._end(t, STOPPED, reason)
+
+    def _end(self, t: float | None, outcome: str, reason: str) -> str:
         self.outcome, self.reason = outcome, reason
+        self.end_t = t if t is not None else self._t_prev
         return outcome
 
-    def _check_collisions(self, t: float, ego: EgoState, actors: list[Actor]) -> None:
-        reach = math.hypot(ego.length, ego.width) / 2.0
-        mine = None
-        for a in actors:
-            r = reach + math.hypot(a.length, a.width) / 2.0  # circumscribed circles
-            if abs(a.x - ego.cx) > r or abs(a.y - ego.cy) > r:
-                continue
-            if mine is None:
-                mine = geometry.box_corners(ego.cx, ego.cy, ego.yaw, ego.length, ego.width)
-            theirs = geometry.box_corners(a.x, a.y, a.yaw, a.length, a.width)
-            if not geometry.boxes_overlap(mine, theirs):
-                continue
-            last = self._last_contact.get(a.id)
-            self._last_contact[a.id] = (t, ego.cx, ego.cy)
-            if last is not None and (t - last[0] <= self.cfg.collision_repeat_s
-                                     or math.hypot(ego.cx - last[1], ego.cy - last[2]) <= self.cfg.collision_repeat_m):
-                continue  # the same contact, counted once
-            rel = np.array([a.x - ego.cx, a.y - ego.cy])
-            fwd = np.array([math.cos(ego.yaw), math.sin(ego.yaw)])
-            ahead = float(rel @ fwd) > ego.length / 4.0
-            self.collisions.append(Collision(round(t, 3), a.id, a.cls, round(a.x, 3), round(a.y, 3), round(ego.speed, 3),
-                                             round(a.speed, 3), bool(ahead and ego.speed > 0.3)))
-
+    # ----------------------------------------------------------- record
     def as_dict(self) -> dict:
+        infs = [i.as_dict() for i in self.infractions]
         return {
-            "outcome": self.outcome, "reason": self.reason, "route_completion": round(self.route_completion, 4),
-            "collisions": [asdict(c) for c in self.collisions],
+            "status": self.outcome, "reason": self.reason,
+            "route_completion": round(self.route_completion, 4),
+            "infraction_score": round(self.infraction_score, 6),
+            "driving_score": round(self.driving_score, 4),
+            "infractions": infs, "infraction_counts": counts_by_type(infs),
+            "outside_lanes_pct": round(self.outside_lanes_pct, 4),
+            "blocked_by": list(self.blocked_by),
+            "standing_since_t": self.still_since,
+            "end_t": self.end_t,
+            "progress_m": round(self.max_s, 3),
+            "distance_driven_m": round(self.distance_driven_m, 3),
+            "safety": self.safety.as_dict(),
         }

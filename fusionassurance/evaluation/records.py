@@ -27,3 +27,38 @@ def read_records(directory: Path) -> list[dict]:
         with open(p) as fh:
             out.append(json.load(fh))
     return out
+
+
+_VERSIONS: dict | None = None
+_PACKAGES = ("fusionassurance-sumo", "eclipse-sumo", "libsumo", "numpy", "scipy", "pandas", "pyarrow", "torch",
+             "casadi", "osqp", "ray")
+
+
+def software_versions() -> dict:
+    """Versions of what produced a record: Python, the packages that shape a
+    run, and the git commit of the tree (with '-dirty' when it has local
+    changes). Computed once per process."""
+    global _VERSIONS
+    if _VERSIONS is None:
+        import importlib.metadata as md
+        import platform
+        import subprocess
+
+        from ..paths import REPO_ROOT
+
+        out = {"python": platform.python_version()}
+        for name in _PACKAGES:
+            try:
+                out[name] = md.version(name)
+            except md.PackageNotFoundError:
+                out[name] = None
+        try:
+            commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True,
+                                    timeout=10).stdout.strip()
+            dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=REPO_ROOT,
+                                   capture_output=True, text=True, timeout=10).stdout.strip()
+            out["git_commit"] = commit + ("-dirty" if commit and dirty else "")
+        except (OSError, subprocess.SubprocessError):
+            out["git_commit"] = ""
+        _VERSIONS = out
+    return dict(_VERSIONS)

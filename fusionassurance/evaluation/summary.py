@@ -1,63 +1,185 @@
-"""Tables from a batch directory's records: per route and global."""
+"""Tables from a batch directory's records: one row per (agent, route, seed),
+then per agent in the paper's format (RC, IS, DS as plain means over route x
+seed, with their spread over seeds), success rate, infraction counts and
+per km, outcome counts, per town and per ability."""
 
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
+from .abilities import success_table
 from .records import read_records
+from .scoring import INFRACTION_TYPES, STATUSES, global_scores
 
-COLUMNS = ["route_id", "town", "seed", "density", "weather", "daylight", "route_length_m", "outcome",
-           "route_completion", "collisions", "collisions_at_fault", "sim_time_s", "mean_speed_mps", "wall_time_s"]
+COLUMNS = ["agent", "route_id", "town", "seed", "repetition", "density", "weather", "daylight", "route_length_m",
+           "status", "route_completion", "infraction_score", "driving_score", "infractions",
+           *INFRACTION_TYPES, "outside_lanes_pct", "completed_km", "min_ttc_s", "min_distance_m",
+           "drivable_area_compliant", "comfortable", "events", "events_passed", "sim_time_s", "wall_time_s"]
 
 
 def records_frame(records: list[dict]) -> pd.DataFrame:
     rows = []
     for r in records:
-        cols = r.get("collisions", [])
-        rows.append({
-            **{k: r.get(k) for k in COLUMNS if k not in ("collisions", "collisions_at_fault")},
-            "collisions": len(cols), "collisions_at_fault": sum(1 for c in cols if c.get("ego_at_fault")),
-        })
-    return pd.DataFrame(rows, columns=COLUMNS).sort_values(["route_id", "seed"]).reset_index(drop=True)
+        infs = r.get("infractions") or []
+        m = r.get("metrics") or {}
+        length = r.get("route_length_m") or 0.0
+        rc = float(r.get("route_completion") or 0.0)
+        row = {k: r.get(k) for k in ("agent", "route_id", "town", "seed", "repetition", "density", "weather",
+                                     "daylight", "route_length_m", "status", "route_completion",
+                                     "infraction_score", "driving_score", "outside_lanes_pct",
+                                     "sim_time_s", "wall_time_s")}
+        row.update({"infractions": len(infs), **{k: sum(1 for i in infs if i.get("type") == k) for k in INFRACTION_TYPES},
+                    "completed_km": rc / 100.0 * float(length) / 1000.0,
+                    "min_ttc_s": m.get("min_ttc_s"), "min_distance_m": m.get("min_distance_m"),
+                    "drivable_area_compliant": m.get("drivable_area_compliant"), "comfortable": m.get("comfortable"),
+                    "events": len(r.get("events") or []),
+                    "events_passed": sum(1 for e in r.get("events") or [] if e.get("success"))})
+        if row["repetition"] is None:
+            row["repetition"] = 0
+        rows.append(row)
+    df = pd.DataFrame(rows, columns=COLUMNS)
+    return df.sort_values(["agent", "route_id", "seed"]).reset_index(drop=True) if len(df) else df
 
 
-def global_summary(df: pd.DataFrame) -> dict:
-    """Plain means over (route, seed) pairs."""
+def _spread(df: pd.DataFrame, col: str) -> float:
+    """Standard deviation over repetitions of the per-repetition mean (0 with one repetition)."""
+    per_rep = df.groupby("repetition")[col].mean()
+    return float(per_rep.std(ddof=1)) if len(per_rep) > 1 else 0.0
+
+
+def group_summary(df: pd.DataFrame) -> dict:
+    """Scores and counts of one group of route records (an agent, a town)."""
     if df.empty:
         return {"n": 0}
+    recs = df.to_dict("records")
+    g = global_scores(recs)  # plain means over (route, seed): the leaderboard's rule
+    km = float(df["completed_km"].sum())
+    counts = {k: int(df[k].sum()) for k in INFRACTION_TYPES}
+    ttc = pd.to_numeric(df["min_ttc_s"], errors="coerce")
+    dist = pd.to_numeric(df["min_distance_m"], errors="coerce")
     return {
-        "n": int(len(df)),
-        "route_completion_mean": round(float(df["route_completion"].mean()), 3),
-        "completed_share": round(float((df["outcome"] == "completed").mean()), 4),
-        "collisions_total": int(df["collisions"].sum()),
-        "collisions_at_fault_total": int(df["collisions_at_fault"].sum()),
-        "outcomes": {k: int(v) for k, v in df["outcome"].value_counts().sort_index().items()},
-        "sim_time_s_total": round(float(df["sim_time_s"].fillna(0).sum()), 1),
-        "wall_time_s_total": round(float(df["wall_time_s"].fillna(0).sum()), 1),
+        "n": int(len(df)), "routes": int(df["route_id"].nunique()), "repetitions": int(df["repetition"].nunique()),
+        "route_completion": round(g["route_completion"], 3), "route_completion_std": round(_spread(df, "route_completion"), 3),
+        "infraction_score": round(g["infraction_score"], 4), "infraction_score_std": round(_spread(df, "infraction_score"), 4),
+        "driving_score": round(g["driving_score"], 3), "driving_score_std": round(_spread(df, "driving_score"), 3),
+        "success_rate": round(float(((df["status"] == "completed") & (df["infractions"] == 0)).mean()), 4),
+        "completed_km": round(km, 3),
+        "infractions": counts,
+        "infractions_per_km": {k: (round(v / km, 4) if km > 0 else None) for k, v in counts.items()},
+        "outcomes": {k: int(v) for k, v in df["status"].value_counts().sort_index().items()},
+        "min_ttc_s": None if ttc.isna().all() else round(float(ttc.min()), 3),
+        "min_distance_m": None if dist.isna().all() else round(float(dist.min()), 3),
+        "drivable_area_compliance": round(float(df["drivable_area_compliant"].fillna(False).astype(bool).mean()), 4),
+        "comfort_rate": round(float(df["comfortable"].fillna(False).astype(bool).mean()), 4),
+        "sim_time_s_total": round(float(pd.to_numeric(df["sim_time_s"], errors="coerce").fillna(0).sum()), 1),
+        "wall_time_s_total": round(float(pd.to_numeric(df["wall_time_s"], errors="coerce").fillna(0).sum()), 1),
     }
 
 
-def markdown_table(df: pd.DataFrame) -> str:
+def build_summary(records: list[dict]) -> dict:
+    """Everything summary.json holds: per agent, per agent x town, per
+    agent x ability and x event type."""
+    df = records_frame(records)
+    out: dict = {"n": int(len(df)), "agents": {}}
+    for agent in sorted(df["agent"].dropna().unique()) if len(df) else []:
+        part = df[df["agent"] == agent]
+        recs = [r for r in records if r.get("agent") == agent]
+        out["agents"][agent] = {
+            **group_summary(part),
+            "towns": {town: group_summary(part[part["town"] == town]) for town in sorted(part["town"].dropna().unique())},
+            "abilities": success_table(recs, "ability"),
+            "event_types": success_table(recs, "type"),
+        }
+    return out
+
+
+# ------------------------------------------------------------- markdown
+def _pm(mean, std, digits: int) -> str:
+    if mean is None:
+        return ""
+    return f"{mean:.{digits}f} ± {std:.{digits}f}" if std else f"{mean:.{digits}f}"
+
+
+def markdown_table(header: list[str], rows: list[list]) -> str:
     def fmt(v):
         if isinstance(v, float):
-            return f"{v:.2f}"
+            return "" if math.isnan(v) else f"{v:.3f}"
         return "" if v is None else str(v)
 
-    head = "| " + " | ".join(df.columns) + " |\n|" + "---|" * len(df.columns) + "\n"
-    return head + "".join("| " + " | ".join(fmt(v) for v in row) + " |\n" for row in df.itertuples(index=False))
+    head = "| " + " | ".join(header) + " |\n|" + "---|" * len(header) + "\n"
+    return head + "".join("| " + " | ".join(fmt(v) for v in row) + " |\n" for row in rows)
+
+
+def score_rows(groups: dict[str, dict]) -> list[list]:
+    """label -> group summary  =>  rows of the paper's table (+ success, outcomes)."""
+    rows = []
+    for label, g in groups.items():
+        if not g.get("n"):
+            continue
+        per_km = sum(v for v in g["infractions_per_km"].values() if v is not None) if g["completed_km"] else None
+        rows.append([label, g["n"], _pm(g["route_completion"], g["route_completion_std"], 3),
+                     _pm(g["infraction_score"], g["infraction_score_std"], 3),
+                     _pm(g["driving_score"], g["driving_score_std"], 3), f"{100 * g['success_rate']:.1f}%",
+                     f"{per_km:.3f}" if per_km is not None else "",
+                     ", ".join(f"{k} {v}" for k, v in g["outcomes"].items())])
+    return rows
+
+
+SCORE_HEADER = ["", "n", "RC", "IS", "DS", "success", "infractions/km", "outcomes"]
+
+
+def summary_markdown(summary: dict, title: str) -> str:
+    agents = summary["agents"]
+    md = f"# {title}\n\nRC, IS, DS: plain means over route x seed (± spread of the per-seed means when there are " \
+         f"several seeds); success: completed with no infraction.\n\n"
+    md += markdown_table(["agent", *SCORE_HEADER[1:]], score_rows(agents)) + "\n"
+    md += "## Infractions (count, per km)\n\n"
+    md += markdown_table(["agent", "km", *INFRACTION_TYPES],
+                         [[a, g["completed_km"], *[f"{g['infractions'][k]} ({g['infractions_per_km'][k] or 0:.3f})"
+                                                   for k in INFRACTION_TYPES]] for a, g in agents.items()]) + "\n"
+    md += "## Outcomes\n\n" + markdown_table(["agent", *STATUSES],
+                                             [[a, *[g["outcomes"].get(s, 0) for s in STATUSES]] for a, g in agents.items()]) + "\n"
+    md += "## Safety and comfort (nuPlan-style)\n\n" + markdown_table(
+        ["agent", "min TTC [s]", "min distance [m]", "drivable-area compliance", "comfortable routes"],
+        [[a, g["min_ttc_s"], g["min_distance_m"], f"{100 * g['drivable_area_compliance']:.1f}%",
+          f"{100 * g['comfort_rate']:.1f}%"] for a, g in agents.items()]) + "\n"
+    for key, name in (("abilities", "ability"), ("event_types", "event type")):
+        rows = [[a, k, v["events"], v["triggered"], v["passed"], f"{100 * v['success_rate']:.1f}%"]
+                for a, g in agents.items() for k, v in g[key].items()]
+        if rows:
+            md += f"## Per {name}\n\n" + markdown_table(["agent", name, "events", "triggered", "passed", "success"],
+                                                        rows) + "\n"
+    for a, g in agents.items():
+        md += f"## Per town: {a}\n\n" + markdown_table(["town", *SCORE_HEADER[1:]], score_rows(g["towns"])) + "\n"
+    return md
 
 
 def write_summary(out_dir: Path, title: str = "") -> dict:
-    """summary.csv, summary.md and summary.json next to the records."""
+    """summary.csv (one row per record), summary.md and summary.json next to
+    the records; returns the summary."""
     out_dir = Path(out_dir)
-    df = records_frame(read_records(out_dir))
-    glob = global_summary(df)
+    records = read_records(out_dir)
+    df = records_frame(records)
+    summary = build_summary(records)
     df.to_csv(out_dir / "summary.csv", index=False)
-    (out_dir / "summary.json").write_text(json.dumps(glob, indent=1, sort_keys=True) + "\n")
-    md = f"# {title or out_dir.name}\n\n" + markdown_table(df) + "\n## Global (means over route x seed)\n\n"
-    md += "".join(f"- {k}: {v}\n" for k, v in glob.items())
+    (out_dir / "summary.json").write_text(json.dumps(summary, indent=1, sort_keys=True, default=_json) + "\n")
+    md = summary_markdown(summary, title or out_dir.name)
+    md += "## Routes\n\n" + markdown_table(
+        ["agent", "route", "seed", "status", "RC", "IS", "DS", "infractions", "sim s"],
+        [[r.agent, r.route_id, r.seed, r.status, r.route_completion, r.infraction_score, r.driving_score,
+          r.infractions, r.sim_time_s] for r in df.itertuples()])
     (out_dir / "summary.md").write_text(md)
-    return glob
+    return summary
+
+
+def _json(v):
+    if isinstance(v, (np.integer,)):
+        return int(v)
+    if isinstance(v, (np.floating,)):
+        return float(v)
+    return str(v)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import os
 import time
 from pathlib import Path
 
@@ -30,7 +31,10 @@ def test_seeds_and_task_plan(tmp_path):
                                                                   ("b", 1004, 1)]
     assert tasks[1].record_path == str(tmp_path / "records" / "a__expert__s1004.json")
     assert tasks[1].trace_path == str(tmp_path / "traces" / "a__expert__s1004.parquet")
-    assert all(t.density == 0.5 for t in tasks)
+    assert all(t.density == 0.5 for t in tasks) and all(t.fcd_path is None for t in tasks)
+    two = batch.plan_tasks([spec], "expert,oracle-pid,expert", 1, None, tmp_path, fcd=True)
+    assert [(t.agent, t.seed) for t in two] == [("expert", 4), ("oracle-pid", 4)]
+    assert two[1].fcd_path == str(tmp_path / "fcd" / "a__oracle-pid__s4.fcd.xml.gz")
     assert all(t.trace_path is None for t in batch.plan_tasks([spec], "expert", 1, None, tmp_path, traces=False))
     assert not batch.expected_complete(tasks)
 
@@ -57,14 +61,16 @@ def test_crash_and_hang_are_recorded_and_other_routes_kept(tmp_path):
     assert batch.expected_complete(tasks)
     recs = {json.loads(Path(t.record_path).read_text())["route_id"]: json.loads(Path(t.record_path).read_text())
             for t in tasks}
-    assert recs["good"]["outcome"] == "completed" and recs["good"]["route_completion"] == 100.0
-    assert recs["crash"]["outcome"] == "error"
+    assert recs["good"]["status"] == "completed" and recs["good"]["route_completion"] == 100.0
+    assert recs["good"]["wall_split_s"]["real_time_factor"] > 1.0
+    assert recs["crash"]["status"] == "failed"
     assert recs["crash"]["error"] == "worker process died (exit code 7)"
     assert recs["crash"]["agent"] == "test_crasher" and recs["crash"]["route_completion"] == 0.0
-    assert recs["hang"]["outcome"] == "error"
+    assert recs["crash"]["driving_score"] == 0.0
+    assert recs["hang"]["status"] == "failed"
     assert recs["hang"]["error"] == "killed after 6 s wall time"
     assert 6.0 <= wall < 60.0
-    assert len(lines) == 3 and any("crash seed 4: error" in l for l in lines)
+    assert len(lines) == 3 and any("crash test_crasher seed 4: failed" in l for l in lines)
 
 
 def test_error_record_town_matches_episode_record_town(tmp_path):
@@ -74,4 +80,63 @@ def test_error_record_town_matches_episode_record_town(tmp_path):
     net.write_text("<net/>")
     spec = dataclasses.replace(_spec("u"), town=None, net=str(net))
     task = batch.plan_tasks([spec], "expert", 1, None, tmp_path)[0]
-    assert batch._error_record(task, "boom")["town"] == town_for_net(net, 1000.0).name == "mynet"
+    assert batch.error_record(task, "boom")["town"] == town_for_net(net, 1000.0).name == "mynet"
+
+
+def test_resume_reruns_failed_missing_and_stale_records_only(tmp_path):
+    a, b, c, d = (_spec(x) for x in "abcd")
+    tasks = batch.plan_tasks([a, b, c, d], "expert", 1, None, tmp_path, traces=False)
+    for t, status in zip(tasks[:3], ["completed", "failed", "blocked"]):
+        Path(t.record_path).parent.mkdir(parents=True, exist_ok=True)
+        Path(t.record_path).write_text(json.dumps({"status": status, "agent": "expert", "seed": 4, "density": 0.0}))
+    Path(tasks[2].record_path).write_text(Path(tasks[2].record_path).read_text().replace("0.0", "1.0"))  # other density
+    assert [batch.finished(t) for t in tasks] == [True, False, False, False]
+    assert [t.spec.id for t in batch.to_run(tasks)] == ["b", "c", "d"]
+    assert len(batch.to_run(tasks, overwrite=True)) == 4
+    Path(tasks[0].record_path).write_text("{ half a reco")  # a torn file (not from our atomic writes) reruns
+    assert not batch.finished(tasks[0])
+
+
+def test_error_record_has_the_full_schema():
+    spec = _spec("ev", events=[{"type": "cut_in", "at_m": 50.0}])
+    task = batch.plan_tasks([spec], "expert", 1, None, Path("/nonexistent"))[0]
+    rec = batch.error_record(task, "boom")
+    assert rec["status"] == "failed" and rec["reason"] == rec["error"] == "boom"
+    assert (rec["route_completion"], rec["infraction_score"], rec["driving_score"]) == (0.0, 1.0, 0.0)
+    assert rec["events"] == [{"id": "cut_in_0", "type": "cut_in", "ability": "merging", "trigger_m": 50.0,
+                              "triggered_t": None, "actors": [], "success": False, "why": "route failed"}]
+
+
+@pytest.fixture(scope="module")
+def local_ray():
+    """A small Ray on this machine; its workers find the test agents module."""
+    ray = pytest.importorskip("ray")
+    here = str(Path(__file__).resolve().parent)
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False, configure_logging=False,
+             runtime_env={"env_vars": {"PYTHONPATH": os.pathsep.join([here, os.environ.get("PYTHONPATH", "")])}})
+    yield ray
+    ray.shutdown()
+
+
+def test_ray_backend_runs_the_batch_with_crash_isolation(local_ray, tmp_path):
+    good, crash = _spec("good"), _spec("crash")
+    tasks = (batch.plan_tasks([good], "expert", 1, None, tmp_path)
+             + batch.plan_tasks([crash], "test_crasher", 1, None, tmp_path, traces=False))
+    lines: list[str] = []
+    batch.run_ray(tasks, workers=2, route_wall_s=120.0, progress=lines.append)
+    assert batch.expected_complete(tasks)
+    recs = {t.spec.id: json.loads(Path(t.record_path).read_text()) for t in tasks}
+    assert recs["good"]["status"] == "completed" and recs["good"]["driving_score"] == 100.0
+    assert recs["good"]["host"]
+    assert Path(tasks[0].trace_path).stat().st_size > 1000  # the trace came back from the worker
+    assert recs["crash"]["status"] == "failed" and "died" in recs["crash"]["error"]
+    # the same record as the local backend gives (the run is deterministic)
+    local = batch.execute(dataclasses.replace(tasks[0], trace_path=None))
+    skip = {"wall_time_s", "wall_split_s", "host"}
+    assert {k: v for k, v in local.items() if k not in skip} == {k: v for k, v in recs["good"].items() if k not in skip}
+    # resume on Ray: the finished record stays, the failed one reruns
+    before = Path(tasks[0].record_path).read_text()
+    again: list[str] = []
+    assert [r["route_id"] for r in batch.run_ray(tasks, workers=2, progress=again.append)] == ["crash"]
+    assert again[0] == "1 record(s) finished already; running 1"
+    assert Path(tasks[0].record_path).read_text() == before

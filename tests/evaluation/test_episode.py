@@ -9,9 +9,10 @@ import pandas as pd
 import pytest
 
 import batch_test_agents  # noqa: F401  (registers test_raiser)
-from fusionassurance.evaluation.episode import TRACE_COLUMNS, run_episode, setup_route, trace_digest
+from fusionassurance.evaluation.episode import (TRACE_COLUMNS, WALL_FIELDS, run_episode, setup_route,
+                                                trace_digest)
 from fusionassurance.evaluation.records import read_records, record_name, write_json_atomic
-from fusionassurance.evaluation.summary import COLUMNS, global_summary, records_frame, write_summary
+from fusionassurance.evaluation.summary import COLUMNS, build_summary, records_frame, write_summary
 from fusionassurance.world.route import parse_route
 
 
@@ -31,18 +32,19 @@ def test_setup_route(short_setup, town01_net):
 def test_expert_completes_short_route_with_trace(short_setup, tmp_path):
     trace_path = tmp_path / "t.parquet"
     rec = run_episode(short_setup, "expert", seed=3, density=0.0, trace_path=trace_path)
-    assert rec["outcome"] == "completed", rec
-    assert rec["route_completion"] == 100.0
-    assert rec["error"] is None and rec["collisions"] == []
+    assert rec["status"] == "completed", rec
+    assert rec["route_completion"] == 100.0 and rec["infraction_score"] == 1.0 and rec["driving_score"] == 100.0
+    assert rec["error"] is None and rec["infractions"] == []
     assert rec["density"] == 0.0  # the argument overrides the route's 1.0
     assert rec["route_length_m"] == pytest.approx(short_setup.route.length_m, abs=1e-3)
     assert rec["sim_time_s"] == pytest.approx(rec["steps"] * 0.05)
     # well inside the timeout (0.8 s/m + 5 s), at a sensible speed
     assert rec["sim_time_s"] < 0.8 * rec["route_length_m"] + 5.0
-    assert 3.0 < rec["mean_speed_mps"] < 14.0
+    assert 3.0 < rec["metrics"]["mean_speed_mps"] < 14.0
     df = pd.read_parquet(trace_path)
-    assert tuple(df.columns) == TRACE_COLUMNS
-    assert trace_digest(df.to_numpy()) == rec["trace_sha256"]
+    assert tuple(df.columns[:len(TRACE_COLUMNS)]) == TRACE_COLUMNS
+    assert {"speed_limit_mps", "lane_id", "wall_agent_ms", "dbg_v_des", "dbg_reason"} <= set(df.columns)
+    assert trace_digest(df[list(TRACE_COLUMNS)].to_numpy()) == rec["trace_sha256"]
     t = df["t"].to_numpy()
     assert np.allclose(np.diff(t), 0.1)  # the agent acts at 10 Hz
     assert t[-1] <= rec["sim_time_s"]
@@ -55,7 +57,7 @@ def test_expert_completes_short_route_with_trace(short_setup, tmp_path):
 
 def test_agent_exception_is_recorded_not_raised(short_setup):
     rec = run_episode(short_setup, "test_raiser", seed=3, density=0.0)
-    assert rec["outcome"] == "error"
+    assert rec["status"] == "failed"
     assert rec["error"].startswith("RuntimeError: agent bug at t=1")
     assert "Traceback" in rec["error"]
     assert rec["sim_time_s"] == pytest.approx(1.0)
@@ -63,7 +65,7 @@ def test_agent_exception_is_recorded_not_raised(short_setup):
     # the world was closed: the next episode in this process starts fine
     rec2 = run_episode(short_setup, "expert", seed=3, density=0.0, max_sim_s=2.0)
     assert rec2["sim_time_s"] == pytest.approx(2.0)
-    assert "max_sim_s" in rec2["reason"] and rec2["outcome"] != "completed"
+    assert "max_sim_s" in rec2["reason"] and rec2["status"] == "stopped"
 
 
 def test_records_atomic_write_and_read(tmp_path):
@@ -77,30 +79,54 @@ def test_records_atomic_write_and_read(tmp_path):
     assert read_records(tmp_path) == [{"x": 1}, {"a": [1], "b": 3}]  # sorted by file name
 
 
-def _rec(route_id, seed, outcome, rc, collisions=(), **kw):
-    return {"route_id": route_id, "town": "town01", "seed": seed, "density": 1.0, "weather": "clear",
-            "daylight": "noon", "route_length_m": 500.0, "outcome": outcome, "route_completion": rc,
-            "collisions": list(collisions), "sim_time_s": 10.0, "mean_speed_mps": 5.0, "wall_time_s": 1.0, **kw}
+def _rec(agent, route_id, seed, status, rc, is_, infractions=(), rep=0, town="town01", **kw):
+    return {"agent": agent, "route_id": route_id, "town": town, "seed": seed, "repetition": rep, "density": 1.0,
+            "weather": "clear", "daylight": "noon", "route_length_m": 500.0, "status": status,
+            "route_completion": rc, "infraction_score": is_, "driving_score": rc * is_,
+            "infractions": [{"type": t, "t": 1.0} for t in infractions], "sim_time_s": 10.0, "wall_time_s": 1.0,
+            "metrics": {"min_ttc_s": 2.0, "min_distance_m": 1.0, "drivable_area_compliant": True,
+                        "comfortable": True}, **kw}
 
 
 def test_summary_tables(tmp_path):
-    recs = [_rec("b", 0, "completed", 100.0, [{"ego_at_fault": True}, {"ego_at_fault": False}]),
-            _rec("a", 1000, "blocked", 40.0), _rec("a", 0, "error", 0.0, wall_time_s=None)]
+    recs = [_rec("expert", "b", 0, "completed", 100.0, 0.6, ["collision_vehicle"]),
+            _rec("expert", "a", 1000, "blocked", 40.0, 1.0, rep=1),
+            _rec("expert", "a", 0, "completed", 100.0, 1.0),
+            _rec("expert", "b", 1000, "failed", 0.0, 1.0, rep=1, wall_time_s=None),
+            _rec("other", "a", 0, "completed", 100.0, 0.7, ["red_light"], town="town02",
+                 events=[{"id": "e", "type": "cut_in", "ability": "merging", "triggered_t": 3.0, "success": True}])]
     df = records_frame(recs)
     assert list(df.columns) == COLUMNS
-    assert list(zip(df["route_id"], df["seed"])) == [("a", 0), ("a", 1000), ("b", 0)]
-    assert list(df["collisions"]) == [0, 0, 2] and list(df["collisions_at_fault"]) == [0, 0, 1]
-    g = global_summary(df)
-    assert g["n"] == 3
-    assert g["route_completion_mean"] == pytest.approx(140.0 / 3, abs=1e-3)
-    assert g["completed_share"] == pytest.approx(1 / 3, abs=1e-4)
-    assert g["collisions_total"] == 2 and g["collisions_at_fault_total"] == 1
-    assert g["outcomes"] == {"blocked": 1, "completed": 1, "error": 1}
-    assert g["wall_time_s_total"] == pytest.approx(2.0)
-    assert global_summary(records_frame([])) == {"n": 0}
+    assert list(zip(df["agent"], df["route_id"], df["seed"])) == [("expert", "a", 0), ("expert", "a", 1000),
+                                                                  ("expert", "b", 0), ("expert", "b", 1000),
+                                                                  ("other", "a", 0)]
+    assert list(df["collision_vehicle"]) == [0, 0, 1, 0, 0] and list(df["red_light"]) == [0, 0, 0, 0, 1]
+    s = build_summary(recs)
+    e = s["agents"]["expert"]
+    assert e["n"] == 4 and e["routes"] == 2 and e["repetitions"] == 2
+    # plain means over route x seed
+    assert e["route_completion"] == pytest.approx(60.0)
+    assert e["infraction_score"] == pytest.approx(0.9)
+    assert e["driving_score"] == pytest.approx((60.0 + 40.0 + 100.0 + 0.0) / 4)
+    # spread: the per-repetition means are DS 80 (rep 0) and 20 (rep 1)
+    assert e["driving_score_std"] == pytest.approx(np.std([80.0, 20.0], ddof=1), abs=1e-3)
+    assert e["success_rate"] == pytest.approx(0.25)  # one route completed with no infraction
+    assert e["outcomes"] == {"blocked": 1, "completed": 2, "failed": 1}
+    km = (1.0 + 0.4 + 1.0) * 0.5
+    assert e["completed_km"] == pytest.approx(km)
+    assert e["infractions"]["collision_vehicle"] == 1
+    assert e["infractions_per_km"]["collision_vehicle"] == pytest.approx(1 / km, abs=1e-4)
+    assert set(e["towns"]) == {"town01"}
+    o = s["agents"]["other"]
+    assert o["abilities"] == {"merging": {"events": 1, "triggered": 1, "passed": 1, "success_rate": 1.0}}
+    assert set(o["towns"]) == {"town02"}
+    assert build_summary([]) == {"n": 0, "agents": {}}
     for r in recs:
-        write_json_atomic(tmp_path / "records" / f"{r['route_id']}_{r['seed']}.json", r)
+        write_json_atomic(tmp_path / "records" / f"{r['agent']}_{r['route_id']}_{r['seed']}.json", r)
     out = write_summary(tmp_path, title="t")
-    assert out == g
-    assert (tmp_path / "summary.md").read_text().startswith("# t\n")
-    assert pd.read_csv(tmp_path / "summary.csv")["route_id"].tolist() == ["a", "a", "b"]
+    assert out["agents"]["expert"]["driving_score"] == e["driving_score"]
+    md = (tmp_path / "summary.md").read_text()
+    assert md.startswith("# t\n")
+    assert "| expert | 4 | 60.000 ± " in md and "| other | 1 | 100.000 | 0.700 | 70.000 | 0.0% |" in md
+    assert "## Per ability" in md and "## Per town: expert" in md
+    assert pd.read_csv(tmp_path / "summary.csv")["route_id"].tolist() == ["a", "a", "b", "b", "a"]

@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from fusionassurance.evaluation.monitor import (BLOCKED, COMPLETED, DEVIATION, ERROR, TIMEOUT, MonitorConfig,
+from fusionassurance.evaluation.monitor import (BLOCKED, COMPLETED, DEVIATED, FAILED, TIMEOUT, MonitorConfig,
                                                 RouteMonitor)
 from fusionassurance.world.observation import Actor, EgoState
 
@@ -34,11 +34,13 @@ def test_route_completion_monotone_and_100_at_end():
     assert all(b >= a for a, b in zip(rcs, rcs[1:]))
     assert rcs[130] == pytest.approx(60.0)  # still the max reached, not the current 100 m
     assert rcs[-1] == pytest.approx(98.0)
-    # the end counts within min(10 m, 1 % + 1 m) = 3 m of a 200 m route
-    assert m.update(20.0, ego(197.5), 197.5, 0.0, []) == COMPLETED
+    # the end counts once RC > 99 % and within 10 m of it: 2 m of a 200 m route
+    assert m.update(19.95, ego(197.5), 197.5, 0.0, []) is None
+    assert m.update(20.0, ego(198.1), 198.1, 0.0, []) == COMPLETED
     assert m.route_completion == 100.0
     d = m.as_dict()
-    assert d["outcome"] == COMPLETED and d["route_completion"] == 100.0 and d["collisions"] == []
+    assert d["status"] == COMPLETED and d["route_completion"] == 100.0 and d["infractions"] == []
+    assert d["infraction_score"] == 1.0 and d["driving_score"] == 100.0 and d["end_t"] == 20.0
     # finished: later updates change nothing
     assert m.update(21.0, ego(0.0), 0.0, 50.0, []) == COMPLETED
     assert m.outcome == COMPLETED
@@ -176,17 +178,17 @@ def test_deviation_beyond_30_m():
     m = RouteMonitor(500.0)
     assert m.update(1.0, ego(0.0), 10.0, 29.9, []) is None
     assert m.update(1.05, ego(0.0), 10.0, -29.99, []) is None
-    assert m.update(1.1, ego(0.0), 10.0, -30.5, []) == DEVIATION
+    assert m.update(1.1, ego(0.0), 10.0, -30.5, []) == DEVIATED
     assert "30.5 m" in m.reason
     assert m.route_completion == pytest.approx(2.0)
 
 
 def test_fail_and_config():
     m = RouteMonitor(500.0, MonitorConfig(deviation_m=5.0))
-    assert m.update(1.0, ego(0.0), 0.0, 6.0, []) == DEVIATION
+    assert m.update(1.0, ego(0.0), 0.0, 6.0, []) == DEVIATED
     m2 = RouteMonitor(500.0)
-    assert m2.fail("SUMO died") == ERROR
-    assert m2.as_dict()["outcome"] == ERROR and m2.as_dict()["reason"] == "SUMO died"
+    assert m2.fail("SUMO died") == FAILED
+    assert m2.as_dict()["status"] == FAILED and m2.as_dict()["reason"] == "SUMO died"
 
 
 def test_wide_actor_overlap_detected():

@@ -1,0 +1,32 @@
+"""`runner.py bench sim`: how fast the closed loop runs on one fixed route,
+and where a step's wall time goes (SUMO, observation, agent, scoring)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from ..paths import ROUTES_DIR
+from ..world.route import load_routes, select_routes
+from .episode import run_episode, setup_route
+
+
+def bench_sim(route_id: str = "town01_01", agent: str = "expert", density: float = 1.0, sim_s: float = 60.0,
+              seed: int | None = None, scenarios: str | Path = ROUTES_DIR) -> dict:
+    spec = select_routes(load_routes(scenarios), route_id)[0]
+    setup = setup_route(spec)
+    prof: dict = {}
+    rec = run_episode(setup, agent, spec.seed if seed is None else seed, density, max_sim_s=sim_s, profile=prof)
+    parts = ("sumo_s", "observation_s", "agent_s", "scoring_s")
+    wall = prof["wall_s"]
+    loop = sum(prof[k] for k in parts)
+    steps = max(prof["steps"], 1)
+    return {
+        "route": spec.id, "agent": agent, "density": density, "seed": rec["seed"], "status": rec["status"],
+        "sim_s": prof["sim_s"], "wall_s": wall, "real_time_factor": prof["real_time_factor"],
+        "steps": prof["steps"], "agent_steps": prof["agent_steps"],
+        "split_s": {k[:-2]: prof[k] for k in parts} | {"setup_and_other": round(wall - loop, 4)},
+        "split_share": {k[:-2]: round(prof[k] / wall, 4) for k in parts},
+        "per_step_ms": {k[:-2]: round(1e3 * prof[k] / steps, 4) for k in parts},
+        "per_agent_step_ms": {k[:-2]: round(1e3 * prof[k] / max(prof["agent_steps"], 1), 4)
+                              for k in ("observation_s", "agent_s")},
+    }

@@ -224,7 +224,7 @@ class OutsideLanesRule:
 
     def classify(self, ego: EgoState) -> str:
         q = self.cars.query(ego.cx, ego.cy)
-        if q.edge_gap_m > self.cfg.lane_tolerance_m:
+        if q.edge_gap_m > self.cfg.lane_tolerance_m + 1e-3:  # 1 mm: a driver held exactly at the limit is inside
             self._wrong = False
             return OFF_ROAD
         if q.edge_gap_m > 0.0:

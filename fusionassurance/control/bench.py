@@ -80,7 +80,167 @@ def run_benchmark(n_steps: int = 200, seed: int = 0, presets: list[str] | None =
     return out
 
 
-if __name__ == "__main__":  # pragma: no cover
-    import json
 
-    print(json.dumps(run_benchmark(), indent=2))
+
+# ------------------------------------------------------------ MPC solvers
+def mpc_benchmark_scenes(seed: int = 0) -> list[tuple[ScriptedScene, float]]:
+    """(scene, duration [s]) for the solver benchmark: straight road, a
+    20 m-radius curve, a parked car half in the lane (avoidance), a slower
+    leader (following) and a busy street whose BEV map holds more objects
+    than the solver has slots, so all of them are filled (parked cars on
+    both kerbs, a crowd on both pavements, oncoming traffic, a cyclist).
+    Positions jittered by ``seed``."""
+    rng = np.random.default_rng(seed)
+    j = lambda s: float(rng.normal(0.0, s))  # noqa: E731
+    busy = []
+    for k in range(12):  # parked cars, both kerbs
+        busy.append(ScriptedActor(6.0 + 7.0 * k + j(0.5), (4.2 if k % 2 else -4.2) + j(0.1), j(0.05)))
+    for k in range(30):  # a crowd on both pavements, two files each, walking both ways
+        for y in (-8.5, -6.5, 6.5, 8.5):
+            busy.append(ScriptedActor(2.0 * k + j(0.3), y + j(0.2), 0.0 if y > 0 else math.pi, 0.6, 0.6,
+                                      max(0.0, 1.2 + j(0.2)), "pedestrian"))
+    for k in range(3):  # oncoming cars in the opposite lane
+        busy.append(ScriptedActor(30.0 + 25.0 * k + j(1.0), 3.5, math.pi, speed=5.0))
+    busy.append(ScriptedActor(20.0 + j(1.0), -1.0, 0.0, 1.8, 0.7, 4.0, "bicycle"))  # a cyclist ahead
+    return [
+        (ScriptedScene(straight_route(), start_speed_mps=5.0, name="straight"), 6.0),
+        (ScriptedScene(curve_route(20.0), start_speed_mps=5.0, name="curve"), 8.0),
+        (ScriptedScene(straight_route(), start_speed_mps=6.0, name="avoidance",
+                       actors=[ScriptedActor(28.0 + j(1.0), 1.2 + j(0.1), 0.0)]), 8.0),
+        (ScriptedScene(straight_route(200.0), start_speed_mps=6.0, name="lead_vehicle",
+                       actors=[ScriptedActor(20.0 + j(1.0), 0.0, 0.0, speed=3.0)]), 8.0),
+        (ScriptedScene(straight_route(200.0), start_speed_mps=5.0, name="busy_street", actors=busy), 8.0),
+    ]
+
+
+def record_mpc_problems(cfg, scenes: list[tuple[ScriptedScene, float]]) -> list[tuple[str, tuple, dict]]:
+    """Drive the MPC controller ``cfg`` closed loop on the scenes and record
+    every solve's arguments: [(scene name, args, kwargs), ...]."""
+    from .safety_controller import MpcController
+    from .scripted import run_closed_loop
+
+    problems: list[tuple[str, tuple, dict]] = []
+    for scene, duration in scenes:
+        ctrl = MpcController(cfg)
+        solve = ctrl.problem.solve
+
+        def recording(*args, _solve=solve, _name=scene.name, **kwargs):
+            problems.append((_name, tuple(np.array(a, dtype=np.float64, copy=True) for a in args), dict(kwargs)))
+            return _solve(*args, **kwargs)
+
+        ctrl.problem.solve = recording
+        run_closed_loop(ctrl, scene, duration)
+    return problems
+
+
+def _violation(problem, sol, args, kwargs) -> float:
+    """Largest bound / rate violation of a solution's inputs and speeds."""
+    spec = problem.spec
+    p = spec.vehicle
+    u = np.asarray(sol.u)
+    if not np.isfinite(u).all():
+        return math.inf
+    hi_a = p.accel_max_mps2 if kwargs.get("accel_max_mps2") is None else max(kwargs["accel_max_mps2"],
+                                                                              p.accel_min_mps2)
+    v = args[0][StateIndex.VX] + spec.dt_s * np.cumsum(u[:, 0])
+    parts = [p.accel_min_mps2 - u[:, 0], u[:, 0] - hi_a, np.abs(u[:, 1]) - p.steer_max_rad,
+             np.abs(np.diff(u[:, 0])) - spec.accel_rate_max, np.abs(np.diff(u[:, 1])) - spec.steer_rate_max,
+             -v, v - p.speed_max_mps]
+    return float(max(0.0, max(float(np.max(q)) for q in parts)))
+
+
+def run_mpc_benchmark(preset: str = "mpc_pf", steps: int = 20, obstacles: int = 20, seed: int = 0,
+                      repeats: int = 3) -> dict:
+    """IPOPT (the reference) and the fast solver (``sqp_fast``) on the same
+    recorded closed-loop problem sequence, in this process.
+
+    The sequence is recorded by driving the preset (with IPOPT, horizon
+    ``steps``, ``obstacles`` slots) on ``mpc_benchmark_scenes``; then each
+    solver solves it in order, warm-started from its own previous solution
+    (reset at every scene), ``repeats`` times; a problem's time is its
+    median over the repeats. Costs are the NLP's objective evaluated the
+    same way for both (inputs -> states by eq. (1)), so ``cost_gap`` =
+    mean over problems of (J_fast - J_ipopt) / max(|J_ipopt|, 1) (positive:
+    the fast solver is worse)."""
+    import dataclasses
+
+    from .config import load_preset
+    from .fast_mpc import FastMpcProblem
+    from .mpc import MpcProblem, MpcProblemSpec
+    from .vehicle_model import VehicleParams
+
+    cfg = load_preset(preset)
+    cfg = dataclasses.replace(
+        cfg, horizon=dataclasses.replace(cfg.horizon, steps=steps),
+        potential_field=dataclasses.replace(cfg.potential_field, max_obstacles=obstacles),
+        solver=dataclasses.replace(cfg.solver, name="ipopt", max_time_ms=math.inf))
+    vehicle = VehicleParams()
+    scenes = mpc_benchmark_scenes(seed)
+    problems = record_mpc_problems(cfg, scenes)
+    spec = MpcProblemSpec.from_config(cfg, vehicle)
+    t0 = time.perf_counter()
+    fast = FastMpcProblem(dataclasses.replace(spec, solver="sqp_fast"))
+    build_s = time.perf_counter() - t0
+    ipopt = MpcProblem(spec)
+    solvers = {"ipopt": ipopt, "fast": fast}
+    times = {k: np.zeros((repeats, len(problems))) for k in solvers}
+    sols: dict[str, list] = {k: [None] * len(problems) for k in solvers}
+    for r in range(repeats):
+        for key, solver in solvers.items():
+            last_scene = None
+            for i, (scene, args, kwargs) in enumerate(problems):
+                if scene != last_scene:
+                    solver.reset()
+                    last_scene = scene
+                sol = solver.solve(*args, **kwargs)
+                times[key][r, i] = sol.solve_time_ms
+                if r == 0:
+                    sols[key][i] = sol
+    med = {k: np.median(v, axis=0) for k, v in times.items()}
+    j_ip = np.array([fast.cost(s.u, *p[1][:6]) for s, p in zip(sols["ipopt"], problems)])
+    j_fa = np.array([fast.cost(s.u, *p[1][:6]) for s, p in zip(sols["fast"], problems)])
+    rel = (j_fa - j_ip) / np.maximum(np.abs(j_ip), 1.0)
+    viol = {k: np.array([_violation(solvers[k], s, p[1], p[2]) for s, p in zip(sols[k], problems)])
+            for k in solvers}
+    rows = np.array([p[1][4] for p in problems])  # (P, slots, 7)
+    filled = (rows[:, :, 6] > 0).sum(axis=1) if rows.ndim == 3 and rows.shape[1] else np.zeros(len(problems))
+    u0_diff = np.array([np.abs(a.u0 - b.u0).max() for a, b in zip(sols["ipopt"], sols["fast"])])
+    per_scene = {}
+    for scene, _ in scenes:
+        idx = np.array([i for i, p in enumerate(problems) if p[0] == scene.name])
+        per_scene[scene.name] = {
+            "n": int(len(idx)), "ipopt_median_ms": float(np.median(med["ipopt"][idx])),
+            "fast_median_ms": float(np.median(med["fast"][idx])), "fast_p99_ms": float(np.percentile(med["fast"][idx], 99)),
+            "cost_gap": float(np.mean(rel[idx])), "obstacles_filled_mean": float(np.mean(filled[idx]))}
+    ipopt_median, fast_median = float(np.median(med["ipopt"])), float(np.median(med["fast"]))
+    return {
+        "preset": preset, "horizon_steps": steps, "horizon_dt_s": cfg.horizon.dt_s, "obstacle_slots": obstacles,
+        "obstacles_filled_mean": float(np.mean(filled)), "obstacles_filled_max": int(np.max(filled)),
+        "n_problems": len(problems), "repeats": repeats, "seed": seed,
+        "ipopt_median_ms": ipopt_median, "ipopt_p99_ms": float(np.percentile(med["ipopt"], 99)),
+        "fast_median_ms": fast_median, "fast_p99_ms": float(np.percentile(med["fast"], 99)),
+        "fast_max_ms": float(np.max(med["fast"])), "speedup": ipopt_median / fast_median,
+        "cost_gap": float(np.mean(rel)), "cost_gap_p95": float(np.percentile(rel, 95)),
+        "cost_gap_max": float(np.max(rel)), "cost_gap_aggregate": float((j_fa.sum() - j_ip.sum()) / j_ip.sum()),
+        "fast_worse_than_1pct_share": float(np.mean(rel > 0.01)),
+        "first_input_max_abs_diff": float(np.max(u0_diff)),
+        "ipopt_success_share": float(np.mean([s.success for s in sols["ipopt"]])),
+        "fast_success_share": float(np.mean([s.success for s in sols["fast"]])),
+        "ipopt_max_violation": float(np.max(viol["ipopt"])), "fast_max_violation": float(np.max(viol["fast"])),
+        "ipopt_iterations_mean": float(np.mean([s.iterations for s in sols["ipopt"]])),
+        "fast_iterations_mean": float(np.mean([s.iterations for s in sols["fast"]])),
+        "fast_iterations_max": int(np.max([s.iterations for s in sols["fast"]])),
+        "fast_solver": "sqp_fast: condensed SQP, generated C, unconstrained Newton step or DAQP active set (OSQP as backup)", "fast_codegen": fast.codegen_status,
+        "fast_build_s": build_s, "per_scene": per_scene,
+        "machine": platform.processor() or platform.machine(), "python": platform.python_version(),
+        "targets": {"fast_median_ms": 2.0, "fast_p99_ms": 8.0, "speedup": 5.0, "cost_gap": 0.01},
+    }
+
+
+if __name__ == "__main__":  # pragma: no cover
+    # python -m fusionassurance.control.bench [controller|mpc]  (JSON on stdout)
+    import json
+    import sys
+
+    which = sys.argv[1] if len(sys.argv) > 1 else "controller"
+    print(json.dumps(run_mpc_benchmark() if which == "mpc" else run_benchmark(), indent=2))

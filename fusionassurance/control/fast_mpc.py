@@ -14,8 +14,11 @@ exact). What makes it fast:
   B_k E_k) in one pass;
 * **constant constraints**: every bound of the problem (inputs, input
   rates, 0 <= vx <= v_max, where vx_k = vx_0 + dt sum a_j) is linear in U,
-  so each step is a small dense QP with a fixed constraint matrix, solved
-  by OSQP (factorisation updated in place, warm-started);
+  so each step is a small dense QP (2N variables) with a fixed constraint
+  matrix: when the Newton step -H^-1 g (Cholesky) satisfies every bound it
+  is the QP's solution (most steps); otherwise DAQP (a dense active-set
+  solver, exact; its point is checked for stationarity), with OSQP as the
+  backup;
 * **generated code**: casadi writes the functions as C, compiled once with
   the system compiler and cached (``codegen.compiled``);
 * **warm start**: the shifted previous solution (as for IPOPT), so a closed
@@ -270,9 +273,56 @@ class FastMpcProblem:
         P0 = sp.csc_matrix((np.ones(len(order)), (self._triu_rows, self._triu_cols)), shape=(self.n_u, self.n_u))
         self._qp = osqp.OSQP()
         self._qp.setup(P0, np.zeros(self.n_u), self._C, -np.ones(self._C.shape[0]), np.ones(self._C.shape[0]),
-                       verbose=False, eps_abs=1e-7, eps_rel=1e-7, max_iter=2000, polishing=True,
+                       verbose=False, eps_abs=1e-4, eps_rel=1e-4, max_iter=4000, polishing=True,
                        polish_refine_iter=5, adaptive_rho=True, warm_starting=True, check_termination=10)
+        self._setup_active_set()
         self._warm: np.ndarray | None = None
+
+    def _setup_active_set(self) -> None:
+        """DAQP (dense active-set, exact) through casadi for the steps that
+        touch a bound: the inputs' box as simple bounds, rates and speeds as
+        rows of a constant matrix; called on numpy buffers."""
+        nu = self.n_u
+        rows = self._C[nu:].tocsc()
+        self._C_rows_T = rows.T.tocsr()
+        a_dm = ca.DM(rows)
+        self._as_fn = ca.conic("fmpc_qp", "daqp", {"h": ca.Sparsity.dense(nu, nu), "a": a_dm.sparsity()},
+                               {"error_on_fail": False})
+        self._as_h = np.zeros((nu, nu), order="F")
+        self._as_g, self._as_lbx, self._as_ubx = np.zeros(nu), np.zeros(nu), np.zeros(nu)
+        self._as_a = np.asarray(a_dm.nonzeros(), dtype=np.float64)
+        m = rows.shape[0]
+        self._as_lba, self._as_uba = np.zeros(m), np.zeros(m)
+        self._as_x0, self._as_lamx, self._as_lama = np.zeros(nu), np.zeros(nu), np.zeros(m)
+        self._as_x, self._as_cost = np.zeros(nu), np.zeros(1)
+        self._as_lam_a_out, self._as_lam_x_out = np.zeros(m), np.zeros(nu)
+        buf, ev = self._as_fn.buffer()
+        for i, arr in enumerate((self._as_h, self._as_g, self._as_a, self._as_lba, self._as_uba, self._as_lbx,
+                                 self._as_ubx, self._as_x0, self._as_lamx, self._as_lama)):
+            buf.set_arg(i, memoryview(arr.reshape(-1, order="A")))
+        for i, arr in enumerate((self._as_x, self._as_cost, self._as_lam_a_out, self._as_lam_x_out)):
+            buf.set_res(i, memoryview(arr))
+        self._as_buf, self._as_eval = buf, ev
+
+    def _active_set_qp(self, H_full: np.ndarray, g: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray | None:
+        nu = self.n_u
+        self._as_h[:] = H_full
+        self._as_g[:] = g
+        self._as_lbx[:], self._as_ubx[:] = lo[:nu], hi[:nu]
+        self._as_lba[:], self._as_uba[:] = lo[nu:], hi[nu:]
+        self._as_x[:] = np.nan
+        self._as_eval()
+        d = self._as_x.copy()
+        if not np.isfinite(d).all():
+            return None
+        r = self._C @ d
+        if np.any(r < lo - 1e-6) or np.any(r > hi + 1e-6):
+            return None
+        # the buffer call keeps no statistics: accept the point only if it satisfies stationarity
+        resid = H_full @ d + g + self._as_lam_x_out + self._C_rows_T @ self._as_lam_a_out
+        if not np.isfinite(resid).all() or np.abs(resid).max() > 1e-6 * (1.0 + np.abs(g).max()):
+            return None
+        return d
 
     def _bind_buffers(self) -> None:
         """Chain the compiled functions on preallocated numpy memory
@@ -383,7 +433,10 @@ class FastMpcProblem:
             if np.isfinite(d).all() and np.all(r >= lo - 1e-9) and np.all(r <= hi + 1e-9):
                 return d, "unconstrained"
         except np.linalg.LinAlgError:
-            pass
+            full = Hd + np.triu(Hd, 1).T
+        d = self._active_set_qp(full, g, lo, hi)
+        if d is not None:
+            return d, "active_set"
         self._qp.update(Px=np.ascontiguousarray(Hd[self._triu_rows, self._triu_cols]), q=g, l=lo, u=hi)
         res = self._qp.solve(raise_error=False)
         status = str(res.info.status)

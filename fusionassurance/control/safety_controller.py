@@ -262,7 +262,7 @@ class MpcController(Controller):
         self.u_prev = np.array([accel, steer])
         self._debug = {
             "solve_ms": sol.solve_time_ms, "iters": float(sol.iterations), "status": sol.status,
-            "solver_ok": float(sol.success), "fallback": fallback, "cost": sol.cost,
+            "solver_ok": float(fallback == "none"), "fallback": fallback, "cost": sol.cost,
             "v_ref_mps": float(v_ref[min(1, n)]), "red": float(red),
             "stop_brake": float(stop_brake), "obstacles": float(len(obstacles_rel)), "front_gap_m": gap_m,
             "follow_cap_mps": follow_cap,

@@ -47,6 +47,8 @@ class ExpertConfig:
     predict_s: tuple[float, ...] = (0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0)
     """times at which walkers and crossing vehicles are extrapolated [s]"""
     horizon_m: float = 50.0
+    deadlock_wait_s: float = 6.0
+    """standing this long inside a junction behind a standing actor: edge past it [s]"""
     overtake_wait_s: float = 3.0
     """a vehicle standing in our lane this long (away from signals) is passed [s]"""
     overtake_clear_m: float = 80.0
@@ -76,6 +78,7 @@ class ExpertAgent(Agent):
         self._standing_since: dict[str, float] = {}
         self._offset_target = 0.0
         self._passing: str | None = None
+        self._nudge: tuple[float, float] | None = None
         self._path: np.ndarray | None = None
         self.last: dict = {}
 
@@ -84,6 +87,7 @@ class ExpertAgent(Agent):
         self._standing_since = {}
         self._offset_target = 0.0
         self._passing = None
+        self._nudge = None
         self._stopped_at = {}
         self._still_since = None
 
@@ -303,6 +307,9 @@ class ExpertAgent(Agent):
                 target = lane_w
         if oncoming_near and self._passing is None:
             target = -cfg.evade_offset_m
+        nudge = self._nudge_for_deadlock(obs, ahead, s_ahead)
+        if nudge is not None and self._passing is None:
+            target = nudge
         self._offset_target = target
         self.last_plan = {"blockers": [b[1].id for b in blockers], "opposite_busy": opposite_busy,
                           "oncoming_near": oncoming_near}
@@ -315,6 +322,32 @@ class ExpertAgent(Agent):
         seg = np.vstack([seg, seg[-1:]])
         n = np.stack([-seg[:, 1], seg[:, 0]], axis=1) / np.maximum(np.hypot(seg[:, 0], seg[:, 1]), 1e-9)[:, None]
         return ahead + n * offs[:, None]
+
+    def _nudge_for_deadlock(self, obs: Observation, ahead: np.ndarray, s_ahead: np.ndarray) -> float | None:
+        """Both we and the actor in our swept path stand still inside a
+        junction (each waiting for the other): edge past it sideways, by
+        the smallest offset whose swept path clears it."""
+        cfg, ego = self.cfg, obs.ego
+        if self._nudge is not None and obs.t < self._nudge[1]:
+            return self._nudge[0]
+        self._nudge = None
+        why = self.last.get("reason", "")
+        if not obs.in_junction or self._waited_s(obs) < cfg.deadlock_wait_s or not why.startswith("obstacle:"):
+            return None
+        blocker = next((a for a in obs.actors if a.id == why.split(":", 1)[1]), None)
+        if blocker is None or blocker.speed > 0.3:
+            return None
+        seg = np.diff(ahead, axis=0)
+        seg = np.vstack([seg, seg[-1:]])
+        n = np.stack([-seg[:, 1], seg[:, 0]], axis=1) / np.maximum(np.hypot(seg[:, 0], seg[:, 1]), 1e-9)[:, None]
+        for off in (0.5, -0.5, 1.0, -1.0, 1.5, -1.5):
+            w = np.clip(s_ahead / 6.0, 0.0, 1.0)
+            path = ahead + n * (obs.lateral_offset_m + (off - obs.lateral_offset_m) * w)[:, None]
+            sweep = _Sweep(path[:25], ego.length, ego.width + 2 * cfg.standing_margin_m)
+            if sweep.first_hit(blocker.x, blocker.y, blocker.yaw, blocker.length, blocker.width) is None:
+                self._nudge = (off, obs.t + 8.0)
+                return off
+        return None
 
     def _yaw_rate(self, t: float, a) -> float:
         """Actor yaw rate from the previous observation (turning vehicles)."""
@@ -347,6 +380,8 @@ class ExpertAgent(Agent):
                 continue  # a standing foe is giving way to us (the swept-box check still guards contact)
             if junction.entry_m < -0.5 and not inside:
                 continue  # we are committed: past our line, only foes already inside count
+            if junction.link_state == "w" and not inside:
+                continue  # all-way stop: foes arriving must stop too; first come, first go
             if inside or (approaching and d < 40.0 and d / max(a.speed, 0.1) < self.cfg.yield_eta_s):
                 return [_Constraint("give_way", junction.entry_m - self.cfg.stop_margin_m, 0.0, a.id)]
         return []

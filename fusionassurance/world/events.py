@@ -305,7 +305,12 @@ class EventRunner:
             sim.person.add(a.sumo_id, edge, 0.0, depart=-3, typeID=vtype)
             sim.person.appendWaitingStage(a.sumo_id, 3600.0)
         else:
-            sim.vehicle.add(a.sumo_id, "ego_route", typeID=vtype, depart="now", departPos="0")
+            vclass = "bicycle" if a.kind == "bike" else "passenger"
+            edge = next((e for e in world.route.edges if world.net.edge(e).allows(vclass)), None) or next(
+                e for e in world.net.drivable_edges if world.net.edge(e).allows(vclass))
+            rid = f"r_{a.sumo_id}"
+            sim.route.add(rid, [edge])  # any edge: moveToXY places it anywhere
+            sim.vehicle.add(a.sumo_id, rid, typeID=vtype, depart="now", departPos="0")
             sim.vehicle.setSpeedMode(a.sumo_id, 0)
             sim.vehicle.setLaneChangeMode(a.sumo_id, 0)
         self._move(world, a)

@@ -46,6 +46,11 @@ class WorldConfig:
     lookahead_m: float = LOOKAHEAD_M
     gui: bool = False
     vehicle: VehicleParams = VehicleParams()
+    junction_blocker_s: float = -1.0
+    """SUMO's --ignore-junction-blocker [s]: background vehicles stop waiting
+    for one that has stood inside a junction this long, which dissolves
+    background gridlocks but also lets them drive into a standing ego;
+    -1 (default) never ignores a blocker"""
 
 
 def _load_sim(gui: bool):
@@ -93,6 +98,7 @@ class World:
             "--step-length", f"{self.cfg.step_s}",
             "--default.action-step-length", f"{self.cfg.step_s}",
             "--time-to-teleport", "-1",
+            "--ignore-junction-blocker", f"{self.cfg.junction_blocker_s}",
             "--collision.action", "warn",
             "--collision.mingap-factor", "0",
             "--collision.check-junctions", "true",

@@ -153,6 +153,9 @@ class OracleAdapter:
         self.rng = np.random.default_rng(seed)
         self.stops_served: set[str] = set()
         self.anomaly = AnomalyLatch()
+        self.stop_kinds: list[str] = []
+        self.limit = ""
+        """what limits the planned speed at the last plan ('' = cruise)"""
 
     # ------------------------------------------------------------ pieces
     @staticmethod
@@ -166,13 +169,16 @@ class OracleAdapter:
         return ego[1:] if len(ego) > 1 and ego[0, 0] < 0.0 else ego
 
     def _stop_points(self, obs: "Observation", path: np.ndarray, s: np.ndarray, speed: float) -> list[float]:
-        """Arc lengths [m] (from the centre of mass) where it must stand still."""
+        """Arc lengths [m] (from the centre of mass) where it must stand still
+        (``self.stop_kinds`` names each: route_end, red_light, stop_sign, actor)."""
         c, front = self.cfg, self.vehicle.cog_to_front_m
         stops = [float(s[-1])]  # end of the route
+        kinds = ["route_end"]
         for light in obs.lights:
             stoppable = light.is_yellow and speed**2 / (2 * c.decel_mps2) < light.distance_m - c.stop_margin_m
             if (light.is_red or stoppable) and light.distance_m < c.lookahead_m:
                 stops.append(light.distance_m - c.stop_margin_m)
+                kinds.append("red_light")
         present = {st.junction_id for st in obs.stops}
         self.stops_served &= present
         for st in obs.stops:
@@ -182,6 +188,7 @@ class OracleAdapter:
                 self.stops_served.add(st.junction_id)
                 continue
             stops.append(st.distance_m - c.stop_margin_m)
+            kinds.append("stop_sign")
         pose = Pose2D(obs.ego.x, obs.ego.y, obs.ego.yaw)
         for actor in obs.actors:
             ob = Obstacle(actor.x, actor.y, actor.yaw, actor.length, actor.width, actor.speed).to_ego(pose)
@@ -197,6 +204,8 @@ class OracleAdapter:
                 continue
             v_along = max(0.0, ob.speed * math.cos(rel))
             stops.append(float(s[i]) - along_half - front - c.follow_gap_m + v_along * c.follow_headway_s)
+            kinds.append(f"actor:{actor.cls}")
+        self.stop_kinds = kinds
         return stops
 
     def _waypoints(self, obs: "Observation", pose: Pose2D) -> np.ndarray:
@@ -213,6 +222,11 @@ class OracleAdapter:
             for st in stops:
                 v = min(v, math.sqrt(2.0 * c.decel_mps2 * max(0.0, st - x)))
             return v
+
+        # what limits the planned speed now (for the agent's reason)
+        limits = [math.sqrt(2.0 * c.decel_mps2 * max(0.0, st)) for st in stops]
+        k = int(np.argmin(limits)) if limits else -1
+        self.limit = self.stop_kinds[k] if k >= 0 and limits[k] < v_cruise else ""
 
         dt, sub = 0.1, int(round(WAYPOINT_DT_S / 0.1))
         pos, v, s_wp = 0.0, speed, []
@@ -284,6 +298,8 @@ class OracleAgent(Agent):
         self.adapter = OracleAdapter(_config(OracleConfig, oracle, "oracle"), _config(DegradeConfig, degrade, "degrade"),
                                      self.vehicle)
         self._last_plan: PlannerOutput | None = None
+        self._speed = 0.0
+        self._nan_guard = 0
 
     def reset(self, route: "PlannedRoute | None" = None, seed: int = 0) -> None:
         self.controller.reset()
@@ -295,14 +311,38 @@ class OracleAgent(Agent):
         plan = self.adapter.plan(obs)
         self._last_plan = plan
         e = obs.ego
-        return self.controller.step(plan, EgoMeasurement(e.x, e.y, e.yaw, e.vx, e.vy, e.omega))
+        self._speed = e.vx
+        cmd = self.controller.step(plan, EgoMeasurement(e.x, e.y, e.yaw, e.vx, e.vy, e.omega))
+        if not (math.isfinite(cmd.accel) and math.isfinite(cmd.steer)):  # never pass a NaN on
+            self._nan_guard += 1
+            return Command(-3.0, 0.0)
+        return cmd
 
     def debug_info(self) -> dict:
-        info = {f"ctrl_{k}": v for k, v in self.controller.debug_info().items()}
+        """The controller's diagnostics (``ctrl_*``), the MPC solver's
+        ``solve_ms``, ``iters``, ``status``, ``fallback`` unprefixed, the
+        plan's probabilities, and ``reason``: why the ego stands or brakes
+        ('fallback:brake', 'red_light', 'stop_sign', 'actor:vehicle', ...,
+        'controller' when the plan says go; '' while moving freely)."""
+        ctrl = self.controller.debug_info()
+        info = {f"ctrl_{k}": v for k, v in ctrl.items()}
+        for key in ("solve_ms", "iters", "status", "fallback"):
+            if key in ctrl:
+                info[key] = ctrl[key]
+        reason = ""
+        if ctrl.get("fallback", "none") != "none":
+            reason = f"fallback:{ctrl['fallback']}"
         if self._last_plan is not None:
             p = self._last_plan
+            planned = float(p.planned_speeds_mps()[1])
             info.update({"p_red_light": p.p_red_light, "p_stop_sign": p.p_stop_sign, "p_junction": p.p_junction,
-                         "objects": float(len(p.obstacles())), "planned_speed_mps": float(p.planned_speeds_mps()[1])})
+                         "objects": float(len(p.obstacles())), "planned_speed_mps": planned,
+                         "plan_limit": self.adapter.limit})
+            if not reason and self._speed < 0.5:
+                reason = self.adapter.limit or ("controller" if planned > 1.0 else "planner")
+        if self._nan_guard:
+            info["nan_guard"] = float(self._nan_guard)
+        info["reason"] = reason
         return info
 
 

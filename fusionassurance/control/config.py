@@ -261,6 +261,14 @@ class PotentialFieldConfig:
     """added to the ellipse distance so F_O stays finite at the centre"""
     range_m: float = _f(30.0, lo=0.0, lo_open=True)
     """obstacles farther than this from the ego are left out [m]"""
+    relevance_gating: bool = _f(True)
+    """leave out of F_O the obstacles that never come within
+    ``relevance_clearance_m`` of the reference path or of the previous
+    predicted trajectory over the horizon (a pedestrian walking along the
+    pavement, a car parked beyond the kerb): the 1/q tail of eq. (2) is long,
+    and such objects otherwise slow the ego or push it out of its lane"""
+    relevance_clearance_m: float = _f(1.5, lo=0.0)
+    """edge-to-edge clearance below which an obstacle is relevant [m]"""
     max_obstacles: int = _f(20, lo=0, hi=64)
     """the solver's obstacle slots (nearest first)"""
     acc_gain_kc: float = _f(10.0, lo=0.0)

@@ -55,6 +55,26 @@ def front_obstacle(obstacles_ego: list[Obstacle], path_ego: np.ndarray, half_wid
     return best
 
 
+def relevant_obstacles(obstacles: list[Obstacle], path_xyphi: np.ndarray, times_s: np.ndarray,
+                       ego_half_width_m: float, clearance_m: float) -> list[bool]:
+    """Which obstacles (constant-speed predictions at ``times_s``) come
+    within ``clearance_m`` (edge to edge, across the path) of any point of
+    ``path_xyphi`` ((M, 3) x, y, heading; same frame)."""
+    if not obstacles:
+        return []
+    pts, phi = path_xyphi[:, :2], path_xyphi[:, 2]
+    out = []
+    for ob in obstacles:
+        c, s = math.cos(ob.yaw), math.sin(ob.yaw)
+        pred = np.stack([ob.x + ob.speed * times_s * c, ob.y + ob.speed * times_s * s], axis=1)
+        d = np.linalg.norm(pred[:, None, :] - pts[None, :, :], axis=2)  # (T, M)
+        i, j = np.unravel_index(int(np.argmin(d)), d.shape)
+        rel = ob.yaw - phi[j]
+        across = 0.5 * (ob.width * abs(math.cos(rel)) + ob.length * abs(math.sin(rel)))
+        out.append(bool(d[i, j] - ego_half_width_m - across <= clearance_m))
+    return out
+
+
 def acc_follow_speed(gap_m: float, v_lead_mps: float, min_gap_m: float, time_gap_s: float,
                      decel_mps2: float) -> float:
     """Reference-speed cap behind a moving leader (constant time-gap policy):
@@ -96,6 +116,7 @@ class MpcController(Controller):
         self.plan: np.ndarray | None = None
         """(N, 2) inputs of the last usable solution, for the fallback"""
         self.plan_age = 0
+        self.last_predicted: np.ndarray | None = None
 
     # ---------------------------------------------------------------- helpers
     def _stop_sign_cap(self, p_stop: float, speed: float) -> tuple[float | None, bool]:
@@ -239,7 +260,15 @@ class MpcController(Controller):
 
         # 4. eq. (7)-(8): P(on road) scales K_o and the position/yaw weights
         weights = self._weights(p_on_road)
-        rows = obstacle_rows(obstacles_rel, np.zeros(2), p_on_road, pf, traffic.on_road_modulation) \
+        relevant = obstacles_rel
+        if pf.enabled and pf.relevance_gating and obstacles_rel:
+            paths = [xref[:, [StateIndex.PX, StateIndex.PY, StateIndex.PHI]]]
+            if self.last_predicted is not None:
+                paths.append(self.last_predicted - np.array([origin[0], origin[1], 0.0]))
+            keep = relevant_obstacles(obstacles_rel, np.vstack(paths), np.arange(n + 1) * h_dt,
+                                      0.5 * veh.width_m, pf.relevance_clearance_m)
+            relevant = [o for o, k in zip(obstacles_rel, keep) if k]
+        rows = obstacle_rows(relevant, np.zeros(2), p_on_road, pf, traffic.on_road_modulation) \
             if pf.enabled and pf.max_obstacles else np.zeros((0, OBSTACLE_PARAMS))
 
         # 6. solve eq. (6), warm-started from the shifted previous solution
@@ -253,6 +282,11 @@ class MpcController(Controller):
         # 7. command = first input of a usable solution, else the shifted
         #    previous solution, else a controlled brake (never a NaN)
         accel, steer, fallback = self._first_input(sol, shift)
+        if fallback == "none":  # map-frame predicted (px, py, phi), for the next step's gating
+            self.last_predicted = sol.x[:, [StateIndex.PX, StateIndex.PY, StateIndex.PHI]] + np.array(
+                [origin[0], origin[1], 0.0])
+        else:
+            self.last_predicted = None
         if red:
             accel = min(accel, -traffic.red_light_brake_mps2 if speed > 0.05 else 0.0)
         if stop_brake:
@@ -264,7 +298,8 @@ class MpcController(Controller):
             "solve_ms": sol.solve_time_ms, "iters": float(sol.iterations), "status": sol.status,
             "solver_ok": float(fallback == "none"), "fallback": fallback, "cost": sol.cost,
             "v_ref_mps": float(v_ref[min(1, n)]), "red": float(red),
-            "stop_brake": float(stop_brake), "obstacles": float(len(obstacles_rel)), "front_gap_m": gap_m,
+            "stop_brake": float(stop_brake), "obstacles": float(len(obstacles_rel)),
+            "obstacles_in_field": float(len(relevant)), "front_gap_m": gap_m,
             "follow_cap_mps": follow_cap,
             "potential": float(field_value(np.zeros((1, 2)), rows, 0.0, pf.epsilon)[0]) if len(rows) else 0.0,
         }

@@ -207,3 +207,21 @@ def test_every_preset_builds_a_controller_that_drives(name):
     out = _drive(ctrl, 3, ScriptedScene(straight_route(), start_speed_mps=4.0))
     assert all(math.isfinite(c.accel) and math.isfinite(c.steer) for c, _ in out)
     assert out[-1][0].accel > -1.0  # free road: no braking
+
+
+# ------------------------------------------------------- relevance gating
+@pytest.mark.parametrize("gating", [True, False])
+def test_pavement_pedestrian_does_not_slow_the_ego_but_a_crossing_one_is_avoided(gating):
+    cfg = load_preset("mpc_pf")
+    cfg = dataclasses.replace(cfg, potential_field=dataclasses.replace(cfg.potential_field, relevance_gating=gating))
+    along = ScriptedScene(straight_route(200), start_speed_mps=6.0,
+                          actors=[ScriptedActor(20.0, -3.35, 0.0, 0.5, 0.6, 1.2, "pedestrian")])
+    r = run_closed_loop(MpcController(cfg), along, 8.0)
+    if gating:  # walking along the pavement, 2 m clear of the ego's side: ignored
+        assert r.states[:, 3].min() > 5.9 and np.abs(r.states[:, 1]).max() < 0.05
+    else:  # the long tail of eq. (2) alone slows the ego and pushes it out of its lane
+        assert r.states[:, 3].min() < 5.5 and np.abs(r.states[:, 1]).max() > 0.5
+    crossing = ScriptedScene(straight_route(200), start_speed_mps=6.0,
+                             actors=[ScriptedActor(22.0, -6.0, math.pi / 2, 0.5, 0.6, 1.2, "pedestrian")])
+    r = run_closed_loop(MpcController(cfg), crossing, 8.0)
+    assert not r.collided and r.min_gap_m > 1.0 and r.states[:, 3].min() < 5.0

@@ -115,7 +115,13 @@ class BevRenderer:
             cv2.polylines(out[BevLayer.ROUTE], [px], False, 1, max(1, int(round(1.2 / self.cfg.cell_m))), cv2.LINE_8, 4)
         # actors and the ego
         if len(actors):
-            px = np.round(self._to_px(pose, actors.corners_xy().reshape(-1, 2)) * sh).astype(np.int32).reshape(-1, 4, 2)
+            # OpenCV fills every cell a polygon touches: shrink by half a cell each side so the
+            # filled area matches the box (cells whose centre lies inside it)
+            half = 0.5 * self.cfg.cell_m
+            shrunk = Prisms(actors.cx, actors.cy, actors.yaw, np.maximum(actors.hl - half, 0.02),
+                            np.maximum(actors.hw - half, 0.02), actors.z0, actors.z1, actors.mat, actors.kind,
+                            actors.rgb, actors.ref)
+            px = np.round(self._to_px(pose, shrunk.corners_xy().reshape(-1, 2)) * sh).astype(np.int32).reshape(-1, 4, 2)
             inside = (px[..., 0].max(1) >= 0) & (px[..., 0].min(1) < cols * sh) \
                 & (px[..., 1].max(1) >= 0) & (px[..., 1].min(1) < rows * sh)
             for k in np.flatnonzero(inside).tolist():

@@ -621,10 +621,10 @@ class StaticScene:
 
     def _footprint_free(self, occ, taken, ox, oy, res, c, yaw, length, width) -> bool:
         px = self._box_px(ox, oy, res, c, yaw, length, width)
-        lo = np.maximum(px.min(0) // 8 - 1, 0)
+        lo = px.min(0) // 8 - 1
         hi = px.max(0) // 8 + 2
-        if hi[0] >= occ.shape[1] or hi[1] >= occ.shape[0]:
-            return False
+        if (lo < 0).any() or hi[0] >= occ.shape[1] or hi[1] >= occ.shape[0]:
+            return False  # off the occupancy grid (beyond the network's margin)
         mask = np.zeros((hi[1] - lo[1], hi[0] - lo[0]), np.uint8)
         cv2.fillPoly(mask, [px - lo * 8], 1, shift=3)
         sub = (occ[lo[1]:hi[1], lo[0]:hi[0]] | taken[lo[1]:hi[1], lo[0]:hi[0]])

@@ -123,11 +123,12 @@ class SensorSuite:
     # ----------------------------------------------------------- render
     def render(self, obs: "Observation", weather: str | WeatherPreset | None = None,
                daylight: str | DaylightPreset | None = None, rng: np.random.Generator | int | None = None,
-               tls_states: Mapping[str, str] | None = None) -> SensorFrame:
+               tls_states: Mapping[str, str] | None = None, scene: StaticScene | None = None) -> SensorFrame:
         """All sensors for one frame. ``weather`` / ``daylight``: preset names
         or objects (default: the route's, else clear / noon); ``tls_states``:
         optional full signal states (tls id -> SUMO state string) so heads off
-        the route show their colour too."""
+        the route show their colour too; ``scene``: a static scene to use
+        instead of the network's cached one (tests, custom worlds)."""
         cfg = self.config
         spec = getattr(getattr(obs, "route", None), "spec", None)
         w = weather_preset(weather if weather is not None else getattr(spec, "weather", None))
@@ -137,7 +138,7 @@ class SensorSuite:
         elif not isinstance(rng, np.random.Generator):
             rng = np.random.default_rng(rng)
         clock = _Clock()
-        scene = self.scene(obs)
+        scene = scene or self.scene(obs)
         e = obs.ego
         reach = max(cfg.draw_range_m, cfg.lidar.range_m, 40.0)
         actors, ids = actor_prisms(obs.actors, e.x, e.y, reach)

@@ -49,6 +49,8 @@ _GROUND_LAYERS = ((BevLayer.DRIVABLE, Ground.DRIVABLE), (BevLayer.SIDEWALK, Grou
                   (BevLayer.LANE_LINE, Ground.LANE_WHITE | Ground.LANE_YELLOW), (BevLayer.STOP_LINE, Ground.STOP_LINE),
                   (BevLayer.CROSSING, Ground.CROSSING))
 
+_GROUND_LUTS = [(layer, ((np.arange(256) & int(bits)) != 0).astype(np.uint8)) for layer, bits in _GROUND_LAYERS]
+
 LAYER_RGB = [
     (BevLayer.DRIVABLE, (70, 70, 75)), (BevLayer.SIDEWALK, (150, 145, 135)), (BevLayer.CROSSING, (200, 200, 200)),
     (BevLayer.LANE_LINE, (235, 235, 235)), (BevLayer.STOP_LINE, (255, 255, 255)), (BevLayer.ROUTE, (60, 140, 60)),
@@ -105,8 +107,8 @@ class BevRenderer:
         M = (win.world_to_px() @ ego_to_map @ self._px_to_ego)[:2]
         lab = cv2.warpAffine(win.labels, M, (cols, rows), flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP,
                              borderMode=cv2.BORDER_CONSTANT, borderValue=0)
-        for layer, bits in _GROUND_LAYERS:
-            np.not_equal(lab & int(bits), 0, out=out[layer].view(bool))
+        for layer, lut in _GROUND_LUTS:
+            out[layer] = cv2.LUT(lab, lut)
         pose = (e.x, e.y, e.yaw)
         sh = 16
         # route ahead

@@ -38,6 +38,9 @@ NEAR_M = 0.15
 HAZE_START_M, HAZE_END_M = 42.0, 58.0
 """ground fades into the horizon colour over this distance (the texture window ends at 56 m) [m]"""
 
+_GAIN_ONE = 64.0
+"""fixed point of the ground gain map (gains up to 4)"""
+
 LAMP_RGB = {"red": (255.0, 40.0, 30.0), "yellow": (255.0, 200.0, 20.0), "green": (40.0, 255.0, 110.0)}
 LAMP_OFF_RGB = (38.0, 34.0, 32.0)
 LAMP_ORDER = ("red", "yellow", "green")
@@ -69,9 +72,9 @@ class _Lighting:
     colours for faces."""
 
     gain: np.ndarray
-    """(Hg, W, 3) float32"""
+    """(Hg, W, 3) uint8, in units of 1 / _GAIN_ONE"""
     add: np.ndarray
-    """(Hg, W, 3) float32"""
+    """(Hg, W, 3) uint8"""
     sky: np.ndarray
     """(H0, W, 3) uint8"""
     fog_rgb: np.ndarray
@@ -191,7 +194,8 @@ class Camera:
         fs = min(1.0, 1.0 - math.exp(-beta * 150.0))
         sky = sky * (1.0 - fs) + fog_rgb[None, :] * fs
         sky_img = np.repeat(np.clip(sky, 0, 255).astype(np.uint8)[:, None, :], self.cfg.width_px, axis=1)
-        lit = _Lighting(gain.astype(np.float32), add.astype(np.float32), sky_img, fog_rgb)
+        lit = _Lighting(np.clip(np.round(gain * _GAIN_ONE), 0, 255).astype(np.uint8),
+                        np.clip(np.round(add), 0, 255).astype(np.uint8), sky_img, fog_rgb)
         self._light_cache[key] = lit
         return lit
 
@@ -216,10 +220,8 @@ class Camera:
             M = win.world_to_px() @ np.linalg.inv(Hmap) @ shift
             ground = cv2.warpPerspective(tex, M, (W, H - self.v0), flags=cv2.INTER_LINEAR | cv2.WARP_INVERSE_MAP,
                                          borderMode=cv2.BORDER_CONSTANT, borderValue=(88, 118, 66))
-            g = ground.astype(np.float32)
-            g *= lit.gain
-            g += lit.add
-            img[self.v0:] = cv2.convertScaleAbs(g)  # saturating float -> uint8
+            # lit and fogged: ground * gain + add, in saturating uint8 fixed point (gain in 1/64)
+            img[self.v0:] = cv2.add(cv2.multiply(ground, lit.gain, scale=1.0 / _GAIN_ONE), lit.add)
         # 2. boxes back to front
         if faces is not None and faces.n_faces:
             self._draw_faces(img, R, t, faces, signal_lamps, daylight, weather, lit)

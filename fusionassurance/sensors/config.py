@@ -93,3 +93,7 @@ class SensorConfig:
     """cameras draw objects and structures this close [m]"""
     texture_m: float = _f(0.125, lo=0.02, hi=1.0)
     """ground texture resolution [m / texel]"""
+    opencv_threads: int = _f(1, lo=0)
+    """OpenCV worker threads, set process-wide when a suite is made (its thread pool
+    costs more than it gains on these small images: one core is the budget);
+    0 leaves OpenCV's setting alone"""

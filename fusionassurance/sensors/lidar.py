@@ -73,6 +73,7 @@ class Lidar:
         self._sin_az_flat = np.tile(self._sin_az.astype(np.float32), cfg.beams)
         self._ground_cache: dict = {}
         self._lut_cache: dict = {}
+        self._bounds_cache: dict = {}
 
     # --------------------------------------------------------- pose
     def pose(self, ego: "EgoState") -> tuple[float, float, float]:
@@ -123,27 +124,38 @@ class Lidar:
         d_out = np.minimum(np.maximum(tx1, tx2), np.maximum(ty1, ty2))
         ok = np.nonzero(d_out > np.maximum(d_in, 0.0))[0]
         pi, col, d_in, d_out = pi[ok], col[ok], np.maximum(d_in[ok], 1e-3), d_out[ok]
-        # 3. beams meeting the (d, z) rectangle
+        # 3. beams meeting the (d, z) rectangle: a contiguous range per pair (beams sorted by
+        # elevation). Most hit the face at d_in (one key per pair); the rest enter through
+        # the roof (descending) or the underside (ascending) at their own distance.
         z0, z1 = p.z0[pi] - h, p.z1[pi] - h
-        t_lo = np.minimum(z0 / d_in, z0 / d_out)
-        t_hi = np.maximum(z1 / d_in, z1 / d_out)
-        b0 = np.searchsorted(self.tan, t_lo, "left")
-        nb = np.searchsorted(self.tan, t_hi, "right") - b0
-        nb = np.maximum(nb, 0)
-        total = int(nb.sum())
-        if total == 0:
-            return np.zeros(0, np.int64), np.zeros(0, np.int64)
-        e = np.repeat(np.arange(len(pi), dtype=np.int32), nb)
-        beam = np.arange(total, dtype=np.int32) - np.repeat((np.cumsum(nb) - nb - b0).astype(np.int32), nb)
-        # hit: the face at d_in, or where the ray enters the box's height slab (roof / underside);
-        # per pair, the slab bound a descending / ascending beam meets, float32 to halve the traffic
-        zsel = np.stack([z0, z1], 1).astype(np.float32)
-        with np.errstate(invalid="ignore"):
-            d_enter = zsel.reshape(-1)[2 * e + self._descends_i[beam]] * self._inv_tan32[beam]
-        d_hit = np.fmax(d_in.astype(np.float32)[e], d_enter)
-        base = col.astype(np.int64)
-        key = ((d_hit * np.float32(_MM) + np.float32(0.5)).astype(np.int64) << _MAT_BITS) | p.mat.astype(np.int64)[pi][e]
-        return beam.astype(np.int64) * A + base[e], key
+        with np.errstate(divide="ignore", invalid="ignore"):
+            f_lo, f_hi = z0 / d_in, z1 / d_in
+            t_lo = np.minimum(f_lo, z0 / d_out)
+            t_hi = np.maximum(f_hi, z1 / d_out)
+        tan = self.tan
+        b0 = np.searchsorted(tan, t_lo, "left")
+        b1 = np.searchsorted(tan, t_hi, "right")
+        f0 = np.clip(np.searchsorted(tan, f_lo, "left"), b0, b1)
+        f1 = np.clip(np.searchsorted(tan, f_hi, "right"), f0, b1)
+        mat = p.mat.astype(np.int64)[pi]
+        face_key = ((d_in * _MM + 0.5).astype(np.int64) << _MAT_BITS) | mat
+        ray_face, key_face = _expand(f0, f1 - f0, col, face_key, A)
+        # roof / underside beams: [b0, f0) and [f1, b1)
+        starts = np.concatenate([b0, f1])
+        counts = np.concatenate([f0 - b0, b1 - f1])
+        which = np.concatenate([np.arange(len(pi)), np.arange(len(pi))])
+        keep = np.flatnonzero(counts > 0)
+        if not len(keep):
+            return ray_face, key_face
+        starts, counts, which = starts[keep], counts[keep], which[keep]
+        e = np.repeat(which, counts)
+        beam = np.arange(int(counts.sum())) - np.repeat(np.cumsum(counts) - counts - starts, counts)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            d_enter = np.where(self._descends_i[beam] == 1, z1[e], z0[e]) * self._inv_tan32[beam]
+        d_hit = np.fmax(d_in[e], d_enter)
+        key_rest = ((d_hit * _MM + 0.5).astype(np.int64) << _MAT_BITS) | mat[e]
+        return (np.concatenate([ray_face, beam.astype(np.int64) * A + col[e]]),
+                np.concatenate([key_face, key_rest]))
 
     def _ground_tables(self, range_m: float):
         """Per-(beam, column) ground geometry of the downward beams in the
@@ -174,10 +186,10 @@ class Lidar:
         m = (win.world_to_px() @ np.array([[c, -s, sx], [s, c, sy], [0.0, 0.0, 1.0]]))[:2].astype(np.float32)
         lab0 = cv2.remap(win.labels, cv2.transform(road, m), None, cv2.INTER_NEAREST, borderValue=0)
         lab1 = cv2.remap(win.labels, cv2.transform(kerb, m), None, cv2.INTER_NEAREST, borderValue=0)
-        top = _RAISED_U8[lab1].astype(np.int64)
-        mat = np.where(top.astype(bool), _GROUND_MAT64[lab1], _GROUND_FACE64[lab0])
+        top = cv2.LUT(lab1, _RAISED_U8).view(bool)
+        mat = np.where(top, cv2.LUT(lab1, _GROUND_MAT_U8), cv2.LUT(lab0, _GROUND_FACE_U8))
         # beams are sorted by elevation: the downward ones are the first rows
-        out[:nb] = (q0 + top * (q1 - q0)) | mat
+        out[:nb] = np.where(top, q1, q0) | mat
 
     # --------------------------------------------------------- scan
     def scan(self, scene: StaticScene, ego: "EgoState", prisms: Prisms, weather: WeatherPreset,
@@ -204,19 +216,22 @@ class Lidar:
         idx, key = self._box_entries(boxes, sx, sy, yaw)
         if len(idx):
             np.minimum.at(best, idx, key)
-        # 5. decode, range, intensity (reflectivity, grazing ground, wet asphalt, fog)
-        mat = best & ((1 << _MAT_BITS) - 1)
-        d = (best >> _MAT_BITS).astype(np.float32) * np.float32(1.0 / _MM)
-        r3 = d * self._inv_cos_el
+        # 5. decode: rays within range (a per-beam bound on the packed key), then
+        # intensity (reflectivity, grazing ground, wet asphalt, fog) on those only
+        lo_key, hi_key = self._key_bounds(range_m)
+        sel = np.flatnonzero((best <= hi_key) & (best >= lo_key))
+        kb = best[sel]
+        mat = kb & ((1 << _MAT_BITS) - 1)
+        d = (kb >> _MAT_BITS).astype(np.float32) * np.float32(1.0 / _MM)
         lut = self._intensity_lut(weather)
-        inten = lut[mat] * (1.0 + _IS_GROUND[mat] * self._graze_m1) * np.exp(
-            np.float32(-2.0 * weather.extinction_per_m) * np.minimum(r3, np.float32(1e4)))
-        keep = (r3 <= range_m) & (r3 >= cfg.min_range_m) & (inten >= cfg.min_intensity)
-        sel = np.flatnonzero(keep)
+        inten = lut[mat] * (1.0 + _IS_GROUND[mat] * self._graze_m1[sel])
+        if weather.extinction_per_m > 0.0:
+            inten *= np.exp(np.float32(-2.0 * weather.extinction_per_m) * d * self._inv_cos_el[sel])
+        keep = np.flatnonzero(inten >= cfg.min_intensity)
         # weather: random dropout, range noise (uniform with the preset's std)
-        if rng is not None and weather.lidar_dropout > 0.0 and len(sel):
-            sel = sel[rng.random(len(sel), dtype=np.float32) >= weather.lidar_dropout]
-        d, inten = d[sel], inten[sel]
+        if rng is not None and weather.lidar_dropout > 0.0 and len(keep):
+            keep = keep[rng.random(len(keep), dtype=np.float32) >= weather.lidar_dropout]
+        sel, d, inten = sel[keep], d[keep], inten[keep]
         tz = self._tan_flat[sel]
         if rng is not None and weather.lidar_range_noise_m > 0.0 and len(sel):
             u = rng.random(len(sel), dtype=np.float32) - np.float32(0.5)
@@ -238,6 +253,17 @@ class Lidar:
                 pts = np.vstack([pts, rain[rain[:, 2] > 0.0]])
         return pts
 
+    def _key_bounds(self, range_m: float) -> tuple[np.ndarray, np.ndarray]:
+        """Per-ray packed-key bounds of [min_range, range] (3-D range = d / cos(elevation))."""
+        kb = self._bounds_cache.get(range_m)
+        if kb is None:
+            def key(r):
+                return ((np.floor(r * self._cos_el * _MM)).astype(np.int64) << _MAT_BITS)
+            lo = np.repeat(key(self.cfg.min_range_m), self.cfg.azimuth_steps)
+            hi = np.repeat(key(range_m) | ((1 << _MAT_BITS) - 1), self.cfg.azimuth_steps)
+            kb = self._bounds_cache[range_m] = (lo, hi)
+        return kb
+
     def _intensity_lut(self, weather: WeatherPreset) -> np.ndarray:
         lut = self._lut_cache.get(weather.wetness)
         if lut is None:
@@ -249,9 +275,21 @@ class Lidar:
         return lut
 
 
+def _expand(start: np.ndarray, count: np.ndarray, col: np.ndarray, key: np.ndarray, columns: int):
+    """Ray indices (beam * columns + col) and keys of beams start..start+count-1 per pair."""
+    count = np.maximum(count, 0)
+    total = int(count.sum())
+    if total == 0:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    # ray = (start + j) * columns + col for j < count: one repeat of the first ray, plus j * columns
+    first = start.astype(np.int64) * columns + col
+    offs = np.arange(total, dtype=np.int64) - np.repeat(np.cumsum(count) - count, count)
+    return np.repeat(first, count) + offs * columns, np.repeat(key, count)
+
+
 _RAISED_U8 = RAISED.astype(np.uint8)
-_GROUND_MAT64 = GROUND_MATERIAL.astype(np.int64)
-_GROUND_FACE64 = np.where(RAISED, Material.KERB, GROUND_MATERIAL).astype(np.int64)
+_GROUND_MAT_U8 = GROUND_MATERIAL.astype(np.uint8)
+_GROUND_FACE_U8 = np.where(RAISED, Material.KERB, GROUND_MATERIAL).astype(np.uint8)
 """road-plane hit under a raised label: the kerb face"""
 _IS_GROUND = np.zeros(32, np.float32)
 _IS_GROUND[[Material.ASPHALT, Material.MARKING, Material.SIDEWALK, Material.GRASS, Material.KERB]] = 1.0

@@ -73,7 +73,7 @@ def tls_states(world) -> dict[str, str]:
 
 # ------------------------------------------------------------------ pictures
 def lidar_top_image(points: np.ndarray, x_range=(-20.0, 40.0), y_range=(-25.0, 25.0), res_m: float = 0.1,
-                    z_range=(0.0, 4.0), ego_box: tuple[float, float, float, float] | None = None) -> np.ndarray:
+                    z_range=(-1.0, 3.5), ego_box: tuple[float, float, float, float] | None = None) -> np.ndarray:
     """Bird's eye view of a point cloud (forward up), coloured by height; RGB."""
     h = int(round((x_range[1] - x_range[0]) / res_m))
     w = int(round((y_range[1] - y_range[0]) / res_m))
@@ -84,7 +84,9 @@ def lidar_top_image(points: np.ndarray, x_range=(-20.0, 40.0), y_range=(-25.0, 2
     ok = (r >= 0) & (r < h) & (c >= 0) & (c < w)
     z = np.clip((p[ok, 2] - z_range[0]) / (z_range[1] - z_range[0]), 0, 1)
     lut = cv2.applyColorMap(np.arange(256, dtype=np.uint8).reshape(-1, 1), cv2.COLORMAP_TURBO)[:, 0, ::-1]
-    colours = lut[(z * 255).astype(np.uint8)]
+    # brightness follows the return's intensity, so markings and kerbs stand out on the road
+    shade = 0.45 + 0.55 * np.clip(p[ok, 3] / 0.35, 0.0, 1.0)
+    colours = (lut[(z * 255).astype(np.uint8)] * shade[:, None]).astype(np.uint8)
     img[r[ok], c[ok]] = colours
     img = cv2.dilate(img, np.ones((2, 2), np.uint8))
     # range rings every 10 m and the ego
@@ -99,7 +101,7 @@ def lidar_top_image(points: np.ndarray, x_range=(-20.0, 40.0), y_range=(-25.0, 2
     return img
 
 
-def lidar_side_image(points: np.ndarray, x_range=(-20.0, 40.0), z_range=(-0.5, 6.0), res_m: float = 0.05,
+def lidar_side_image(points: np.ndarray, x_range=(-10.0, 40.0), z_range=(-0.5, 8.0), res_m: float = 0.05,
                      y_range=(-14.0, 14.0)) -> np.ndarray:
     """Side view (x to the right, z up) of the points with |y| in range, coloured by intensity; RGB."""
     w = int(round((x_range[1] - x_range[0]) / res_m))

@@ -79,6 +79,10 @@ class SensorSuite:
 
     def __init__(self, config: SensorConfig | None = None, seed: int = 0):
         self.config = config or SensorConfig()
+        if self.config.opencv_threads > 0:
+            import cv2
+
+            cv2.setNumThreads(self.config.opencv_threads)
         self.cameras = [Camera(c) for c in self.config.cameras]
         self.lidar = Lidar(self.config.lidar)
         self.bev = BevRenderer(self.config.bev)

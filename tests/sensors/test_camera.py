@@ -258,3 +258,22 @@ def test_camera_config_changes_resolution_and_fov():
     assert img.shape == (180, 320, 3)
     # the horizon of a level camera is the middle row: sky above, ground below
     assert img[10, 160, 2] > img[170, 160, 2]
+
+
+def test_stop_sign_is_a_red_octagon_facing_its_approach(suite, town01_net):
+    scene = scene_for(town01_net)
+    i = next(k for k, (j, xyz) in enumerate(zip(scene.stop_signs.junction_id, scene.stop_signs.xyz))
+             if j == "n" and abs(xyz[0] - 206.0) < 0.1)  # the sign of the northbound approach c_n_1
+    ego = ego_at(201.75, 375.0, math.pi / 2)
+    img = render(suite, make_obs(ego, network=town01_net)).cameras["front"]
+    (u, v), = suite.cameras[0].project_map(ego, scene.stop_signs.xyz[i][None, :])[0]
+    r, g, b = (int(x) for x in img[int(round(v)), int(round(u))])
+    assert r > 100 and r > 3 * g and r > 3 * b, (r, g, b)
+    # seen from behind (driving away from it) the plate is grey, not red
+    back = ego_at(206.0 - 1.0, 395.0, -math.pi / 2)
+    img = render(suite, make_obs(back, network=town01_net)).cameras["left"]
+    cam = suite.cameras[1]
+    (u, v), = cam.project_map(back, scene.stop_signs.xyz[i][None, :])[0]
+    if 0 <= u < img.shape[1] and 0 <= v < img.shape[0]:
+        r, g, b = (int(x) for x in img[int(round(v)), int(round(u))])
+        assert not (r > 100 and r > 3 * g and r > 3 * b), (r, g, b)

@@ -15,7 +15,7 @@ from .render import drive, find_route, tls_states
 from .suite import SensorSuite
 
 
-def run_benchmark(densities=(1.0, 3.0), frames: int = 50, route_id: str = "town01_01", warmup_s: float = 8.0,
+def run_benchmark(densities=(1.0, 3.0), frames: int = 50, route_id: str = "town01_01", warmup_s: float = 45.0,
                   weather: str | None = None, daylight: str | None = None, seed: int = 1,
                   config: SensorConfig | None = None) -> dict:
     """{'route', 'frames', 'config', 'densities': {density: {sensor: {'median_ms', 'p90_ms',
@@ -25,7 +25,8 @@ def run_benchmark(densities=(1.0, 3.0), frames: int = 50, route_id: str = "town0
 
     Each density drives the route with the expert (one SUMO run each, one
     after the other), skips ``warmup_s`` of simulation (traffic fills in,
-    the scene cache is built), then times ``frames`` consecutive agent steps."""
+    the scene cache is built; at 45 s the ego on town01_01 turns left at the
+    signalised T among traffic), then times ``frames`` consecutive agent steps."""
     spec = find_route(route_id)
     out = {"route": spec.id, "frames": frames, "warmup_s": warmup_s, "python": platform.python_version(),
            "densities": {}}

@@ -128,19 +128,22 @@ class BevRenderer:
                 & (px[..., 1].max(1) >= 0) & (px[..., 1].min(1) < rows * sh)
             for k in np.flatnonzero(inside).tolist():
                 cv2.fillConvexPoly(out[_CLASS_LAYER.get(actor_cls[k], BevLayer.STATIC)], px[k], 1, cv2.LINE_8, 4)
-        ego_box = Prisms.from_rows([(e.cx, e.cy, e.yaw, e.length, e.width, 0, 1, 0, 0, (0, 0, 0), -1)]).corners_xy()[0]
+        ce, se = math.cos(e.yaw), math.sin(e.yaw)
+        hl, hw = e.length / 2.0, e.width / 2.0
+        local = np.array([[hl, hw], [-hl, hw], [-hl, -hw], [hl, -hw]])
+        ego_box = local @ np.array([[ce, se], [-se, ce]]) + (e.cx, e.cy)
         cv2.fillConvexPoly(out[BevLayer.EGO], np.round(self._to_px(pose, ego_box) * sh).astype(np.int32), 1, cv2.LINE_8, 4)
         # signal states on the stop lines they control
         sig = scene.signals
         if head_states is not None and len(sig.tls_id):
-            near = np.nonzero(np.hypot(sig.xyz[:, 0] - e.x, sig.xyz[:, 1] - e.y) < 50.0)[0]
-            for i in near:
-                red, yellow, green = head_states[i]
-                layer = BevLayer.LIGHT_RED if red else BevLayer.LIGHT_YELLOW if yellow else BevLayer.LIGHT_GREEN if green else None
-                if layer is None:
-                    continue
-                px = np.round(self._to_px(pose, sig.stop_line[i]) * sh).astype(np.int32)
-                cv2.polylines(out[layer], [px], False, 1, max(1, int(round(0.8 / self.cfg.cell_m))), cv2.LINE_8, 4)
+            near = np.nonzero((np.hypot(sig.xyz[:, 0] - e.x, sig.xyz[:, 1] - e.y) < 50.0) & head_states.any(1))[0]
+            if len(near):
+                lines = np.round(self._to_px(pose, sig.stop_line[near].reshape(-1, 2)) * sh).astype(np.int32).reshape(-1, 2, 2)
+                thick = max(1, int(round(0.8 / self.cfg.cell_m)))
+                for k, i in enumerate(near.tolist()):
+                    red, yellow, green = head_states[i]
+                    layer = BevLayer.LIGHT_RED if red else BevLayer.LIGHT_YELLOW if yellow else BevLayer.LIGHT_GREEN
+                    cv2.polylines(out[layer], [lines[k]], False, 1, thick, cv2.LINE_8, 4)
         return out
 
 

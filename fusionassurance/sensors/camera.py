@@ -28,14 +28,14 @@ import numpy as np
 
 from .config import CameraConfig
 from .presets import DaylightPreset, WeatherPreset
-from .scene import HEAD_D, HEAD_H, HEAD_W, LAMP_DZ, LAMP_R, SIGN_R, Kind, Prisms, StaticScene
+from .scene import LAMP_DZ, LAMP_R, SIGN_R, Kind, Prisms, StaticScene
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..world.observation import EgoState
 
 NEAR_M = 0.15
 """near clipping plane [m]"""
-HAZE_START_M, HAZE_END_M = 42.0, 58.0
+HAZE_START_M, HAZE_END_M = 40.0, 55.0
 """ground fades into the horizon colour over this distance (the texture window ends at 56 m) [m]"""
 
 _GAIN_ONE = 64.0

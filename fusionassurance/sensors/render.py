@@ -10,13 +10,12 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Callable, Iterator
+from typing import Iterator
 
 import cv2
 import numpy as np
 
 from .bev import bev_rgb
-from .config import BevConfig
 from .suite import SensorFrame, SensorSuite
 
 
@@ -35,8 +34,7 @@ def find_route(route_id: str):
     raise ConfigError("--route", None, f"unknown route '{route_id}'")
 
 
-def drive(spec, seed: int | None = None, density: float | None = None, until_s: float = 1e9,
-          every: Callable | None = None) -> Iterator[tuple]:
+def drive(spec, seed: int | None = None, density: float | None = None, until_s: float = 1e9) -> Iterator[tuple]:
     """Drive ``spec`` with the expert; yield (observation, world) at every
     agent step (10 Hz) until ``until_s`` of simulation time or the route ends.
     The world is closed when the generator finishes or is closed."""

@@ -5,7 +5,6 @@ targets for the same frame."""
 
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Mapping

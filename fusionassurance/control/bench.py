@@ -150,7 +150,7 @@ def _violation(problem, sol, args, kwargs) -> float:
 
 
 def run_mpc_benchmark(preset: str = "mpc_pf", steps: int = 20, obstacles: int = 20, seed: int = 0,
-                      repeats: int = 3) -> dict:
+                      repeats: int = 3, duration_scale: float = 1.0) -> dict:
     """IPOPT (the reference) and the fast solver (``sqp_fast``) on the same
     recorded closed-loop problem sequence, in this process.
 
@@ -161,7 +161,10 @@ def run_mpc_benchmark(preset: str = "mpc_pf", steps: int = 20, obstacles: int = 
     median over the repeats. Costs are the NLP's objective evaluated the
     same way for both (inputs -> states by eq. (1)), so ``cost_gap`` =
     mean over problems of (J_fast - J_ipopt) / max(|J_ipopt|, 1) (positive:
-    the fast solver is worse)."""
+    the fast solver is worse). ``duration_scale`` shortens the scenes (a
+    quick check; the published numbers use 1). Relevance gating is off, so
+    the busy street really fills every obstacle slot (the worst case; with
+    gating the pavement crowd would be left out of F_O)."""
     import dataclasses
 
     from .config import load_preset
@@ -172,10 +175,10 @@ def run_mpc_benchmark(preset: str = "mpc_pf", steps: int = 20, obstacles: int = 
     cfg = load_preset(preset)
     cfg = dataclasses.replace(
         cfg, horizon=dataclasses.replace(cfg.horizon, steps=steps),
-        potential_field=dataclasses.replace(cfg.potential_field, max_obstacles=obstacles),
+        potential_field=dataclasses.replace(cfg.potential_field, max_obstacles=obstacles, relevance_gating=False),
         solver=dataclasses.replace(cfg.solver, name="ipopt", max_time_ms=math.inf))
     vehicle = VehicleParams()
-    scenes = mpc_benchmark_scenes(seed)
+    scenes = [(sc, max(0.2, d * duration_scale)) for sc, d in mpc_benchmark_scenes(seed)]
     problems = record_mpc_problems(cfg, scenes)
     spec = MpcProblemSpec.from_config(cfg, vehicle)
     t0 = time.perf_counter()
@@ -214,9 +217,9 @@ def run_mpc_benchmark(preset: str = "mpc_pf", steps: int = 20, obstacles: int = 
             "cost_gap": float(np.mean(rel[idx])), "obstacles_filled_mean": float(np.mean(filled[idx]))}
     ipopt_median, fast_median = float(np.median(med["ipopt"])), float(np.median(med["fast"]))
     return {
-        "preset": preset, "horizon_steps": steps, "horizon_dt_s": cfg.horizon.dt_s, "obstacle_slots": obstacles,
+        "preset": preset, "relevance_gating": False, "horizon_steps": steps, "horizon_dt_s": cfg.horizon.dt_s, "obstacle_slots": obstacles,
         "obstacles_filled_mean": float(np.mean(filled)), "obstacles_filled_max": int(np.max(filled)),
-        "n_problems": len(problems), "repeats": repeats, "seed": seed,
+        "n_problems": len(problems), "repeats": repeats, "seed": seed, "duration_scale": duration_scale,
         "ipopt_median_ms": ipopt_median, "ipopt_p99_ms": float(np.percentile(med["ipopt"], 99)),
         "fast_median_ms": fast_median, "fast_p99_ms": float(np.percentile(med["fast"], 99)),
         "fast_max_ms": float(np.max(med["fast"])), "speedup": ipopt_median / fast_median,

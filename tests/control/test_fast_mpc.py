@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from fusionassurance.control import codegen
-from fusionassurance.control.bench import record_mpc_problems
+from fusionassurance.control.bench import record_mpc_problems, run_mpc_benchmark
 from fusionassurance.control.config import load_preset
 from fusionassurance.control.fast_mpc import FastMpcProblem, compiled_functions
 from fusionassurance.control.mpc import MpcProblem, MpcProblemSpec, make_problem
@@ -111,3 +111,13 @@ def test_interpreted_functions_give_the_same_numbers(monkeypatch):
     assert compiled._full(U)[0] == pytest.approx(plain._full(U)[0], rel=1e-12)
     assert np.allclose(compiled._full(U)[2], plain._full(U)[2], rtol=1e-10, atol=1e-10)
     assert codegen.cache_dir().name == "codegen" or codegen.cache_dir()
+
+
+def test_mpc_benchmark_reports_the_required_fields():
+    r = run_mpc_benchmark(steps=8, obstacles=4, repeats=1, duration_scale=0.1)
+    for key in ("ipopt_median_ms", "fast_median_ms", "fast_p99_ms", "speedup", "cost_gap", "horizon_steps",
+                "obstacle_slots", "n_problems", "per_scene"):
+        assert key in r
+    assert r["horizon_steps"] == 8 and r["obstacle_slots"] == 4 and r["n_problems"] >= 15
+    assert r["fast_success_share"] == 1.0 and abs(r["cost_gap"]) < 1e-2
+    assert set(r["per_scene"]) == {"straight", "curve", "avoidance", "lead_vehicle", "busy_street"}

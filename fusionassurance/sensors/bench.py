@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import platform
 import time
+from contextlib import closing
 
 import numpy as np
 
@@ -36,19 +37,19 @@ def run_benchmark(densities=(1.0, 3.0), frames: int = 50, route_id: str = "town0
         cpu_rows: list[dict] = []
         actors, points = [], []
         t_end = warmup_s + frames * 0.1 + 120.0
-        for obs, world in drive(spec, seed, float(density), until_s=t_end):
-            if obs.t < warmup_s:
-                if obs.t > warmup_s - 1.0:  # warm the caches on the same stretch
-                    suite.render(obs, weather, daylight)
-                continue
-            states = tls_states(world)
-            frame = suite.render(obs, weather, daylight, tls_states=states)
-            rows.append(frame.timings_ms)
-            cpu_rows.append(frame.cpu_ms)
-            actors.append(len(obs.actors))
-            points.append(len(frame.lidar))
-            if len(rows) >= frames:
-                break
+        with closing(drive(spec, seed, float(density), until_s=t_end)) as run:  # closes SUMO on exit
+            for obs, world in run:
+                if obs.t < warmup_s:
+                    if obs.t > warmup_s - 1.0:  # warm the caches on the same stretch
+                        suite.render(obs, weather, daylight)
+                    continue
+                frame = suite.render(obs, weather, daylight, tls_states=tls_states(world))
+                rows.append(frame.timings_ms)
+                cpu_rows.append(frame.cpu_ms)
+                actors.append(len(obs.actors))
+                points.append(len(frame.lidar))
+                if len(rows) >= frames:
+                    break
         res = {key: {"median_ms": round(float(np.median([r[key] for r in rows])), 3),
                      "p90_ms": round(float(np.percentile([r[key] for r in rows], 90)), 3),
                      "cpu_median_ms": round(float(np.median([r[key] for r in cpu_rows])), 3)}

@@ -9,6 +9,7 @@ eye, coloured by height), ``lidar_side`` (side view, coloured by intensity),
 from __future__ import annotations
 
 import math
+from contextlib import closing
 from pathlib import Path
 from typing import Iterator
 
@@ -156,12 +157,11 @@ def render_route(route_id: str, t_s: float, out_dir: Path, seed: int | None = No
     spec = find_route(route_id)
     suite = SensorSuite(seed=spec.seed if seed is None else int(seed))
     obs, states = None, {}
-    gen = drive(spec, seed, density, until_s=t_s + 1.0)
-    for obs, world in gen:
-        if world.t >= t_s - 1e-6 or obs.route_s >= obs.route_length_m - 1.0:
-            states = tls_states(world)
-            break
-    gen.close()  # closes the world
+    with closing(drive(spec, seed, density, until_s=t_s + 1.0)) as run:  # closes SUMO on exit
+        for obs, world in run:
+            if world.t >= t_s - 1e-6 or obs.route_s >= obs.route_length_m - 1.0:
+                states = tls_states(world)
+                break
     if obs is None:
         raise RuntimeError(f"route '{spec.id}' produced no observation")
     frame = suite.render(obs, weather, daylight, tls_states=states)

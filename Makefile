@@ -17,7 +17,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 evaluate: $(STAMP)
-	$(PY) runner.py evaluate --agent expert --routes all --out results/expert
+	$(PY) runner.py evaluate --agent expert --routes all --out results/expert --resume
 
 test: $(STAMP)
 	$(PY) -m pytest -q

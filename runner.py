@@ -124,7 +124,24 @@ def cmd_bench(args) -> int:
         from fusionassurance.evaluation.bench import bench_sim
 
         result = bench_sim(args.route, args.agent, args.density, args.sim_s, scenarios=args.scenarios)
+    elif args.what == "mpc":
+        from fusionassurance.control.bench import run_mpc_benchmark
+
+        result = run_mpc_benchmark(seed=args.seed)
+    elif args.what == "sensors":
+        from fusionassurance.sensors.bench import run_benchmark as run_sensor_benchmark
+
+        result = run_sensor_benchmark(route_id=args.route, frames=args.frames)
     print(json.dumps(result, indent=None if args.json else 1))
+    return 0
+
+
+def cmd_render(args) -> int:
+    from fusionassurance.sensors.render import render_route
+
+    for path in render_route(args.route, args.t, Path(args.out), seed=args.seed, weather=args.weather,
+                             daylight=args.daylight, density=args.density):
+        print(path)
     return 0
 
 
@@ -194,16 +211,27 @@ def parser() -> argparse.ArgumentParser:
     sp.set_defaults(func=cmd_build_nets)
 
     sp = sub.add_parser("bench", help="benchmarks that print JSON")
-    sp.add_argument("what", choices=["controller", "sim"])
+    sp.add_argument("what", choices=["controller", "mpc", "sensors", "sim"])
     sp.add_argument("--json", action="store_true", help="one line of JSON")
     sp.add_argument("--steps", type=int, default=200)
     sp.add_argument("--seed", type=int, default=0)
-    sp.add_argument("--route", default="town01_01", help="sim: the route")
+    sp.add_argument("--route", default="town01_01", help="sim, sensors: the route")
+    sp.add_argument("--frames", type=int, default=50, help="sensors: frames per density")
     sp.add_argument("--agent", default="expert", help="sim: the agent")
     sp.add_argument("--density", type=float, default=1.0, help="sim: traffic density")
     sp.add_argument("--sim-s", type=float, default=60.0, help="sim: simulated seconds")
     sp.add_argument("--scenarios", default=str(ROUTES_DIR), help="sim: folder of route files")
     sp.set_defaults(func=cmd_bench)
+
+    sp = sub.add_parser("render", help="write what the sensors see at time T of a route (PNGs)")
+    sp.add_argument("--route", required=True)
+    sp.add_argument("--t", type=float, required=True, help="simulation time [s]")
+    sp.add_argument("--out", required=True)
+    sp.add_argument("--seed", type=int, default=None)
+    sp.add_argument("--weather", default=None, help="override the route's weather preset")
+    sp.add_argument("--daylight", default=None, help="override the route's daylight preset")
+    sp.add_argument("--density", type=float, default=None)
+    sp.set_defaults(func=cmd_render)
 
     sp = sub.add_parser("summarize", help="rewrite the summary tables of a batch directory")
     sp.add_argument("dir")

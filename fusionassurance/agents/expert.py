@@ -21,7 +21,7 @@ from .base import Agent
 class ExpertConfig:
     cruise_mps: float = 10.0
     """top speed on open road [m/s] (also capped by the lane limit)"""
-    lat_accel_mps2: float = 2.0
+    lat_accel_mps2: float = 1.5
     """comfortable lateral acceleration in curves [m/s^2]"""
     decel_mps2: float = 3.0
     """comfortable planning deceleration [m/s^2]"""
@@ -76,6 +76,8 @@ class ExpertAgent(Agent):
         self._still_since: float | None = None
         self._prev_yaw: dict[str, tuple[float, float]] = {}
         self._standing_since: dict[str, float] = {}
+        self._last_speeds: dict[str, tuple[float, float]] = {}
+        self._decels: dict[str, float] = {}
         self._offset_target = 0.0
         self._passing: str | None = None
         self._nudge: tuple[float, float] | None = None
@@ -85,6 +87,7 @@ class ExpertAgent(Agent):
     def reset(self, route, seed: int) -> None:
         self._prev_yaw = {}
         self._standing_since = {}
+        self._last_speeds, self._decels = {}, {}
         self._offset_target = 0.0
         self._passing = None
         self._nudge = None
@@ -97,6 +100,7 @@ class ExpertAgent(Agent):
             self._still_since = obs.t if self._still_since is None else self._still_since
         else:
             self._still_since = None
+        self._track_speeds(obs)
         self._path = self._lateral_plan(obs)
         steer = self._steer(obs)
         v_des, why, stop_d = self._desired_speed(obs)
@@ -241,9 +245,10 @@ class ExpertAgent(Agent):
                 return _Constraint("obstacle", gap - cfg.stop_margin_m, 0.0, a.id)
             crossing = math.radians(40) < rel < math.radians(140)
             if crossing and a.cls == VEHICLE and not minor and not a.lane_id.startswith(":"):
-                stop_d = a.speed * a.speed / (2 * 4.5)
-                if stop_d < math.hypot(px - a.x, py - a.y):
-                    return None  # we have the right of way and it can still stop for us
+                dist = max(math.hypot(px - a.x, py - a.y) - a.length / 2.0, 0.5)
+                need = a.speed * a.speed / (2.0 * dist)  # deceleration it needs to stop short of us
+                if need < 4.5 and (need < 1.5 or self._decel(a) > 0.5 * need):
+                    return None  # we have the right of way, and it is (or can still start) braking for us
             if rel < math.radians(40):
                 return None  # moving the same way: the t=0 check handles it
             if gap / max(ego.vx, 1.0) < t + 2.0:  # we would meet it there
@@ -284,28 +289,36 @@ class ExpertAgent(Agent):
                     oncoming_near = oncoming_near or lat < lane_w - a.width / 2.0 - 0.2 and s_a < 40.0
                 if lat > 0.0 and s_a < cfg.overtake_clear_m:
                     opposite_busy = a.id
-            elif lane_w / 2.0 < lat < 1.5 * lane_w and s_a < 60.0 and a.speed > 0.5:
+            elif lane_w / 2.0 < lat < 1.5 * lane_w and s_a < cfg.overtake_clear_m and a.speed > 0.5:
                 opposite_busy = a.id  # someone overtaking or in the opposite lane
         target = 0.0
         blockers.sort(key=lambda b: b[0])
         signals = [l.distance_m for l in obs.lights] + [x.distance_m for x in obs.stops] + \
                   [j.entry_m for j in obs.junctions]
         if self._passing is not None:
-            still = [b for b in blockers if b[1].id == self._passing]
-            passed = not still and all(a.id != self._passing for a in obs.actors if a.speed < 0.5)
-            behind = still and still[0][0] < front - still[0][1].length / 2.0 - 6.0
-            if passed or behind:
-                self._passing = None
+            b = next((a for a in obs.actors if a.id == self._passing), None)
+            d0 = ahead[min(1, len(ahead) - 1)] - ahead[0]
+            heading = math.atan2(d0[1], d0[0])
+            along = None if b is None else (b.x - ego.cx) * math.cos(heading) + (b.y - ego.cy) * math.sin(heading)
+            if along is None or along < -(ego.length + b.length) / 2.0 - 4.0 or b.speed > 2.0:
+                self._passing = None  # passed (or it drove off): back to our lane
             else:
                 target = lane_w
-        elif blockers and not opposite_busy:
+        elif blockers and not opposite_busy and self._single_carriageway(obs):
             s_b, b = blockers[0]
             gap = s_b - front - b.length / 2.0
-            near_signal = any(-5.0 < d < gap + b.length + 15.0 for d in signals)
-            if gap < 25.0 and not near_signal and not obs.in_junction:
+            # never pass a queue: something else standing just ahead of the blocker,
+            # or a signal, stop line or junction shortly before or after it
+            queued = any(0.0 < s - s_b < 25.0 for s, _ in blockers[1:]) or any(
+                a.speed < 0.5 and a.id != b.id and a.cls != PEDESTRIAN
+                and 0.0 < (a.x - b.x) * math.cos(b.yaw) + (a.y - b.y) * math.sin(b.yaw) < 25.0
+                and abs(-(a.x - b.x) * math.sin(b.yaw) + (a.y - b.y) * math.cos(b.yaw)) < lane_w / 2.0
+                for a in obs.actors)
+            near_signal = any(-30.0 < d < gap + b.length + 50.0 for d in signals)
+            if gap < 25.0 and not near_signal and not queued and not obs.in_junction:
                 self._passing = b.id
                 target = lane_w
-        if oncoming_near and self._passing is None:
+        if oncoming_near and self._passing is None and self._single_carriageway(obs):
             target = -cfg.evade_offset_m
         nudge = self._nudge_for_deadlock(obs, ahead, s_ahead)
         if nudge is not None and self._passing is None:
@@ -322,6 +335,15 @@ class ExpertAgent(Agent):
         seg = np.vstack([seg, seg[-1:]])
         n = np.stack([-seg[:, 1], seg[:, 0]], axis=1) / np.maximum(np.hypot(seg[:, 0], seg[:, 1]), 1e-9)[:, None]
         return ahead + n * offs[:, None]
+
+    @staticmethod
+    def _single_carriageway(obs: Observation) -> bool:
+        """One car lane in our direction: the lane to our left runs the other way."""
+        net = obs.network
+        lane = net.lanes.get(obs.lane_id) if net is not None else None
+        if lane is None or lane.internal:
+            return False
+        return sum(1 for l in net.edge(lane.edge_id).getLanes() if l.allows("passenger")) == 1
 
     def _nudge_for_deadlock(self, obs: Observation, ahead: np.ndarray, s_ahead: np.ndarray) -> float | None:
         """Both we and the actor in our swept path stand still inside a
@@ -348,6 +370,16 @@ class ExpertAgent(Agent):
                 self._nudge = (off, obs.t + 8.0)
                 return off
         return None
+
+    def _decel(self, a) -> float:
+        """Observed deceleration of an actor since the previous agent step [m/s^2]."""
+        return self._decels.get(a.id, 0.0)
+
+    def _track_speeds(self, obs: Observation) -> None:
+        prev = self._last_speeds
+        self._decels = {a.id: (prev[a.id][1] - a.speed) / max(obs.t - prev[a.id][0], 1e-3)
+                        for a in obs.actors if a.id in prev}
+        self._last_speeds = {a.id: (obs.t, a.speed) for a in obs.actors}
 
     def _yaw_rate(self, t: float, a) -> float:
         """Actor yaw rate from the previous observation (turning vehicles)."""

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-12T04:52:02.717219+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-12T05:47:21.715183+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -211,34 +211,34 @@
         <lane id=":n_w2_0" index="0" allow="pedestrian" speed="2.78" length="7.89" width="4.00" shape="196.50,387.50 194.50,387.50 187.50,394.50 187.50,396.50 189.39,396.39 191.06,396.06 192.50,395.50 193.72,394.72 194.72,393.72 195.50,392.50 196.06,391.06 196.39,389.39"/>
     </edge>
     <edge id=":ne_0" function="internal">
-        <lane id=":ne_0_0" index="0" disallow="pedestrian" speed="7.34" length="11.69" width="3.50" shape="401.75,394.50 401.30,397.67 399.94,399.94 397.67,401.30 394.50,401.75"/>
+        <lane id=":ne_0_0" index="0" disallow="pedestrian" speed="13.89" length="0.94" width="3.50" shape="392.76,392.10 392.58,392.31 392.44,392.44 392.31,392.58 392.10,392.76"/>
     </edge>
     <edge id=":ne_1" function="internal">
-        <lane id=":ne_1_0" index="0" disallow="pedestrian" speed="5.50" length="6.05" width="3.50" shape="394.50,398.25 396.14,398.02 397.31,397.31 398.02,396.14 398.25,394.50"/>
+        <lane id=":ne_1_0" index="0" disallow="pedestrian" speed="13.89" length="0.49" width="3.50" shape="389.79,390.13 389.90,390.04 389.97,389.97 390.04,389.90 390.13,389.79"/>
     </edge>
     <edge id=":ne_c0" function="crossing" crossingEdges="ne_e e_ne">
-        <lane id=":ne_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="396.50,396.50 403.50,396.50" outlineShape="396.50,394.50 403.50,394.50 405.03,398.50 405.36,396.81 405.50,394.50 403.50,394.50 403.50,398.50 396.50,398.50 394.50,396.50 394.92,396.48 395.29,396.40 395.61,396.28 395.88,396.10 396.10,395.88 396.28,395.61 396.40,395.29 396.48,394.92"/>
+        <lane id=":ne_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="387.50,390.14 392.76,394.75" outlineShape="388.82,388.63 394.08,393.25 394.57,395.58 394.73,395.44 394.86,395.32 394.97,395.23 395.06,395.14 395.14,395.06 395.23,394.97 395.32,394.86 395.44,394.73 395.58,394.57 394.15,393.32 391.44,396.26 386.18,391.64 387.65,387.70 388.63,388.82 388.72,388.74"/>
     </edge>
     <edge id=":ne_w0" function="walkingarea">
-        <lane id=":ne_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.47" width="4.00" shape="394.50,403.50 394.50,405.50 396.81,405.36 398.85,404.96 400.61,404.28 402.10,403.33 403.33,402.10 404.28,400.61 404.96,398.85 405.36,396.81 405.50,394.50 403.50,394.50 403.39,396.39 403.06,398.06 402.50,399.50 401.72,400.72 400.72,401.72 399.50,402.50 398.06,403.06 396.39,403.39"/>
+        <lane id=":ne_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.56" width="4.00" shape="393.25,394.08 394.57,395.58 394.73,395.44 394.86,395.32 394.97,395.23 395.06,395.14 395.14,395.06 395.23,394.97 395.32,394.86 395.44,394.73 395.58,394.57 394.08,393.25 393.96,393.38 393.87,393.49 393.79,393.57 393.72,393.65 393.65,393.72 393.57,393.79 393.49,393.87 393.38,393.96"/>
     </edge>
     <edge id=":ne_w1" function="walkingarea">
-        <lane id=":ne_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="396.50,394.50 394.50,394.50 394.50,396.50 394.92,396.48 395.29,396.40 395.61,396.28 395.88,396.10 396.10,395.88 396.28,395.61 396.40,395.29 396.48,394.92"/>
+        <lane id=":ne_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="388.82,388.63 387.31,387.31 388.63,388.82 388.66,388.79 388.68,388.77 388.70,388.75 388.72,388.74 388.74,388.72 388.75,388.70 388.77,388.68 388.79,388.66"/>
     </edge>
     <edge id=":nw_0" function="internal">
-        <lane id=":nw_0_0" index="0" disallow="pedestrian" speed="7.34" length="11.69" width="3.50" shape="5.50,401.75 2.33,401.30 0.06,399.94 -1.30,397.67 -1.75,394.50"/>
+        <lane id=":nw_0_0" index="0" disallow="pedestrian" speed="13.89" length="0.94" width="3.50" shape="7.90,392.76 7.69,392.58 7.56,392.44 7.42,392.31 7.24,392.10"/>
     </edge>
     <edge id=":nw_1" function="internal">
-        <lane id=":nw_1_0" index="0" disallow="pedestrian" speed="5.50" length="6.05" width="3.50" shape="1.75,394.50 1.98,396.14 2.69,397.31 3.86,398.02 5.50,398.25"/>
+        <lane id=":nw_1_0" index="0" disallow="pedestrian" speed="13.89" length="0.49" width="3.50" shape="9.87,389.79 9.96,389.90 10.03,389.97 10.10,390.04 10.21,390.13"/>
     </edge>
     <edge id=":nw_c0" function="crossing" crossingEdges="nw_n n_nw">
-        <lane id=":nw_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="3.50,396.50 3.50,403.50" outlineShape="5.50,396.50 5.50,403.50 1.50,405.03 3.19,405.36 5.50,405.50 5.50,403.50 1.50,403.50 1.50,396.50 3.50,394.50 3.52,394.92 3.60,395.29 3.72,395.61 3.90,395.88 4.12,396.10 4.39,396.28 4.71,396.40 5.08,396.48"/>
+        <lane id=":nw_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="9.86,387.50 5.25,392.76" outlineShape="11.37,388.82 6.75,394.08 4.42,394.57 4.56,394.73 4.68,394.86 4.77,394.97 4.86,395.06 4.94,395.14 5.03,395.23 5.14,395.32 5.27,395.44 5.43,395.58 6.68,394.15 3.74,391.44 8.36,386.18 12.30,387.65 11.18,388.63 11.26,388.72"/>
     </edge>
     <edge id=":nw_w0" function="walkingarea">
-        <lane id=":nw_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.47" width="4.00" shape="-3.50,394.50 -5.50,394.50 -5.36,396.81 -4.96,398.85 -4.28,400.61 -3.33,402.10 -2.10,403.33 -0.61,404.28 1.15,404.96 3.19,405.36 5.50,405.50 5.50,403.50 3.61,403.39 1.94,403.06 0.50,402.50 -0.72,401.72 -1.72,400.72 -2.50,399.50 -3.06,398.06 -3.39,396.39"/>
+        <lane id=":nw_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.56" width="4.00" shape="5.92,393.25 4.42,394.57 4.56,394.73 4.68,394.86 4.77,394.97 4.86,395.06 4.94,395.14 5.03,395.23 5.14,395.32 5.27,395.44 5.43,395.58 6.75,394.08 6.62,393.96 6.51,393.87 6.43,393.79 6.35,393.72 6.28,393.65 6.21,393.57 6.13,393.49 6.04,393.38"/>
     </edge>
     <edge id=":nw_w1" function="walkingarea">
-        <lane id=":nw_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="5.50,396.50 5.50,394.50 3.50,394.50 3.52,394.92 3.60,395.29 3.72,395.61 3.90,395.88 4.12,396.10 4.39,396.28 4.71,396.40 5.08,396.48"/>
+        <lane id=":nw_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="11.37,388.82 12.69,387.31 11.18,388.63 11.21,388.66 11.23,388.68 11.25,388.70 11.26,388.72 11.28,388.74 11.30,388.75 11.32,388.77 11.34,388.79"/>
     </edge>
     <edge id=":s_0" function="internal">
         <lane id=":s_0_0" index="0" disallow="pedestrian" speed="8.81" length="13.30" width="3.50" shape="198.25,12.50 197.58,7.80 195.56,4.44 192.20,2.42 191.50,2.32"/>
@@ -289,34 +289,34 @@
         <lane id=":s_w2_0" index="0" allow="pedestrian" speed="2.78" length="16.09" width="4.00" shape="208.50,-3.50 212.50,-3.50 212.50,-5.50 187.50,-5.50 187.50,-3.50 191.50,-3.50"/>
     </edge>
     <edge id=":se_0" function="internal">
-        <lane id=":se_0_0" index="0" disallow="pedestrian" speed="5.50" length="6.05" width="3.50" shape="398.25,5.50 398.02,3.86 397.31,2.69 396.14,1.98 394.50,1.75"/>
+        <lane id=":se_0_0" index="0" disallow="pedestrian" speed="13.89" length="0.49" width="3.50" shape="390.13,10.21 390.04,10.10 389.97,10.03 389.90,9.96 389.79,9.87"/>
     </edge>
     <edge id=":se_1" function="internal">
-        <lane id=":se_1_0" index="0" disallow="pedestrian" speed="7.34" length="11.69" width="3.50" shape="394.50,-1.75 397.67,-1.30 399.94,0.06 401.30,2.33 401.75,5.50"/>
+        <lane id=":se_1_0" index="0" disallow="pedestrian" speed="13.89" length="0.94" width="3.50" shape="392.10,7.24 392.31,7.42 392.44,7.56 392.58,7.69 392.76,7.90"/>
     </edge>
     <edge id=":se_c0" function="crossing" crossingEdges="se_e e_se">
-        <lane id=":se_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="403.50,3.50 396.50,3.50" outlineShape="403.50,5.50 396.50,5.50 394.50,3.50 394.50,5.50 396.45,5.50 396.50,1.50 403.50,1.50 405.03,1.50 404.96,1.15 404.28,-0.61 403.33,-2.10 402.10,-3.33 400.61,-4.28 398.85,-4.96 396.81,-5.36 394.50,-5.50 394.50,-3.50 396.39,-3.39 398.06,-3.06 399.50,-2.50 400.72,-1.72 401.72,-0.72 402.50,0.50 403.06,1.94 403.39,3.61"/>
+        <lane id=":se_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="392.76,5.25 387.50,9.86" outlineShape="394.08,6.75 388.82,11.37 387.65,12.30 387.31,12.69 388.74,11.43 386.18,8.36 391.44,3.74 394.57,4.42 393.25,5.92 393.38,6.04 393.49,6.13 393.57,6.21 393.65,6.28 393.79,6.43 393.87,6.51 393.96,6.62"/>
     </edge>
     <edge id=":se_w0" function="walkingarea">
-        <lane id=":se_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="394.50,3.50 394.50,5.50 396.50,5.50 396.48,5.08 396.40,4.71 396.28,4.39 396.10,4.12 395.88,3.90 395.61,3.72 395.29,3.60 394.92,3.52"/>
+        <lane id=":se_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="388.63,11.18 387.31,12.69 388.82,11.37 388.79,11.34 388.77,11.32 388.75,11.30 388.74,11.28 388.72,11.26 388.70,11.25 388.68,11.23 388.66,11.21"/>
     </edge>
     <edge id=":se_w1" function="walkingarea">
-        <lane id=":se_w1_0" index="0" allow="pedestrian" speed="2.78" length="9.47" width="4.00" shape="403.50,5.50 405.50,5.50 405.36,3.19 404.96,1.15 404.28,-0.61 403.33,-2.10 402.10,-3.33 400.61,-4.28 398.85,-4.96 396.81,-5.36 394.50,-5.50 394.50,-3.50 396.39,-3.39 398.06,-3.06 399.50,-2.50 400.72,-1.72 401.72,-0.72 402.50,0.50 403.06,1.94 403.39,3.61"/>
+        <lane id=":se_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.56" width="4.00" shape="394.08,6.75 395.58,5.43 395.44,5.27 395.32,5.14 395.23,5.03 395.14,4.94 395.06,4.86 394.97,4.77 394.86,4.68 394.73,4.56 394.57,4.42 393.25,5.92 393.38,6.04 393.49,6.13 393.57,6.21 393.65,6.28 393.72,6.35 393.79,6.43 393.87,6.51 393.96,6.62"/>
     </edge>
     <edge id=":sw_0" function="internal">
-        <lane id=":sw_0_0" index="0" disallow="pedestrian" speed="7.34" length="11.69" width="3.50" shape="-1.75,5.50 -1.30,2.33 0.06,0.06 2.33,-1.30 5.50,-1.75"/>
+        <lane id=":sw_0_0" index="0" disallow="pedestrian" speed="13.89" length="0.49" width="3.50" shape="10.21,9.87 10.10,9.96 10.03,10.03 9.96,10.10 9.87,10.21"/>
     </edge>
     <edge id=":sw_1" function="internal">
-        <lane id=":sw_1_0" index="0" disallow="pedestrian" speed="5.50" length="6.05" width="3.50" shape="5.50,1.75 3.86,1.98 2.69,2.69 1.98,3.86 1.75,5.50"/>
+        <lane id=":sw_1_0" index="0" disallow="pedestrian" speed="13.89" length="0.94" width="3.50" shape="7.24,7.90 7.42,7.69 7.56,7.56 7.69,7.42 7.90,7.24"/>
     </edge>
-    <edge id=":sw_c0" function="crossing" crossingEdges="sw_w w_sw">
-        <lane id=":sw_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="3.50,3.50 -3.50,3.50" outlineShape="3.50,5.50 -3.50,5.50 -5.03,1.50 -5.36,3.19 -5.50,5.50 -3.50,5.50 -3.50,1.50 3.50,1.50 5.50,3.50 5.08,3.52 4.71,3.60 4.39,3.72 4.12,3.90 3.90,4.12 3.72,4.39 3.60,4.71 3.52,5.08"/>
+    <edge id=":sw_c0" function="crossing" crossingEdges="sw_s s_sw">
+        <lane id=":sw_c0_0" index="0" allow="pedestrian" speed="2.78" length="7.00" width="4.00" shape="5.25,7.24 9.86,12.50" outlineShape="6.75,5.92 11.37,11.18 12.30,12.35 12.69,12.69 11.43,11.26 8.36,13.82 3.74,8.56 4.42,5.43 5.92,6.75 6.04,6.62 6.13,6.51 6.21,6.43 6.28,6.35 6.43,6.21 6.51,6.13 6.62,6.04"/>
     </edge>
     <edge id=":sw_w0" function="walkingarea">
-        <lane id=":sw_w0_0" index="0" allow="pedestrian" speed="2.78" length="9.47" width="4.00" shape="5.50,-3.50 5.50,-5.50 3.19,-5.36 1.15,-4.96 -0.61,-4.28 -2.10,-3.33 -3.33,-2.10 -4.28,-0.61 -4.96,1.15 -5.36,3.19 -5.50,5.50 -3.50,5.50 -3.39,3.61 -3.06,1.94 -2.50,0.50 -1.72,-0.72 -0.72,-1.72 0.50,-2.50 1.94,-3.06 3.61,-3.39"/>
+        <lane id=":sw_w0_0" index="0" allow="pedestrian" speed="2.78" length="1.50" width="4.00" shape="11.18,11.37 12.69,12.69 11.37,11.18 11.34,11.21 11.32,11.23 11.30,11.25 11.28,11.26 11.26,11.28 11.25,11.30 11.23,11.32 11.21,11.34"/>
     </edge>
     <edge id=":sw_w1" function="walkingarea">
-        <lane id=":sw_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.96" width="4.00" shape="3.50,5.50 5.50,5.50 5.50,3.50 5.08,3.52 4.71,3.60 4.39,3.72 4.12,3.90 3.90,4.12 3.72,4.39 3.60,4.71 3.52,5.08"/>
+        <lane id=":sw_w1_0" index="0" allow="pedestrian" speed="2.78" length="1.56" width="4.00" shape="6.75,5.92 5.43,4.42 5.27,4.56 5.14,4.68 5.03,4.77 4.94,4.86 4.86,4.94 4.77,5.03 4.68,5.14 4.56,5.27 4.42,5.43 5.92,6.75 6.04,6.62 6.13,6.51 6.21,6.43 6.28,6.35 6.35,6.28 6.43,6.21 6.51,6.13 6.62,6.04"/>
     </edge>
     <edge id=":w_0" function="internal">
         <lane id=":w_0_0" index="0" disallow="pedestrian" speed="13.89" length="25.00" width="3.50" shape="-1.75,212.50 -1.75,187.50"/>
@@ -381,81 +381,81 @@
         <lane id="e_c_0" index="0" allow="pedestrian" speed="13.89" length="175.00" width="2.00" shape="387.50,204.50 212.50,204.50"/>
         <lane id="e_c_1" index="1" disallow="pedestrian" speed="13.89" length="175.00" width="3.50" shape="387.50,201.75 212.50,201.75"/>
     </edge>
-    <edge id="e_ne" from="e" to="ne" priority="3" type="main">
-        <lane id="e_ne_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="404.50,212.50 404.50,394.50"/>
-        <lane id="e_ne_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="401.75,212.50 401.75,394.50"/>
+    <edge id="e_ne" from="e" to="ne" priority="3" type="main" shape="400.00,200.00 400.00,370.00 399.74,373.92 398.98,377.76 397.72,381.48 395.98,385.00 393.80,388.26 391.21,391.21">
+        <lane id="e_ne_0" index="0" allow="pedestrian" speed="13.89" length="182.94" width="2.00" shape="404.50,212.50 404.50,370.15 404.21,374.51 403.34,378.92 401.89,383.21 399.88,387.26 397.38,391.01 394.83,393.91"/>
+        <lane id="e_ne_1" index="1" disallow="pedestrian" speed="13.89" length="182.94" width="3.50" shape="401.75,212.50 401.75,370.06 401.48,374.15 400.67,378.21 399.34,382.15 397.50,385.88 395.19,389.33 392.76,392.10"/>
     </edge>
-    <edge id="e_se" from="e" to="se" priority="3" type="main">
-        <lane id="e_se_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="395.50,187.50 395.50,5.50"/>
-        <lane id="e_se_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="398.25,187.50 398.25,5.50"/>
+    <edge id="e_se" from="e" to="se" priority="3" type="main" shape="400.00,200.00 400.00,30.00 399.74,26.08 398.98,22.24 397.72,18.52 395.98,15.00 393.80,11.74 391.21,8.79">
+        <lane id="e_se_0" index="0" allow="pedestrian" speed="13.89" length="178.43" width="2.00" shape="395.50,187.50 395.50,30.15 395.27,26.67 394.62,23.40 393.55,20.25 392.08,17.26 390.22,14.49 388.06,12.03"/>
+        <lane id="e_se_1" index="1" disallow="pedestrian" speed="13.89" length="178.43" width="3.50" shape="398.25,187.50 398.25,30.06 398.00,26.31 397.29,22.69 396.10,19.19 394.46,15.88 392.41,12.81 390.13,10.21"/>
     </edge>
     <edge id="n_c" from="n" to="c" priority="2" type="street">
         <lane id="n_c_0" index="0" allow="pedestrian" speed="13.89" length="175.00" width="2.00" shape="195.50,387.50 195.50,212.50"/>
         <lane id="n_c_1" index="1" disallow="pedestrian" speed="13.89" length="175.00" width="3.50" shape="198.25,387.50 198.25,212.50"/>
     </edge>
-    <edge id="n_ne" from="n" to="ne" priority="2" type="street">
-        <lane id="n_ne_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="212.50,395.50 394.50,395.50"/>
-        <lane id="n_ne_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="212.50,398.25 394.50,398.25"/>
+    <edge id="n_ne" from="n" to="ne" priority="2" type="street" shape="200.00,400.00 370.00,400.00 373.92,399.74 377.76,398.98 381.48,397.72 385.00,395.98 388.26,393.80 391.21,391.21">
+        <lane id="n_ne_0" index="0" allow="pedestrian" speed="13.89" length="178.43" width="2.00" shape="212.50,395.50 369.85,395.50 373.33,395.27 376.60,394.62 379.75,393.55 382.74,392.08 385.51,390.22 387.97,388.06"/>
+        <lane id="n_ne_1" index="1" disallow="pedestrian" speed="13.89" length="178.43" width="3.50" shape="212.50,398.25 369.94,398.25 373.69,398.00 377.31,397.29 380.81,396.10 384.12,394.46 387.19,392.41 389.79,390.13"/>
     </edge>
-    <edge id="n_nw" from="n" to="nw" priority="2" type="street">
-        <lane id="n_nw_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="187.50,404.50 5.50,404.50"/>
-        <lane id="n_nw_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="187.50,401.75 5.50,401.75"/>
+    <edge id="n_nw" from="n" to="nw" priority="2" type="street" shape="200.00,400.00 30.00,400.00 26.08,399.74 22.24,398.98 18.52,397.72 15.00,395.98 11.74,393.80 8.79,391.21">
+        <lane id="n_nw_0" index="0" allow="pedestrian" speed="13.89" length="182.94" width="2.00" shape="187.50,404.50 29.85,404.50 25.49,404.21 21.08,403.34 16.79,401.89 12.74,399.88 8.99,397.38 6.09,394.83"/>
+        <lane id="n_nw_1" index="1" disallow="pedestrian" speed="13.89" length="182.94" width="3.50" shape="187.50,401.75 29.94,401.75 25.85,401.48 21.79,400.67 17.85,399.34 14.12,397.50 10.67,395.19 7.90,392.76"/>
     </edge>
-    <edge id="ne_e" from="ne" to="e" priority="3" type="main">
-        <lane id="ne_e_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="395.50,394.50 395.50,212.50"/>
-        <lane id="ne_e_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="398.25,394.50 398.25,212.50"/>
+    <edge id="ne_e" from="ne" to="e" priority="3" type="main" shape="391.21,391.21 393.80,388.26 395.98,385.00 397.72,381.48 398.98,377.76 399.74,373.92 400.00,370.00 400.00,200.00">
+        <lane id="ne_e_0" index="0" allow="pedestrian" speed="13.89" length="178.43" width="2.00" shape="388.06,387.97 390.22,385.51 392.08,382.74 393.55,379.75 394.62,376.60 395.27,373.33 395.50,369.85 395.50,212.50"/>
+        <lane id="ne_e_1" index="1" disallow="pedestrian" speed="13.89" length="178.43" width="3.50" shape="390.13,389.79 392.41,387.19 394.46,384.12 396.10,380.81 397.29,377.31 398.00,373.69 398.25,369.94 398.25,212.50"/>
     </edge>
-    <edge id="ne_n" from="ne" to="n" priority="2" type="street">
-        <lane id="ne_n_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="394.50,404.50 212.50,404.50"/>
-        <lane id="ne_n_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="394.50,401.75 212.50,401.75"/>
+    <edge id="ne_n" from="ne" to="n" priority="2" type="street" shape="391.21,391.21 388.26,393.80 385.00,395.98 381.48,397.72 377.76,398.98 373.92,399.74 370.00,400.00 200.00,400.00">
+        <lane id="ne_n_0" index="0" allow="pedestrian" speed="13.89" length="182.94" width="2.00" shape="393.91,394.83 391.01,397.38 387.26,399.88 383.21,401.89 378.92,403.34 374.51,404.21 370.15,404.50 212.50,404.50"/>
+        <lane id="ne_n_1" index="1" disallow="pedestrian" speed="13.89" length="182.94" width="3.50" shape="392.10,392.76 389.33,395.19 385.88,397.50 382.15,399.34 378.21,400.67 374.15,401.48 370.06,401.75 212.50,401.75"/>
     </edge>
-    <edge id="nw_n" from="nw" to="n" priority="2" type="street">
-        <lane id="nw_n_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="5.50,395.50 187.50,395.50"/>
-        <lane id="nw_n_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="5.50,398.25 187.50,398.25"/>
+    <edge id="nw_n" from="nw" to="n" priority="2" type="street" shape="8.79,391.21 11.74,393.80 15.00,395.98 18.52,397.72 22.24,398.98 26.08,399.74 30.00,400.00 200.00,400.00">
+        <lane id="nw_n_0" index="0" allow="pedestrian" speed="13.89" length="178.43" width="2.00" shape="12.03,388.06 14.49,390.22 17.26,392.08 20.25,393.55 23.40,394.62 26.67,395.27 30.15,395.50 187.50,395.50"/>
+        <lane id="nw_n_1" index="1" disallow="pedestrian" speed="13.89" length="178.43" width="3.50" shape="10.21,390.13 12.81,392.41 15.88,394.46 19.19,396.10 22.69,397.29 26.31,398.00 30.06,398.25 187.50,398.25"/>
     </edge>
-    <edge id="nw_w" from="nw" to="w" priority="3" type="main">
-        <lane id="nw_w_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="-4.50,394.50 -4.50,212.50"/>
-        <lane id="nw_w_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="-1.75,394.50 -1.75,212.50"/>
+    <edge id="nw_w" from="nw" to="w" priority="3" type="main" shape="8.79,391.21 6.20,388.26 4.02,385.00 2.28,381.48 1.02,377.76 0.26,373.92 0.00,370.00 0.00,200.00">
+        <lane id="nw_w_0" index="0" allow="pedestrian" speed="13.89" length="182.94" width="2.00" shape="5.17,393.91 2.62,391.01 0.12,387.26 -1.89,383.21 -3.34,378.92 -4.21,374.51 -4.50,370.15 -4.50,212.50"/>
+        <lane id="nw_w_1" index="1" disallow="pedestrian" speed="13.89" length="182.94" width="3.50" shape="7.24,392.10 4.81,389.33 2.50,385.88 0.66,382.15 -0.67,378.21 -1.48,374.15 -1.75,370.06 -1.75,212.50"/>
     </edge>
     <edge id="s_c" from="s" to="c" priority="2" type="street">
         <lane id="s_c_0" index="0" allow="pedestrian" speed="13.89" length="175.00" width="2.00" shape="204.50,12.50 204.50,187.50"/>
         <lane id="s_c_1" index="1" disallow="pedestrian" speed="13.89" length="175.00" width="3.50" shape="201.75,12.50 201.75,187.50"/>
     </edge>
-    <edge id="s_se" from="s" to="se" priority="2" type="street">
-        <lane id="s_se_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="212.50,-4.50 394.50,-4.50"/>
-        <lane id="s_se_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="212.50,-1.75 394.50,-1.75"/>
+    <edge id="s_se" from="s" to="se" priority="2" type="street" shape="200.00,0.00 370.00,0.00 373.92,0.26 377.76,1.02 381.48,2.28 385.00,4.02 388.26,6.20 391.21,8.79">
+        <lane id="s_se_0" index="0" allow="pedestrian" speed="13.89" length="182.94" width="2.00" shape="212.50,-4.50 370.15,-4.50 374.51,-4.21 378.92,-3.34 383.21,-1.89 387.26,0.12 391.01,2.62 393.91,5.17"/>
+        <lane id="s_se_1" index="1" disallow="pedestrian" speed="13.89" length="182.94" width="3.50" shape="212.50,-1.75 370.06,-1.75 374.15,-1.48 378.21,-0.67 382.15,0.66 385.88,2.50 389.33,4.81 392.10,7.24"/>
     </edge>
-    <edge id="s_sw" from="s" to="sw" priority="2" type="street">
-        <lane id="s_sw_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="187.50,4.50 5.50,4.50"/>
-        <lane id="s_sw_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="187.50,1.75 5.50,1.75"/>
+    <edge id="s_sw" from="s" to="sw" priority="2" type="street" shape="200.00,0.00 30.00,0.00 26.08,0.26 22.24,1.02 18.52,2.28 15.00,4.02 11.74,6.20 8.79,8.79">
+        <lane id="s_sw_0" index="0" allow="pedestrian" speed="13.89" length="178.43" width="2.00" shape="187.50,4.50 30.15,4.50 26.67,4.73 23.40,5.38 20.25,6.45 17.26,7.92 14.49,9.78 12.03,11.94"/>
+        <lane id="s_sw_1" index="1" disallow="pedestrian" speed="13.89" length="178.43" width="3.50" shape="187.50,1.75 30.06,1.75 26.31,2.00 22.69,2.71 19.19,3.90 15.88,5.54 12.81,7.59 10.21,9.87"/>
     </edge>
-    <edge id="se_e" from="se" to="e" priority="3" type="main">
-        <lane id="se_e_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="404.50,5.50 404.50,187.50"/>
-        <lane id="se_e_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="401.75,5.50 401.75,187.50"/>
+    <edge id="se_e" from="se" to="e" priority="3" type="main" shape="391.21,8.79 393.80,11.74 395.98,15.00 397.72,18.52 398.98,22.24 399.74,26.08 400.00,30.00 400.00,200.00">
+        <lane id="se_e_0" index="0" allow="pedestrian" speed="13.89" length="182.94" width="2.00" shape="394.83,6.09 397.38,8.99 399.88,12.74 401.89,16.79 403.34,21.08 404.21,25.49 404.50,29.85 404.50,187.50"/>
+        <lane id="se_e_1" index="1" disallow="pedestrian" speed="13.89" length="182.94" width="3.50" shape="392.76,7.90 395.19,10.67 397.50,14.12 399.34,17.85 400.67,21.79 401.48,25.85 401.75,29.94 401.75,187.50"/>
     </edge>
-    <edge id="se_s" from="se" to="s" priority="2" type="street">
-        <lane id="se_s_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="394.50,4.50 212.50,4.50"/>
-        <lane id="se_s_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="394.50,1.75 212.50,1.75"/>
+    <edge id="se_s" from="se" to="s" priority="2" type="street" shape="391.21,8.79 388.26,6.20 385.00,4.02 381.48,2.28 377.76,1.02 373.92,0.26 370.00,0.00 200.00,0.00">
+        <lane id="se_s_0" index="0" allow="pedestrian" speed="13.89" length="178.43" width="2.00" shape="387.97,11.94 385.51,9.78 382.74,7.92 379.75,6.45 376.60,5.38 373.33,4.73 369.85,4.50 212.50,4.50"/>
+        <lane id="se_s_1" index="1" disallow="pedestrian" speed="13.89" length="178.43" width="3.50" shape="389.79,9.87 387.19,7.59 384.12,5.54 380.81,3.90 377.31,2.71 373.69,2.00 369.94,1.75 212.50,1.75"/>
     </edge>
-    <edge id="sw_s" from="sw" to="s" priority="2" type="street">
-        <lane id="sw_s_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="5.50,-4.50 187.50,-4.50"/>
-        <lane id="sw_s_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="5.50,-1.75 187.50,-1.75"/>
+    <edge id="sw_s" from="sw" to="s" priority="2" type="street" shape="8.79,8.79 11.74,6.20 15.00,4.02 18.52,2.28 22.24,1.02 26.08,0.26 30.00,0.00 200.00,0.00">
+        <lane id="sw_s_0" index="0" allow="pedestrian" speed="13.89" length="182.94" width="2.00" shape="6.09,5.17 8.99,2.62 12.74,0.12 16.79,-1.89 21.08,-3.34 25.49,-4.21 29.85,-4.50 187.50,-4.50"/>
+        <lane id="sw_s_1" index="1" disallow="pedestrian" speed="13.89" length="182.94" width="3.50" shape="7.90,7.24 10.67,4.81 14.12,2.50 17.85,0.66 21.79,-0.67 25.85,-1.48 29.94,-1.75 187.50,-1.75"/>
     </edge>
-    <edge id="sw_w" from="sw" to="w" priority="3" type="main">
-        <lane id="sw_w_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="4.50,5.50 4.50,187.50"/>
-        <lane id="sw_w_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="1.75,5.50 1.75,187.50"/>
+    <edge id="sw_w" from="sw" to="w" priority="3" type="main" shape="8.79,8.79 6.20,11.74 4.02,15.00 2.28,18.52 1.02,22.24 0.26,26.08 0.00,30.00 0.00,200.00">
+        <lane id="sw_w_0" index="0" allow="pedestrian" speed="13.89" length="178.43" width="2.00" shape="11.94,12.03 9.78,14.49 7.92,17.26 6.45,20.25 5.38,23.40 4.73,26.67 4.50,30.15 4.50,187.50"/>
+        <lane id="sw_w_1" index="1" disallow="pedestrian" speed="13.89" length="178.43" width="3.50" shape="9.87,10.21 7.59,12.81 5.54,15.88 3.90,19.19 2.71,22.69 2.00,26.31 1.75,30.06 1.75,187.50"/>
     </edge>
     <edge id="w_c" from="w" to="c" priority="2" type="street">
         <lane id="w_c_0" index="0" allow="pedestrian" speed="13.89" length="175.00" width="2.00" shape="12.50,195.50 187.50,195.50"/>
         <lane id="w_c_1" index="1" disallow="pedestrian" speed="13.89" length="175.00" width="3.50" shape="12.50,198.25 187.50,198.25"/>
     </edge>
-    <edge id="w_nw" from="w" to="nw" priority="3" type="main">
-        <lane id="w_nw_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="4.50,212.50 4.50,394.50"/>
-        <lane id="w_nw_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="1.75,212.50 1.75,394.50"/>
+    <edge id="w_nw" from="w" to="nw" priority="3" type="main" shape="0.00,200.00 0.00,370.00 0.26,373.92 1.02,377.76 2.28,381.48 4.02,385.00 6.20,388.26 8.79,391.21">
+        <lane id="w_nw_0" index="0" allow="pedestrian" speed="13.89" length="178.43" width="2.00" shape="4.50,212.50 4.50,369.85 4.73,373.33 5.38,376.60 6.45,379.75 7.92,382.74 9.78,385.51 11.94,387.97"/>
+        <lane id="w_nw_1" index="1" disallow="pedestrian" speed="13.89" length="178.43" width="3.50" shape="1.75,212.50 1.75,369.94 2.00,373.69 2.71,377.31 3.90,380.81 5.54,384.12 7.59,387.19 9.87,389.79"/>
     </edge>
-    <edge id="w_sw" from="w" to="sw" priority="3" type="main">
-        <lane id="w_sw_0" index="0" allow="pedestrian" speed="13.89" length="182.00" width="2.00" shape="-4.50,187.50 -4.50,5.50"/>
-        <lane id="w_sw_1" index="1" disallow="pedestrian" speed="13.89" length="182.00" width="3.50" shape="-1.75,187.50 -1.75,5.50"/>
+    <edge id="w_sw" from="w" to="sw" priority="3" type="main" shape="0.00,200.00 0.00,30.00 0.26,26.08 1.02,22.24 2.28,18.52 4.02,15.00 6.20,11.74 8.79,8.79">
+        <lane id="w_sw_0" index="0" allow="pedestrian" speed="13.89" length="182.94" width="2.00" shape="-4.50,187.50 -4.50,29.85 -4.21,25.49 -3.34,21.08 -1.89,16.79 0.12,12.74 2.62,8.99 5.17,6.09"/>
+        <lane id="w_sw_1" index="1" disallow="pedestrian" speed="13.89" length="182.94" width="3.50" shape="-1.75,187.50 -1.75,29.94 -1.48,25.85 -0.67,21.79 0.66,17.85 2.50,14.12 4.81,10.67 7.24,7.90"/>
     </edge>
 
     <tlLogic id="c" type="static" programID="0" offset="0">
@@ -515,15 +515,15 @@
         <request index="7" response="000001100" foes="000011110" cont="0"/>
         <request index="8" response="000110001" foes="000111001" cont="0"/>
     </junction>
-    <junction id="ne" type="priority" x="400.00" y="400.00" incLanes="e_ne_0 e_ne_1 n_ne_0 n_ne_1 :ne_w1_0" intLanes=":ne_0_0 :ne_1_0 :ne_c0_0" shape="405.50,394.50 394.50,394.50 394.50,405.50 396.81,405.36 398.85,404.96 400.61,404.28 402.10,403.33 403.33,402.10 404.28,400.61 404.96,398.85 405.36,396.81" radius="7.00">
+    <junction id="ne" type="priority" x="391.21" y="391.21" incLanes="e_ne_0 e_ne_1 n_ne_0 n_ne_1 :ne_w1_0" intLanes=":ne_0_0 :ne_1_0 :ne_c0_0" shape="395.58,394.57 387.31,387.31 394.57,395.58 394.86,395.32 394.97,395.23 395.06,395.14 395.14,395.06 395.23,394.97 395.44,394.73" radius="1.50">
         <request index="0" response="000" foes="100" cont="0"/>
-        <request index="1" response="100" foes="100" cont="0"/>
-        <request index="2" response="001" foes="011" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="nw" type="priority" x="0.00" y="400.00" incLanes="n_nw_0 n_nw_1 w_nw_0 w_nw_1 :nw_w1_0" intLanes=":nw_0_0 :nw_1_0 :nw_c0_0" shape="5.50,405.50 5.50,394.50 -5.50,394.50 -5.36,396.81 -4.96,398.85 -4.28,400.61 -3.33,402.10 -2.10,403.33 -0.61,404.28 1.15,404.96 3.19,405.36" radius="7.00">
+    <junction id="nw" type="priority" x="8.79" y="391.21" incLanes="n_nw_0 n_nw_1 w_nw_0 w_nw_1 :nw_w1_0" intLanes=":nw_0_0 :nw_1_0 :nw_c0_0" shape="5.43,395.58 12.69,387.31 4.42,394.57 4.68,394.86 4.77,394.97 4.86,395.06 4.94,395.14 5.03,395.23 5.27,395.44" radius="1.50">
         <request index="0" response="000" foes="100" cont="0"/>
-        <request index="1" response="100" foes="100" cont="0"/>
-        <request index="2" response="001" foes="011" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
     </junction>
     <junction id="s" type="traffic_light" x="200.00" y="0.00" incLanes="c_s_0 c_s_1 se_s_0 se_s_1 sw_s_0 sw_s_1 :s_w1_0 :s_w2_0 :s_w0_0" intLanes=":s_6_0 :s_7_0 :s_8_0 :s_3_0 :s_4_0 :s_9_0 :s_c0_0 :s_c1_0 :s_c2_0" shape="194.50,12.50 205.50,12.50 205.85,9.73 206.28,8.61 206.88,7.66 207.66,6.88 208.61,6.28 209.73,5.85 211.03,5.59 212.50,5.50 212.50,-5.50 187.50,-5.50 187.50,5.50 190.27,5.85 191.39,6.28 192.34,6.88 193.12,7.66 193.72,8.61 194.15,9.73 194.41,11.03" radius="7.00">
         <request index="0" response="101001000" foes="101001000" cont="1"/>
@@ -536,15 +536,15 @@
         <request index="7" response="000000000" foes="000011110" cont="0"/>
         <request index="8" response="000000000" foes="000111001" cont="0"/>
     </junction>
-    <junction id="se" type="priority" x="400.00" y="0.00" incLanes="e_se_0 e_se_1 s_se_0 s_se_1 :se_w1_0" intLanes=":se_0_0 :se_1_0 :se_c0_0" shape="394.50,5.50 405.50,5.50 405.36,3.19 404.96,1.15 404.28,-0.61 403.33,-2.10 402.10,-3.33 400.61,-4.28 398.85,-4.96 396.81,-5.36 394.50,-5.50" radius="7.00">
+    <junction id="se" type="priority" x="391.21" y="8.79" incLanes="e_se_0 e_se_1 s_se_0 s_se_1 :se_w1_0" intLanes=":se_0_0 :se_1_0 :se_c0_0" shape="387.31,12.69 395.58,5.43 395.32,5.14 395.23,5.03 395.14,4.94 395.06,4.86 394.97,4.77 394.73,4.56 394.57,4.42" radius="1.50">
         <request index="0" response="000" foes="100" cont="0"/>
-        <request index="1" response="100" foes="100" cont="0"/>
-        <request index="2" response="001" foes="011" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
     </junction>
-    <junction id="sw" type="priority" x="0.00" y="0.00" incLanes="w_sw_0 w_sw_1 s_sw_0 s_sw_1 :sw_w1_0" intLanes=":sw_0_0 :sw_1_0 :sw_c0_0" shape="-5.50,5.50 5.50,5.50 5.50,-5.50 3.19,-5.36 1.15,-4.96 -0.61,-4.28 -2.10,-3.33 -3.33,-2.10 -4.28,-0.61 -4.96,1.15 -5.36,3.19" radius="7.00">
+    <junction id="sw" type="priority" x="8.79" y="8.79" incLanes="s_sw_0 s_sw_1 w_sw_0 w_sw_1 :sw_w1_0" intLanes=":sw_0_0 :sw_1_0 :sw_c0_0" shape="12.69,12.69 5.43,4.42 5.14,4.68 5.03,4.77 4.94,4.86 4.86,4.94 4.77,5.03 4.56,5.27 4.42,5.43" radius="1.50">
         <request index="0" response="000" foes="100" cont="0"/>
-        <request index="1" response="100" foes="100" cont="0"/>
-        <request index="2" response="001" foes="011" cont="0"/>
+        <request index="1" response="000" foes="100" cont="0"/>
+        <request index="2" response="011" foes="011" cont="0"/>
     </junction>
     <junction id="w" type="priority_stop" x="0.00" y="200.00" incLanes="nw_w_0 nw_w_1 c_w_0 c_w_1 sw_w_0 sw_w_1 :w_w1_0 :w_w2_0 :w_w0_0" intLanes=":w_0_0 :w_6_0 :w_2_0 :w_3_0 :w_7_0 :w_5_0 :w_c0_0 :w_c1_0 :w_c2_0" shape="-5.50,212.50 5.50,212.50 5.85,209.73 6.28,208.61 6.88,207.66 7.66,206.88 8.61,206.28 9.73,205.85 11.03,205.59 12.50,205.50 12.50,194.50 9.73,194.15 8.61,193.72 7.66,193.12 6.88,192.34 6.28,191.39 5.85,190.27 5.59,188.97 5.50,187.50 -5.50,187.50" radius="7.00">
         <request index="0" response="000000000" foes="101001000" cont="0"/>
@@ -586,13 +586,13 @@
     <connection from="e_c" to="c_n" fromLane="1" toLane="1" via=":c_3_0" tl="c" linkIndex="3" dir="r" state="o"/>
     <connection from="e_c" to="c_w" fromLane="1" toLane="1" via=":c_4_0" tl="c" linkIndex="4" dir="s" state="o"/>
     <connection from="e_c" to="c_s" fromLane="1" toLane="1" via=":c_5_0" tl="c" linkIndex="5" dir="l" state="o"/>
-    <connection from="e_ne" to="ne_n" fromLane="1" toLane="1" via=":ne_0_0" dir="l" state="M"/>
-    <connection from="e_se" to="se_s" fromLane="1" toLane="1" via=":se_0_0" dir="r" state="M"/>
+    <connection from="e_ne" to="ne_n" fromLane="1" toLane="1" via=":ne_0_0" dir="s" state="M"/>
+    <connection from="e_se" to="se_s" fromLane="1" toLane="1" via=":se_0_0" dir="s" state="M"/>
     <connection from="n_c" to="c_w" fromLane="1" toLane="1" via=":c_0_0" tl="c" linkIndex="0" dir="r" state="o"/>
     <connection from="n_c" to="c_s" fromLane="1" toLane="1" via=":c_1_0" tl="c" linkIndex="1" dir="s" state="o"/>
     <connection from="n_c" to="c_e" fromLane="1" toLane="1" via=":c_2_0" tl="c" linkIndex="2" dir="l" state="o"/>
-    <connection from="n_ne" to="ne_e" fromLane="1" toLane="1" via=":ne_1_0" dir="r" state="m"/>
-    <connection from="n_nw" to="nw_w" fromLane="1" toLane="1" via=":nw_0_0" dir="l" state="M"/>
+    <connection from="n_ne" to="ne_e" fromLane="1" toLane="1" via=":ne_1_0" dir="s" state="M"/>
+    <connection from="n_nw" to="nw_w" fromLane="1" toLane="1" via=":nw_0_0" dir="s" state="M"/>
     <connection from="ne_e" to="e_c" fromLane="1" toLane="1" via=":e_0_0" dir="r" state="m"/>
     <connection from="ne_e" to="e_se" fromLane="1" toLane="1" via=":e_1_0" dir="s" state="M"/>
     <connection from="ne_n" to="n_nw" fromLane="1" toLane="1" via=":n_0_0" dir="s" state="w"/>
@@ -604,8 +604,8 @@
     <connection from="s_c" to="c_e" fromLane="1" toLane="1" via=":c_6_0" tl="c" linkIndex="6" dir="r" state="o"/>
     <connection from="s_c" to="c_n" fromLane="1" toLane="1" via=":c_7_0" tl="c" linkIndex="7" dir="s" state="o"/>
     <connection from="s_c" to="c_w" fromLane="1" toLane="1" via=":c_8_0" tl="c" linkIndex="8" dir="l" state="o"/>
-    <connection from="s_se" to="se_e" fromLane="1" toLane="1" via=":se_1_0" dir="l" state="m"/>
-    <connection from="s_sw" to="sw_w" fromLane="1" toLane="1" via=":sw_1_0" dir="r" state="m"/>
+    <connection from="s_se" to="se_e" fromLane="1" toLane="1" via=":se_1_0" dir="s" state="M"/>
+    <connection from="s_sw" to="sw_w" fromLane="1" toLane="1" via=":sw_0_0" dir="s" state="M"/>
     <connection from="se_e" to="e_ne" fromLane="1" toLane="1" via=":e_2_0" dir="s" state="M"/>
     <connection from="se_e" to="e_c" fromLane="1" toLane="1" via=":e_3_0" dir="l" state="m"/>
     <connection from="se_s" to="s_c" fromLane="1" toLane="1" via=":s_2_0" tl="s" linkIndex="2" dir="r" state="o"/>
@@ -617,8 +617,8 @@
     <connection from="w_c" to="c_s" fromLane="1" toLane="1" via=":c_9_0" tl="c" linkIndex="9" dir="r" state="o"/>
     <connection from="w_c" to="c_e" fromLane="1" toLane="1" via=":c_10_0" tl="c" linkIndex="10" dir="s" state="o"/>
     <connection from="w_c" to="c_n" fromLane="1" toLane="1" via=":c_11_0" tl="c" linkIndex="11" dir="l" state="o"/>
-    <connection from="w_nw" to="nw_n" fromLane="1" toLane="1" via=":nw_1_0" dir="r" state="m"/>
-    <connection from="w_sw" to="sw_s" fromLane="1" toLane="1" via=":sw_0_0" dir="l" state="M"/>
+    <connection from="w_nw" to="nw_n" fromLane="1" toLane="1" via=":nw_1_0" dir="s" state="M"/>
+    <connection from="w_sw" to="sw_s" fromLane="1" toLane="1" via=":sw_1_0" dir="s" state="M"/>
 
     <connection from=":c_0" to="c_w" fromLane="0" toLane="1" via=":c_12_0" dir="r" state="m"/>
     <connection from=":c_12" to="c_w" fromLane="0" toLane="1" dir="r" state="m"/>
@@ -654,10 +654,10 @@
     <connection from=":n_3" to="n_nw" fromLane="0" toLane="1" dir="l" state="M"/>
     <connection from=":n_4" to="n_c" fromLane="0" toLane="1" dir="r" state="M"/>
     <connection from=":n_5" to="n_ne" fromLane="0" toLane="1" dir="s" state="M"/>
-    <connection from=":ne_0" to="ne_n" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":ne_1" to="ne_e" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":nw_0" to="nw_w" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":nw_1" to="nw_n" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":ne_0" to="ne_n" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":ne_1" to="ne_e" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":nw_0" to="nw_w" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":nw_1" to="nw_n" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":s_0" to="s_sw" fromLane="0" toLane="1" via=":s_6_0" dir="r" state="m"/>
     <connection from=":s_6" to="s_sw" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":s_1" to="s_se" fromLane="0" toLane="1" via=":s_7_0" dir="l" state="m"/>
@@ -668,10 +668,10 @@
     <connection from=":s_4" to="s_se" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":s_5" to="s_c" fromLane="0" toLane="1" via=":s_9_0" dir="l" state="m"/>
     <connection from=":s_9" to="s_c" fromLane="0" toLane="1" dir="l" state="m"/>
-    <connection from=":se_0" to="se_s" fromLane="0" toLane="1" dir="r" state="M"/>
-    <connection from=":se_1" to="se_e" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":sw_0" to="sw_s" fromLane="0" toLane="1" dir="l" state="M"/>
-    <connection from=":sw_1" to="sw_w" fromLane="0" toLane="1" dir="r" state="M"/>
+    <connection from=":se_0" to="se_s" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":se_1" to="se_e" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":sw_0" to="sw_w" fromLane="0" toLane="1" dir="s" state="M"/>
+    <connection from=":sw_1" to="sw_s" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":w_0" to="w_sw" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":w_1" to="w_c" fromLane="0" toLane="1" via=":w_6_0" dir="l" state="m"/>
     <connection from=":w_6" to="w_c" fromLane="0" toLane="1" dir="l" state="m"/>
@@ -752,11 +752,11 @@
     <connection from=":se_w1" to="se_e" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from="s_se" to=":se_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":sw_c0" to=":sw_w0" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from=":sw_w0" to="sw_s" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="w_sw" to=":sw_w0" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":sw_w0" to="sw_w" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="s_sw" to=":sw_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":sw_w1" to=":sw_c0" fromLane="0" toLane="0" dir="s" state="m"/>
-    <connection from=":sw_w1" to="sw_w" fromLane="0" toLane="0" dir="s" state="M"/>
-    <connection from="s_sw" to=":sw_w1" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":sw_w1" to="sw_s" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from="w_sw" to=":sw_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":w_c0" to=":w_w0" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":w_c1" to=":w_w1" fromLane="0" toLane="0" dir="s" state="M"/>
     <connection from=":w_c2" to=":w_w2" fromLane="0" toLane="0" dir="s" state="M"/>

@@ -34,12 +34,14 @@ def test_edges_and_polyline(r01, town01_net):
     # starts depart_pos_m (5 m) along the first car lane, ends arrival_margin_m (5 m) before the last one's end
     first = town01_net.lanes["sw_s_1"].shape
     last = town01_net.lanes["n_ne_1"].shape
-    assert np.hypot(*(r01.points[0] - (first[0] + 5.0 * (first[1] - first[0]) / np.hypot(*(first[1] - first[0]))))) < 0.05
+    s_first = geometry.polyline_length(first)
+    start_target = np.array([np.interp(5.0, s_first, first[:, 0]), np.interp(5.0, s_first, first[:, 1])])
+    assert np.hypot(*(r01.points[0] - start_target)) < 0.05
     s_last = geometry.polyline_length(last)
     end_target = np.array([np.interp(s_last[-1] - 5.0, s_last, last[:, 0]), np.interp(s_last[-1] - 5.0, s_last, last[:, 1])])
     assert np.hypot(*(r01.points[-1] - end_target)) < 0.26  # trimmed on a 0.25 m grid
     # right-hand traffic: eastbound on the south street is south of the centreline (y < 0)
-    assert r01.points[0][1] < 0
+    assert r01.points[len(r01.points) // 8][1] < 0
     # the route is the sum of its lanes: 3 edges ~ 175-182 m + 3 junctions
     assert 700.0 < r01.length_m < 800.0
 

@@ -1,0 +1,302 @@
+"""Training data: the expert drives training routes and every
+``record_period_s`` (0.5 s = 2 Hz, the paper's rate) a frame is recorded:
+the three cameras, the lidar (cropped to the network's reach), the ego
+measurements (speed, pose, compass), the goal point and the labels of
+``sensors.labels`` plus the expert's future waypoints (from the ego poses
+recorded after the frame).
+
+Routes: random routes on the training towns (train01, train02) and on
+town01..06, with weather and daylight cycling through every preset; a
+random route that coincides with one of the 42 evaluation routes (same
+network, same first and last edge) is never used.
+
+On disk (``out_dir``)::
+
+    index.json                 # {"version", "seed", "shards": [{"name", "route_id", "frames", ...}], "frames"}
+    <route_id>/cameras.npy     # (F, 3, H, W, 3) uint8, cameras in CAMERA_ORDER
+    <route_id>/lidar.npy       # (P, 4) float16 x, y, z, intensity (ego frame), all frames concatenated
+    <route_id>/lidar_offsets.npy  # (F + 1,) int64: frame k is lidar[offsets[k]:offsets[k+1]]
+    <route_id>/<label>.npy     # one array per entry of FRAME_ARRAYS
+    <route_id>/meta.json
+
+A shard is written to a temporary folder and renamed, and the index is
+rewritten (atomically) after each shard, so an interrupted collection
+resumes where it stopped (``resume=True`` skips finished shards).
+
+libsumo runs one simulation per process: routes are driven one after the
+other, each world closed before the next starts."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import os
+import shutil
+import sys
+import time
+from contextlib import closing
+from pathlib import Path
+from typing import Callable, Iterable, Sequence
+
+import numpy as np
+
+from ..planner_output import WAYPOINT_COUNT, WAYPOINT_DT_S, Pose2D
+from ..paths import SUMO_NETS_DIR
+
+CAMERA_ORDER = ("front", "left", "right")
+"""camera order along axis 1 of ``cameras.npy``"""
+INDEX_FILE = "index.json"
+FORMAT_VERSION = 1
+
+TRAIN_TOWNS = ("train01", "train02")
+"""training-only towns (no evaluation route uses them)"""
+EVAL_TOWNS = ("town01", "town02", "town03", "town04", "town05", "town06")
+"""evaluation towns: only random routes on them are used for training"""
+
+LIDAR_X_RANGE_M = (-2.0, 30.0)
+"""lidar points kept, ego x [m] (the network crops [0, 28])"""
+LIDAR_Y_RANGE_M = (-15.0, 15.0)
+"""lidar points kept, ego y [m] (the network crops [-14, 14])"""
+
+FRAME_ARRAYS = {
+    # name: (dtype, shape per frame)
+    "t_s": (np.float64, ()),
+    "pose": (np.float64, (3,)),            # map x, y [m], yaw [rad] (centre of mass)
+    "speed_mps": (np.float32, ()),         # longitudinal speed [m/s]
+    "compass_rad": (np.float32, ()),       # heading [rad] (= yaw; the compass the controller reads)
+    "target_point_m": (np.float32, (2,)),  # goal point, ego frame [m]
+    "waypoints_m": (np.float32, (WAYPOINT_COUNT, 2)),  # expert's future positions, ego frame [m]
+    "bev_objects": (np.float32, (20, 20, 7)),
+    "red_light": (np.float32, ()),
+    "light_state": (np.int64, ()),
+    "stop_sign": (np.float32, ()),
+    "junction": (np.float32, ()),
+}
+
+
+@dataclasses.dataclass(frozen=True)
+class CollectConfig:
+    """How frames are recorded (every default in one place)."""
+
+    record_period_s: float = 0.5
+    """time between recorded frames [s] (2 Hz, the paper's rate)"""
+    frames_per_route: int = 120
+    """at most this many frames per route (60 s of driving at 2 Hz)"""
+    skip_start_s: float = 1.0
+    """no frame before this much simulation time (the ego is being inserted) [s]"""
+    routes_per_town: int = 25
+    """random routes per town when ``routes`` is a count per town"""
+    min_route_m: float = 300.0
+    max_route_m: float = 1200.0
+    density: float = 1.0
+    """traffic density of the random routes"""
+
+
+# ------------------------------------------------------------------ routes
+def _eval_keys() -> set[tuple[str, str, str]]:
+    from ..world.route import load_routes
+
+    keys = set()
+    for s in load_routes():
+        if s.via_edges:
+            keys.add((str(Path(s.net_path).resolve()), s.via_edges[0], s.via_edges[-1]))
+    return keys
+
+
+def training_routes(per_town: int = CollectConfig.routes_per_town, seed: int = 0,
+                    towns: Sequence[str] = TRAIN_TOWNS + EVAL_TOWNS, cfg: CollectConfig = CollectConfig()) -> list:
+    """Random routes on ``towns`` (``per_town`` each), weather and daylight
+    cycling through every preset over the whole list; never an evaluation
+    route. Deterministic in ``seed``."""
+    from ..world.random_routes import random_routes
+    from ..world.route import preset_names
+
+    weathers, days = preset_names("weather"), preset_names("daylight")
+    banned = _eval_keys()
+    # every (weather, daylight) pair once per len(pairs) routes, in a seeded order
+    pairs = [(w, d) for w in weathers for d in days]
+    pairs = [pairs[i] for i in np.random.default_rng(seed).permutation(len(pairs))]
+    out = []
+    for ti, town in enumerate(towns):
+        net = SUMO_NETS_DIR / town / f"{town}.net.xml"
+        specs = random_routes(net, per_town, seed=seed * 100 + ti, min_m=cfg.min_route_m, max_m=cfg.max_route_m,
+                              density=cfg.density)
+        for spec in specs:
+            if (str(net.resolve()), spec.via_edges[0], spec.via_edges[-1]) in banned:
+                continue
+            k = len(out)
+            w, d = pairs[k % len(pairs)]
+            out.append(dataclasses.replace(spec, id=f"{town}_r{seed}_{k:04d}", weather=w, daylight=d))
+    return out
+
+
+# ------------------------------------------------------------------ one route
+def crop_lidar(points: np.ndarray) -> np.ndarray:
+    p = np.asarray(points)
+    ok = ((p[:, 0] >= LIDAR_X_RANGE_M[0]) & (p[:, 0] < LIDAR_X_RANGE_M[1])
+          & (p[:, 1] >= LIDAR_Y_RANGE_M[0]) & (p[:, 1] < LIDAR_Y_RANGE_M[1]))
+    return p[ok].astype(np.float16)
+
+
+def record_route(spec, cfg: CollectConfig = CollectConfig(), max_frames: int | None = None,
+                 sensor_seed: int | None = None) -> dict[str, np.ndarray]:
+    """Drive ``spec`` with the expert and return the shard's arrays
+    (``cameras``, ``lidar``, ``lidar_offsets`` and ``FRAME_ARRAYS``)."""
+    from ..sensors.labels import future_waypoints
+    from ..sensors.render import drive
+    from ..sensors.suite import SensorSuite
+
+    max_frames = cfg.frames_per_route if max_frames is None else int(max_frames)
+    suite = SensorSuite(seed=spec.seed if sensor_seed is None else int(sensor_seed))
+    horizon_s = WAYPOINT_COUNT * WAYPOINT_DT_S
+    poses: list[tuple[float, float, float, float]] = []  # t, x, y, yaw at every agent step
+    frames: list[dict] = []
+    next_t = cfg.skip_start_s
+    t_stop = None
+    with closing(drive(spec)) as run:
+        for obs, _world in run:
+            e = obs.ego
+            poses.append((float(obs.t), e.x, e.y, e.yaw))
+            if t_stop is not None and obs.t >= t_stop - 1e-9:
+                break
+            if t_stop is None and obs.t >= next_t - 1e-9:
+                # cameras and lidar from the observation alone: heads off the route stay dark, as an agent sees them
+                sf = suite.render(obs)
+                lab = suite.labels(obs)
+                frames.append({"t": float(obs.t), "cams": np.stack([sf.cameras[k] for k in CAMERA_ORDER]),
+                               "lidar": crop_lidar(sf.lidar), "pose": (e.x, e.y, e.yaw), "lab": lab,
+                               "speed": float(e.vx)})
+                next_t += cfg.record_period_s
+                if len(frames) >= max_frames:
+                    t_stop = obs.t + horizon_s  # drive on to see every recorded frame's future
+    if not frames:
+        return {}
+    ts = np.array([p[0] for p in poses])
+    xy = np.array([p[1:3] for p in poses])
+    agent_dt = float(np.median(np.diff(ts))) if len(ts) > 1 else 0.1
+    out: dict[str, list] = {k: [] for k in FRAME_ARRAYS}
+    for f in frames:
+        k = int(np.searchsorted(ts, f["t"] - 1e-9))
+        x, y, yaw = f["pose"]
+        wp = future_waypoints(Pose2D(x, y, yaw), xy[k + 1:], agent_dt)
+        lab = f["lab"]
+        out["t_s"].append(f["t"])
+        out["pose"].append(f["pose"])
+        out["speed_mps"].append(f["speed"])
+        out["compass_rad"].append(yaw)
+        out["target_point_m"].append(lab["target_point_m"])
+        out["waypoints_m"].append(wp)
+        for key in ("bev_objects", "red_light", "light_state", "stop_sign", "junction"):
+            out[key].append(lab[key])
+    arrays = {k: np.asarray(v, dtype=FRAME_ARRAYS[k][0]).reshape((len(frames),) + FRAME_ARRAYS[k][1])
+              for k, v in out.items()}
+    arrays["cameras"] = np.stack([f["cams"] for f in frames])
+    lens = [len(f["lidar"]) for f in frames]
+    arrays["lidar_offsets"] = np.concatenate([[0], np.cumsum(lens)]).astype(np.int64)
+    arrays["lidar"] = (np.concatenate([f["lidar"] for f in frames]) if sum(lens)
+                       else np.zeros((0, 4), np.float16))
+    return arrays
+
+
+# ------------------------------------------------------------------ shards
+def _write_json_atomic(path: Path, data) -> None:
+    tmp = path.with_name(path.name + f".tmp{os.getpid()}")
+    tmp.write_text(json.dumps(data, indent=1))
+    os.replace(tmp, path)
+
+
+def write_shard(out_dir: Path, name: str, arrays: dict[str, np.ndarray], meta: dict) -> Path:
+    """Write one shard folder atomically (temporary folder, then rename)."""
+    final = out_dir / name
+    tmp = out_dir / f".{name}.tmp{os.getpid()}"
+    if tmp.exists():
+        shutil.rmtree(tmp)
+    tmp.mkdir(parents=True)
+    for k, v in arrays.items():
+        np.save(tmp / f"{k}.npy", v)
+    (tmp / "meta.json").write_text(json.dumps(meta, indent=1))
+    if final.exists():
+        shutil.rmtree(final)
+    os.replace(tmp, final)
+    return final
+
+
+def read_index(data_dir: str | Path) -> dict:
+    """The index of a dataset folder (``ConfigError`` naming it when missing or broken)."""
+    from ..errors import ConfigError
+
+    path = Path(data_dir) / INDEX_FILE
+    if not path.is_file():
+        raise ConfigError(path, None, "no dataset index here (run the collection first)")
+    try:
+        index = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError) as exc:
+        raise ConfigError(path, None, f"unreadable dataset index: {exc}") from exc
+    if index.get("version") != FORMAT_VERSION or not isinstance(index.get("shards"), list):
+        raise ConfigError(path, "version", f"expected dataset format {FORMAT_VERSION}")
+    return index
+
+
+def _progress(line: str) -> None:
+    sys.stderr.write("\r" + line.ljust(100))
+    sys.stderr.flush()
+
+
+def collect(out_dir: str | Path, routes: int | Iterable | None = None, frames: int | None = None, seed: int = 0,
+            resume: bool = True, cfg: CollectConfig | None = None, frames_per_route: int | None = None,
+            progress: bool | Callable[[str], None] = True) -> dict:
+    """Collect a dataset into ``out_dir``; returns the index.
+
+    ``routes``: a list of ``RouteSpec`` (never the evaluation routes), or a
+    number of random routes per town (``training_routes``; default
+    ``cfg.routes_per_town``). ``frames``: stop once the dataset holds this
+    many frames (the last route is cut short). ``frames_per_route``
+    overrides ``cfg.frames_per_route``. ``resume``: keep the shards already
+    listed in the index (a different ``seed`` starts over). ``progress``:
+    print a progress line on stderr, or a callable taking it."""
+    cfg = cfg or CollectConfig()
+    if frames_per_route is not None:
+        cfg = dataclasses.replace(cfg, frames_per_route=int(frames_per_route))
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    if routes is None or isinstance(routes, int):
+        specs = training_routes(cfg.routes_per_town if routes is None else int(routes), seed, cfg=cfg)
+    else:
+        specs = list(routes)
+    index = {"version": FORMAT_VERSION, "seed": int(seed), "cameras": list(CAMERA_ORDER),
+             "record_period_s": cfg.record_period_s, "shards": [], "frames": 0}
+    if resume and (out / INDEX_FILE).is_file():
+        old = read_index(out)
+        if old.get("seed") == int(seed):
+            index["shards"] = [s for s in old["shards"] if s["frames"] == 0 or (out / s["name"]).is_dir()]
+    done = {s["name"] for s in index["shards"]}
+    total = sum(s["frames"] for s in index["shards"])
+    say = progress if callable(progress) else (_progress if progress else (lambda _l: None))
+    t0 = time.perf_counter()
+    new_frames = 0
+    for i, spec in enumerate(specs):
+        if frames is not None and total >= frames:
+            break
+        name = spec.id
+        if name in done:
+            continue
+        cap = cfg.frames_per_route if frames is None else min(cfg.frames_per_route, int(frames) - total)
+        arrays = record_route(spec, cfg, cap, sensor_seed=seed * 100003 + i)
+        n = len(arrays.get("t_s", ()))
+        meta = {"route_id": spec.id, "net": str(spec.net_path), "weather": spec.weather, "daylight": spec.daylight,
+                "seed": spec.seed, "density": spec.density, "frames": n}
+        if n:
+            write_shard(out, name, arrays, meta)
+        index["shards"].append({"name": name, **meta})
+        total += n
+        new_frames += n
+        index["frames"] = total
+        _write_json_atomic(out / INDEX_FILE, index)
+        rate = new_frames / max(time.perf_counter() - t0, 1e-9)
+        say(f"collect: route {i + 1}/{len(specs)} {name} ({spec.weather}/{spec.daylight}): {n} frames, "
+            f"total {total}{'/' + str(frames) if frames else ''} ({rate:.1f} frames/s)")
+    index["frames"] = total
+    _write_json_atomic(out / INDEX_FILE, index)
+    if progress is True:
+        sys.stderr.write("\n")
+    return index

@@ -51,6 +51,8 @@ class ExpertConfig:
     """standing this long inside a junction behind a standing actor: edge past it [s]"""
     overtake_wait_s: float = 3.0
     """a vehicle standing in our lane this long (away from signals) is passed [s]"""
+    overtake_free_m: float = 40.0
+    """our lane beyond the blocker must be empty this far (it is not a queue) [m]"""
     overtake_clear_m: float = 80.0
     """the opposite lane must be free of oncoming traffic this far [m]"""
     evade_offset_m: float = 1.0
@@ -273,7 +275,13 @@ class ExpertAgent(Agent):
             if a.cls == PEDESTRIAN:
                 continue
             s_a, lat, seg = geometry.project(ahead, s_ahead, np.array([a.x, a.y]))
-            if s_a <= 0.0 or s_a >= s_ahead[-1] - 1e-6:
+            if s_a <= 0.0:
+                back = (a.x - ego.cx) * math.cos(ego.yaw) + (a.y - ego.cy) * math.sin(ego.yaw)
+                side = -(a.x - ego.cx) * math.sin(ego.yaw) + (a.y - ego.cy) * math.cos(ego.yaw)
+                if -30.0 < back and lane_w / 2.0 < side < 1.5 * lane_w and a.speed > 0.5:
+                    opposite_busy = a.id  # coming up behind us on the left
+                continue
+            if s_a >= s_ahead[-1] - 1e-6:
                 continue
             d = np.diff(ahead[seg:seg + 2], axis=0)[0]
             rel = abs(geometry.wrap_angle(a.yaw - math.atan2(d[1], d[0])))
@@ -304,14 +312,14 @@ class ExpertAgent(Agent):
                 self._passing = None  # passed (or it drove off): back to our lane
             else:
                 target = lane_w
-        elif blockers and not opposite_busy and self._single_carriageway(obs):
+        elif blockers and not opposite_busy and self._left_lane(obs) is not None:
             s_b, b = blockers[0]
             gap = s_b - front - b.length / 2.0
             # never pass a queue: something else standing just ahead of the blocker,
             # or a signal, stop line or junction shortly before or after it
-            queued = any(0.0 < s - s_b < 25.0 for s, _ in blockers[1:]) or any(
-                a.speed < 0.5 and a.id != b.id and a.cls != PEDESTRIAN
-                and 0.0 < (a.x - b.x) * math.cos(b.yaw) + (a.y - b.y) * math.sin(b.yaw) < 25.0
+            queued = any(0.0 < s - s_b < cfg.overtake_free_m for s, _ in blockers[1:]) or any(
+                a.id != b.id and a.cls != PEDESTRIAN
+                and 0.0 < (a.x - b.x) * math.cos(b.yaw) + (a.y - b.y) * math.sin(b.yaw) < cfg.overtake_free_m
                 and abs(-(a.x - b.x) * math.sin(b.yaw) + (a.y - b.y) * math.cos(b.yaw)) < lane_w / 2.0
                 for a in obs.actors)
             near_signal = any(-30.0 < d < gap + b.length + 50.0 for d in signals)
@@ -327,7 +335,7 @@ class ExpertAgent(Agent):
         self.last_plan = {"blockers": [b[1].id for b in blockers], "opposite_busy": opposite_busy,
                           "oncoming_near": oncoming_near}
         cur = obs.lateral_offset_m
-        ramp = max(6.0 if self._passing else 12.0, 1.5 * ego.vx)
+        ramp = max(6.0 if (self._passing or nudge is not None) else 12.0, 1.5 * ego.vx)
         w = np.clip(s_ahead / ramp, 0.0, 1.0)
         w = w * w * (3 - 2 * w)
         offs = cur + (target - cur) * w
@@ -337,13 +345,21 @@ class ExpertAgent(Agent):
         return ahead + n * offs[:, None]
 
     @staticmethod
-    def _single_carriageway(obs: Observation) -> bool:
-        """One car lane in our direction: the lane to our left runs the other way."""
+    def _left_lane(obs: Observation) -> str | None:
+        """What lies left of our lane: 'same' (another lane our way), 'opposite'
+        (a single carriageway: the oncoming lane), or None (don't go there)."""
         net = obs.network
         lane = net.lanes.get(obs.lane_id) if net is not None else None
         if lane is None or lane.internal:
-            return False
-        return sum(1 for l in net.edge(lane.edge_id).getLanes() if l.allows("passenger")) == 1
+            return None
+        car = sorted(l.getIndex() for l in net.edge(lane.edge_id).getLanes() if l.allows("passenger"))
+        if lane.index < car[-1]:
+            return "same"
+        return "opposite" if len(car) == 1 else None
+
+    @classmethod
+    def _single_carriageway(cls, obs: Observation) -> bool:
+        return cls._left_lane(obs) == "opposite"
 
     def _nudge_for_deadlock(self, obs: Observation, ahead: np.ndarray, s_ahead: np.ndarray) -> float | None:
         """Both we and the actor in our swept path stand still inside a
@@ -362,7 +378,7 @@ class ExpertAgent(Agent):
         seg = np.diff(ahead, axis=0)
         seg = np.vstack([seg, seg[-1:]])
         n = np.stack([-seg[:, 1], seg[:, 0]], axis=1) / np.maximum(np.hypot(seg[:, 0], seg[:, 1]), 1e-9)[:, None]
-        for off in (0.5, -0.5, 1.0, -1.0, 1.5, -1.5):
+        for off in (0.5, -0.5, 1.0, -1.0, 1.5, -1.5, 2.0, -2.0, 2.5, -2.5, 3.0, -3.0):
             w = np.clip(s_ahead / 6.0, 0.0, 1.0)
             path = ahead + n * (obs.lateral_offset_m + (off - obs.lateral_offset_m) * w)[:, None]
             sweep = _Sweep(path[:25], ego.length, ego.width + 2 * cfg.standing_margin_m)

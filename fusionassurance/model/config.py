@@ -28,7 +28,7 @@ class ModelConfig:
     d_model: int = 96
     """token width of the transformer"""
     camera_channels: tuple[int, int, int] = (24, 48, 96)
-    """ResNet-style stages at 1/2, 1/4, 1/8 of the image"""
+    """ResNet-style stages: stem (1/4 after its max pool), 1/4, 1/8 of the image"""
     camera_token_pool: int = 2
     """average pooling of the 1/8 camera features before they become tokens (CPU budget; 1 = none)"""
     lidar_x_range_m: tuple[float, float] = (0.0, 28.0)
@@ -53,7 +53,8 @@ class ModelConfig:
     decoder_layers: int = 2
     heads: int = 4
     ff_dim: int = 192
-    dropout: float = 0.1
+    dropout: float = 0.0
+    """transformer dropout (its random masks cost ~10 % of a CPU training step)"""
     gru_hidden: int = 64
     """hidden size of the waypoint GRU"""
     image_height_px: int = 120

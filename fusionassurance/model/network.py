@@ -90,8 +90,10 @@ class CameraBackbone(nn.Module):
     def __init__(self, cfg: ModelConfig):
         super().__init__()
         c1, c2, c3 = cfg.camera_channels
-        self.stem = nn.Sequential(nn.Conv2d(3, c1, 3, 2, 1, bias=False), _norm(c1), nn.ReLU())  # 1/2
-        self.layer1 = BasicBlock(c1, c2, 2)  # 1/4
+        # ResNet's stem: a strided convolution and a max pool take the image to 1/4
+        self.stem = nn.Sequential(nn.Conv2d(3, c1, 5, 2, 2, bias=False), _norm(c1), nn.ReLU(),
+                                  nn.MaxPool2d(3, 2, 1))
+        self.layer1 = BasicBlock(c1, c2, 1)  # 1/4
         self.layer2 = nn.Sequential(BasicBlock(c2, c3, 2), BasicBlock(c3, c3))  # 1/8
         self.proj = nn.Conv2d(c3, cfg.d_model, 1)
         self.pool = cfg.camera_token_pool

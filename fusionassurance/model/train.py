@@ -1,0 +1,363 @@
+"""Training the planner network on collected shards (``collect``).
+
+``train(config, data_dir, out_dir)``: whole routes are held out for
+validation; losses are the waypoint L1, the BEV map's focal loss plus an L1
+regression on the object cells, and BCE for the red light, the stop sign and
+the junction; AdamW; after every epoch the validation metrics (waypoint L2
+error at each horizon, BEV detection precision / recall, light, stop-sign and
+junction accuracy) go to ``log.jsonl`` and ``log.csv``; ``last.pt`` and
+``best.pt`` (lowest validation loss) are written atomically. A GPU is used
+when present (``TrainConfig.device = 'auto'``).
+
+Checkpoints are plain dicts that load with ``torch.load(..., weights_only=True)``:
+``{"format", "version", "model_config", "train_config", "state_dict", "epoch", "metrics"}``;
+``load_checkpoint`` rebuilds the model and names the file in one
+``CheckpointError`` when it is corrupt or does not match."""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any, Callable, Sequence
+
+import numpy as np
+import torch
+import torch.nn.functional as F
+
+from ..planner_output import BEV_CHANNELS, BevChannel, WAYPOINT_COUNT
+from .collect import FRAME_ARRAYS, read_index
+from .config import ModelConfig, TrainConfig, load_config, model_config, to_dict, train_config
+from .network import PlannerNet, make_batch
+
+CHECKPOINT_FORMAT = "fusionassurance-planner"
+CHECKPOINT_VERSION = 1
+
+
+class CheckpointError(RuntimeError):
+    """A checkpoint that cannot be used; the message names the file."""
+
+    def __init__(self, path: str | Path, message: str):
+        self.path = str(path)
+        super().__init__(f"{path}: {message}")
+
+
+# ------------------------------------------------------------------ data
+class Shard:
+    """One route's arrays, memory-mapped."""
+
+    def __init__(self, folder: Path):
+        self.folder = folder
+        self.arrays = {k: np.load(folder / f"{k}.npy", mmap_mode="r") for k in FRAME_ARRAYS}
+        self.cameras = np.load(folder / "cameras.npy", mmap_mode="r")
+        self.lidar = np.load(folder / "lidar.npy", mmap_mode="r")
+        self.offsets = np.load(folder / "lidar_offsets.npy")
+        self.frames = len(self.cameras)
+
+    def sample(self, k: int) -> dict:
+        s = {key: np.array(a[k]) for key, a in self.arrays.items()}
+        s["cameras"] = np.array(self.cameras[k])
+        s["lidar"] = np.array(self.lidar[self.offsets[k]:self.offsets[k + 1]], np.float32)
+        return s
+
+
+class FrameDataset(torch.utils.data.Dataset):
+    """Frames of the listed shards of a dataset folder."""
+
+    def __init__(self, data_dir: str | Path, shard_names: Sequence[str] | None = None, max_frames: int = 0):
+        self.data_dir = Path(data_dir)
+        index = read_index(self.data_dir)
+        names = [s["name"] for s in index["shards"] if s["frames"] > 0]
+        if shard_names is not None:
+            keep = set(shard_names)
+            names = [n for n in names if n in keep]
+        self.shards = [Shard(self.data_dir / n) for n in names]
+        self.items = [(i, k) for i, sh in enumerate(self.shards) for k in range(sh.frames)]
+        if max_frames:
+            self.items = self.items[:max_frames]
+
+    def __len__(self) -> int:
+        return len(self.items)
+
+    def __getitem__(self, i: int) -> dict:
+        s, k = self.items[i]
+        return self.shards[s].sample(k)
+
+
+def split_shards(data_dir: str | Path, val_fraction: float, seed: int = 0) -> tuple[list[str], list[str]]:
+    """(train, validation) shard names: whole routes, chosen by ``seed``; at
+    least one validation route when there are two or more."""
+    names = [s["name"] for s in read_index(data_dir)["shards"] if s["frames"] > 0]
+    if not names:
+        raise ValueError(f"{data_dir}: the dataset holds no frames")
+    order = [names[i] for i in np.random.default_rng(seed).permutation(len(names))]
+    n_val = 0 if val_fraction <= 0 or len(names) < 2 else max(1, int(round(val_fraction * len(names))))
+    return sorted(order[n_val:]), sorted(order[:n_val])
+
+
+class Collate:
+    """Samples -> (network input, targets); lidar subsampled at random when ``rng`` is given."""
+
+    def __init__(self, max_points: int, seed: int | None = None):
+        self.max_points = max_points
+        self.rng = None if seed is None else np.random.default_rng(seed)
+
+    def __call__(self, samples: list[dict]) -> tuple[dict, dict]:
+        batch = make_batch(samples, self.max_points, self.rng)
+        targets = {k: torch.from_numpy(np.stack([np.asarray(s[k]) for s in samples]))
+                   for k in ("waypoints_m", "bev_objects", "red_light", "stop_sign", "junction", "light_state")}
+        return batch, targets
+
+
+# ------------------------------------------------------------------ losses
+def focal_loss(logit: torch.Tensor, target: torch.Tensor, gamma: float, alpha: float) -> torch.Tensor:
+    """Sigmoid focal loss (RetinaNet), mean over cells."""
+    ce = F.binary_cross_entropy_with_logits(logit, target, reduction="none")
+    p = torch.sigmoid(logit)
+    pt = p * target + (1 - p) * (1 - target)
+    w = alpha * target + (1 - alpha) * (1 - target)
+    return (w * (1 - pt) ** gamma * ce).mean() * 10.0  # x10: on the scale of the other terms
+
+
+def bev_targets(bev: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """(B, 20, 20, 7) label map -> occupancy (B, 20, 20) and the 7 regression
+    targets of ``network.bev_regression``."""
+    occ = (bev[..., BevChannel.PROB] > 0.5).float()
+    yaw = bev[..., BevChannel.YAW]
+    reg = torch.stack([bev[..., BevChannel.OFFSET_X], bev[..., BevChannel.OFFSET_Y], torch.sin(yaw), torch.cos(yaw),
+                       bev[..., BevChannel.LENGTH], bev[..., BevChannel.WIDTH], bev[..., BevChannel.SPEED]], -1)
+    return occ, reg
+
+
+def losses(pred: dict, tgt: dict, cfg: TrainConfig) -> dict[str, torch.Tensor]:
+    """Every loss term and their weighted sum ``total``."""
+    wp = F.l1_loss(pred["waypoints"], tgt["waypoints_m"].float())
+    occ, reg = bev_targets(tgt["bev_objects"].float())
+    bev_cls = focal_loss(pred["bev_logit"], occ, cfg.focal_gamma, cfg.focal_alpha)
+    pos = occ > 0.5
+    bev_reg = F.l1_loss(pred["bev_reg"][pos], reg[pos]) if pos.any() else pred["bev_reg"].sum() * 0.0
+    red = F.binary_cross_entropy_with_logits(pred["red_light_logit"], tgt["red_light"].float())
+    stop = F.binary_cross_entropy_with_logits(pred["stop_sign_logit"], tgt["stop_sign"].float())
+    junc = F.binary_cross_entropy_with_logits(pred["junction_logit"], tgt["junction"].float())
+    total = (cfg.waypoint_weight * wp + cfg.bev_weight * (bev_cls + bev_reg)
+             + cfg.traffic_weight * (red + stop + junc))
+    return {"total": total, "waypoint_l1": wp, "bev_focal": bev_cls, "bev_reg_l1": bev_reg, "red_light_bce": red,
+            "stop_sign_bce": stop, "junction_bce": junc}
+
+
+# ------------------------------------------------------------------ metrics
+class Metrics:
+    """Validation metrics accumulated over batches."""
+
+    def __init__(self, threshold: float = 0.5):
+        self.threshold = threshold
+        self.n = 0
+        self.l2 = np.zeros(WAYPOINT_COUNT)
+        self.tp = self.fp = self.fn = 0
+        self.correct = {"red_light": 0, "stop_sign": 0, "junction": 0}
+        self.loss_sum: dict[str, float] = {}
+        self.batches = 0
+
+    def add(self, pred: dict, tgt: dict, loss: dict | None = None) -> None:
+        b = len(tgt["waypoints_m"])
+        self.n += b
+        err = torch.linalg.norm(pred["waypoints"].float().cpu() - tgt["waypoints_m"].float(), dim=-1)
+        self.l2 += err.sum(0).numpy()
+        # BEV detection: a predicted object cell is a hit when a labelled object lies within one cell of it
+        prob = torch.sigmoid(pred["bev_logit"].float().cpu())
+        det = prob > self.threshold
+        occ = tgt["bev_objects"][..., BevChannel.PROB].float() > 0.5
+        near_occ = F.max_pool2d(occ.float()[:, None], 3, 1, 1)[:, 0] > 0
+        near_det = F.max_pool2d(det.float()[:, None], 3, 1, 1)[:, 0] > 0
+        self.tp += int((det & near_occ).sum())
+        self.fp += int((det & ~near_occ).sum())
+        self.fn += int((occ & ~near_det).sum())
+        for key in self.correct:
+            p = torch.sigmoid(pred[f"{key}_logit"].float().cpu()) > 0.5
+            self.correct[key] += int((p == (tgt[key].float() > 0.5)).sum())
+        if loss is not None:
+            for k, v in loss.items():
+                self.loss_sum[k] = self.loss_sum.get(k, 0.0) + float(v)
+            self.batches += 1
+
+    def result(self) -> dict[str, Any]:
+        n = max(self.n, 1)
+        l2 = self.l2 / n
+        out: dict[str, Any] = {f"wp_l2_{0.5 * (k + 1):.1f}s": float(l2[k]) for k in range(WAYPOINT_COUNT)}
+        out["wp_l2_mean"] = float(l2.mean())
+        out["bev_precision"] = self.tp / (self.tp + self.fp) if self.tp + self.fp else float("nan")
+        out["bev_recall"] = self.tp / (self.tp + self.fn) if self.tp + self.fn else float("nan")
+        for k, c in self.correct.items():
+            out[f"{k}_accuracy"] = c / n
+        for k, v in self.loss_sum.items():
+            out[f"loss_{k}"] = v / max(self.batches, 1)
+        out["frames"] = self.n
+        return out
+
+
+@torch.no_grad()
+def evaluate(model: PlannerNet, loader, cfg: TrainConfig, device: torch.device) -> dict:
+    model.eval()
+    m = Metrics()
+    for batch, tgt in loader:
+        batch = {k: v.to(device) for k, v in batch.items()}
+        pred = model(batch)
+        tgt_d = {k: v.to(device) for k, v in tgt.items()}
+        m.add({k: v.cpu() for k, v in pred.items()}, tgt, losses(pred, tgt_d, cfg))
+    return m.result()
+
+
+# ------------------------------------------------------------------ checkpoints
+def save_checkpoint(path: str | Path, model: PlannerNet, train_cfg: TrainConfig | None = None, epoch: int = 0,
+                    metrics: dict | None = None) -> Path:
+    """Write atomically (temporary file, then rename)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    data = {"format": CHECKPOINT_FORMAT, "version": CHECKPOINT_VERSION, "model_config": to_dict(model.cfg),
+            "train_config": to_dict(train_cfg or TrainConfig()), "epoch": int(epoch),
+            "metrics": {k: float(v) for k, v in (metrics or {}).items() if isinstance(v, (int, float))},
+            "state_dict": {k: v.detach().cpu() for k, v in model.state_dict().items()}}
+    tmp = path.with_name(path.name + f".tmp{os.getpid()}")
+    torch.save(data, tmp)
+    os.replace(tmp, path)
+    return path
+
+
+def load_checkpoint(path: str | Path, device: str | torch.device = "cpu") -> tuple[PlannerNet, dict]:
+    """(model in eval mode, the checkpoint dict without its weights). Any
+    problem (missing, corrupt, not ours, weights not matching the config)
+    raises one ``CheckpointError`` naming the file."""
+    path = Path(path)
+    if not path.is_file():
+        raise CheckpointError(path, "checkpoint not found")
+    try:
+        data = torch.load(path, map_location=device, weights_only=True)
+    except Exception as exc:  # torch raises many kinds for a damaged file
+        raise CheckpointError(path, f"not a readable checkpoint ({type(exc).__name__}: {exc})") from None
+    if not isinstance(data, dict) or data.get("format") != CHECKPOINT_FORMAT:
+        raise CheckpointError(path, f"not a {CHECKPOINT_FORMAT} checkpoint")
+    if data.get("version") != CHECKPOINT_VERSION:
+        raise CheckpointError(path, f"checkpoint version {data.get('version')}, expected {CHECKPOINT_VERSION}")
+    try:
+        cfg = model_config(data["model_config"], f"{path} model_config")
+        model = PlannerNet(cfg)
+        model.load_state_dict(data["state_dict"])
+    except Exception as exc:
+        raise CheckpointError(path, f"weights do not match the model config ({type(exc).__name__}: "
+                              f"{str(exc).splitlines()[0][:300]})") from None
+    model.to(device).eval()
+    meta = {k: v for k, v in data.items() if k != "state_dict"}
+    return model, meta
+
+
+# ------------------------------------------------------------------ the loop
+def pick_device(name: str) -> torch.device:
+    if name == "auto":
+        return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    if name == "cuda" and not torch.cuda.is_available():
+        raise RuntimeError("device 'cuda' asked for but no GPU is available")
+    return torch.device(name)
+
+
+def _log(out_dir: Path, row: dict) -> None:
+    with open(out_dir / "log.jsonl", "a") as fh:
+        fh.write(json.dumps(row) + "\n")
+    path = out_dir / "log.csv"
+    new = not path.exists()
+    with open(path, "a", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(row))
+        if new:
+            w.writeheader()
+        w.writerow(row)
+
+
+def train(config: str | Path | dict | None, data_dir: str | Path, out_dir: str | Path,
+          overrides: dict | None = None, progress: bool | Callable[[str], None] = True) -> dict:
+    """Train on ``data_dir`` into ``out_dir`` (``config.toml``, ``log.jsonl``,
+    ``log.csv``, ``last.pt``, ``best.pt``, ``summary.json``); returns the summary.
+
+    ``config``: a TOML path, a dict with ``model`` / ``train`` tables, or None
+    (``configs/default.toml``); ``overrides``: ``{"model": {...}, "train": {...}}``
+    applied on top (e.g. a short run's ``epochs``)."""
+    mcfg, tcfg = load_config(config)
+    if overrides:
+        m = {**to_dict(mcfg), **overrides.get("model", {})}
+        t = {**to_dict(tcfg), **overrides.get("train", {})}
+        mcfg, tcfg = model_config(m, "overrides [model]"), train_config(t, "overrides [train]")
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    for name in ("log.jsonl", "log.csv"):
+        (out / name).unlink(missing_ok=True)
+    (out / "config.json").write_text(json.dumps({"model": to_dict(mcfg), "train": to_dict(tcfg),
+                                                 "data_dir": str(data_dir)}, indent=1))
+    say = progress if callable(progress) else ((lambda s: print(s, file=sys.stderr, flush=True))
+                                              if progress else (lambda _s: None))
+    device = pick_device(tcfg.device)
+    if device.type == "cpu":
+        torch.set_num_threads(tcfg.num_threads)
+    torch.manual_seed(tcfg.seed)
+    train_names, val_names = split_shards(data_dir, tcfg.val_fraction, tcfg.seed)
+    train_set = FrameDataset(data_dir, train_names, tcfg.max_frames)
+    val_set = FrameDataset(data_dir, val_names) if val_names else None
+    gen = torch.Generator().manual_seed(tcfg.seed)
+    train_loader = torch.utils.data.DataLoader(train_set, tcfg.batch_size, shuffle=True, generator=gen,
+                                               collate_fn=Collate(mcfg.max_points, tcfg.seed), drop_last=False)
+    val_loader = (torch.utils.data.DataLoader(val_set, tcfg.batch_size, collate_fn=Collate(mcfg.max_points))
+                  if val_set is not None and len(val_set) else None)
+    model = PlannerNet(mcfg).to(device)
+    opt = torch.optim.AdamW(model.parameters(), lr=tcfg.lr, weight_decay=tcfg.weight_decay)
+    steps = tcfg.epochs * max(1, math.ceil(len(train_set) / tcfg.batch_size))
+    sched = torch.optim.lr_scheduler.OneCycleLR(opt, tcfg.lr, total_steps=steps, pct_start=0.1)
+    say(f"train: {len(train_set)} frames in {len(train_names)} routes, validation "
+        f"{len(val_set) if val_set else 0} frames in {len(val_names)} routes, "
+        f"{sum(p.numel() for p in model.parameters())} parameters, {device}")
+    best = float("inf")
+    t0 = time.perf_counter()
+    history = []
+    epoch = 0
+    for epoch in range(1, tcfg.epochs + 1):
+        model.train()
+        te = time.perf_counter()
+        sums: dict[str, float] = {}
+        nb = 0
+        for batch, tgt in train_loader:
+            batch = {k: v.to(device) for k, v in batch.items()}
+            tgt = {k: v.to(device) for k, v in tgt.items()}
+            loss = losses(model(batch), tgt, tcfg)
+            opt.zero_grad(set_to_none=True)
+            loss["total"].backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), tcfg.grad_clip)
+            opt.step()
+            sched.step()
+            for k, v in loss.items():
+                sums[k] = sums.get(k, 0.0) + float(v.detach())
+            nb += 1
+        row: dict[str, Any] = {"epoch": epoch, "time_s": round(time.perf_counter() - t0, 1),
+                               "epoch_s": round(time.perf_counter() - te, 1), "lr": sched.get_last_lr()[0]}
+        row.update({f"train_{k}": v / max(nb, 1) for k, v in sums.items()})
+        if val_loader is not None:
+            row.update({f"val_{k}": v for k, v in evaluate(model, val_loader, tcfg, device).items()})
+        history.append(row)
+        _log(out, row)
+        score = row.get("val_loss_total", row["train_total"])
+        save_checkpoint(out / "last.pt", model, tcfg, epoch, row)
+        if score < best:
+            best = score
+            save_checkpoint(out / "best.pt", model, tcfg, epoch, row)
+        say(f"epoch {epoch}/{tcfg.epochs}: train loss {row['train_total']:.3f}"
+            + (f", val loss {row['val_loss_total']:.3f}, wp L2 mean {row['val_wp_l2_mean']:.2f} m, "
+               f"BEV P/R {row['val_bev_precision']:.2f}/{row['val_bev_recall']:.2f}, "
+               f"light acc {row['val_red_light_accuracy']:.2f}, junction acc {row['val_junction_accuracy']:.2f}"
+               if val_loader is not None else "") + f" ({row['epoch_s']} s)")
+        if tcfg.time_limit_s and time.perf_counter() - t0 > tcfg.time_limit_s:
+            say(f"train: time limit {tcfg.time_limit_s:g} s reached after epoch {epoch}")
+            break
+    summary = {"epochs": epoch, "best_score": best, "train_frames": len(train_set),
+               "val_frames": len(val_set) if val_set else 0, "device": str(device),
+               "wall_s": round(time.perf_counter() - t0, 1), "last": history[-1] if history else {}}
+    (out / "summary.json").write_text(json.dumps(summary, indent=1))
+    return summary

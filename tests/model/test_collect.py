@@ -1,0 +1,69 @@
+"""Data collection: deterministic under a seed, resumable, the labels
+consistent with the recorded drive, never on an evaluation route."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+from fusionassurance.model.collect import (CAMERA_ORDER, FRAME_ARRAYS, INDEX_FILE, collect, read_index,
+                                           training_routes)
+from fusionassurance.planner_output import Pose2D, map_to_ego
+
+
+def _arrays(folder):
+    return {p.stem: np.load(p) for p in sorted(folder.glob("*.npy"))}
+
+
+def test_shards_and_index(tiny_dataset, tiny_routes):
+    index = read_index(tiny_dataset)
+    assert [s["name"] for s in index["shards"]] == [r.id for r in tiny_routes]
+    assert index["frames"] == sum(s["frames"] for s in index["shards"]) == 8
+    a = _arrays(tiny_dataset / tiny_routes[0].id)
+    assert a["cameras"].shape == (4, len(CAMERA_ORDER), 120, 160, 3) and a["cameras"].dtype == np.uint8
+    assert a["lidar_offsets"][0] == 0 and a["lidar_offsets"][-1] == len(a["lidar"]) and len(a["lidar"]) > 1000
+    for k, (dtype, shape) in FRAME_ARRAYS.items():
+        assert a[k].shape == (4,) + shape and a[k].dtype == dtype, k
+    np.testing.assert_allclose(np.diff(a["t_s"]), 0.5)  # 2 Hz
+
+
+def test_future_waypoints_follow_the_recorded_poses(tiny_dataset, tiny_routes):
+    # frames are 0.5 s apart, as the waypoints: waypoint k of frame i is the pose of frame i + k + 1
+    a = _arrays(tiny_dataset / tiny_routes[0].id)
+    for i in range(3):
+        now = Pose2D(*a["pose"][i])
+        later = map_to_ego(a["pose"][i + 1:, :2], now)
+        np.testing.assert_allclose(a["waypoints_m"][i, : len(later)], later, atol=1e-3)
+
+
+def test_deterministic_under_a_seed(tmp_path, tiny_routes, tiny_dataset):
+    collect(tmp_path / "again", routes=tiny_routes[:1], frames_per_route=4, seed=0, progress=False)
+    a, b = _arrays(tiny_dataset / tiny_routes[0].id), _arrays(tmp_path / "again" / tiny_routes[0].id)
+    assert a.keys() == b.keys()
+    for k in a:
+        np.testing.assert_array_equal(a[k], b[k], err_msg=k)
+
+
+def test_resume_skips_finished_shards_and_caps_frames(tmp_path, tiny_routes):
+    lines = []
+    out = tmp_path / "d"
+    collect(out, routes=tiny_routes[:1], frames_per_route=2, seed=0, progress=lines.append)
+    first = (out / tiny_routes[0].id / "cameras.npy").stat().st_mtime_ns
+    index = collect(out, routes=tiny_routes, frames=3, frames_per_route=2, seed=0, progress=lines.append)
+    assert (out / tiny_routes[0].id / "cameras.npy").stat().st_mtime_ns == first  # not redone
+    assert index["frames"] == 3 and [s["frames"] for s in index["shards"]] == [2, 1]  # the cap cuts the last route
+    assert json.loads((out / INDEX_FILE).read_text()) == index
+    assert len(lines) == 2 and "total 3/3" in lines[-1]
+
+
+def test_training_routes_avoid_evaluation_routes_and_cycle_presets():
+    from fusionassurance.world.route import load_routes, preset_names
+
+    specs = training_routes(6, seed=0)
+    eval_ids = {s.id for s in load_routes()}
+    assert not eval_ids & {s.id for s in specs}
+    assert len({s.id for s in specs}) == len(specs)
+    assert {s.weather for s in specs} == set(preset_names("weather"))
+    assert {s.daylight for s in specs} == set(preset_names("daylight"))
+    assert training_routes(6, seed=0) == specs

@@ -1,0 +1,69 @@
+"""A short training run on a few collected frames works end to end, and the
+network agent drives with its checkpoint."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from fusionassurance.model.train import load_checkpoint, split_shards, train
+
+@pytest.fixture(scope="module")
+def short_run(tiny_dataset, tmp_path_factory, tiny_model_dict):
+    TINY_MODEL = tiny_model_dict
+    out = tmp_path_factory.mktemp("run")
+    summary = train({"model": TINY_MODEL, "train": {"epochs": 2, "batch_size": 4, "val_fraction": 0.5,
+                                                   "num_threads": 1, "device": "cpu"}},
+                    tiny_dataset, out, progress=False)
+    return out, summary
+
+
+def test_training_logs_validation_metrics(short_run):
+    out, summary = short_run
+    rows = [json.loads(l) for l in (out / "log.jsonl").read_text().splitlines()]
+    assert [r["epoch"] for r in rows] == [1, 2] and summary["epochs"] == 2
+    assert summary["train_frames"] == 4 and summary["val_frames"] == 4  # one route each
+    r = rows[-1]
+    for key in ["val_wp_l2_0.5s", "val_wp_l2_5.0s", "val_bev_precision", "val_bev_recall",
+                "val_red_light_accuracy", "val_junction_accuracy", "val_stop_sign_accuracy", "train_total"]:
+        assert key in r, key
+    assert r["val_wp_l2_5.0s"] >= 0.0 and math.isfinite(r["train_total"])
+    assert 0.0 <= r["val_junction_accuracy"] <= 1.0
+    header = (out / "log.csv").read_text().splitlines()[0].split(",")
+    assert header == list(rows[0])
+
+
+def test_checkpoints_load(short_run, tiny_model_dict):
+    TINY_MODEL = tiny_model_dict
+    out, _ = short_run
+    for name in ("best.pt", "last.pt"):
+        model, meta = load_checkpoint(out / name)
+        assert meta["model_config"]["d_model"] == TINY_MODEL["d_model"]
+        assert meta["train_config"]["epochs"] == 2
+
+
+def test_validation_split_is_by_route(tiny_dataset):
+    tr, va = split_shards(tiny_dataset, 0.5, 0)
+    assert len(tr) == len(va) == 1 and not set(tr) & set(va)
+
+
+def test_network_agent_acts(short_run, tiny_routes):
+    from contextlib import closing
+
+    from fusionassurance.agents.network import NetworkAgent
+    from fusionassurance.sensors.render import drive
+
+    out, _ = short_run
+    agent = NetworkAgent(out / "best.pt", controller="pid")
+    agent.reset(None, 0)
+    with closing(drive(tiny_routes[0])) as run:
+        for k, (obs, _world) in enumerate(run):
+            cmd = agent.act(obs)
+            assert np.isfinite(cmd.accel) and np.isfinite(cmd.steer)
+            if k >= 2:
+                break
+    info = agent.debug_info()
+    assert info["infer_ms"] > 0.0 and 0.0 <= info["p_junction"] <= 1.0

@@ -70,10 +70,12 @@ class NetworkAgent(Agent):
     # ------------------------------------------------------------ steps
     def perceive(self, obs: "Observation") -> PlannerOutput:
         """1. render the sensors, 2. run the network -> PlannerOutput (ego frame)."""
+        from ..model.collect import crop_lidar
         from ..model.network import make_batch
 
         frame = self.sensors.render(obs)
-        sample = {"cameras": np.stack([frame.cameras[k] for k in CAMERA_ORDER]), "lidar": frame.lidar,
+        # the same crop (and float16 rounding) as the training frames, so the point density matches
+        sample = {"cameras": np.stack([frame.cameras[k] for k in CAMERA_ORDER]), "lidar": crop_lidar(frame.lidar),
                   "speed_mps": obs.ego.vx, "target_point_m": target_point(obs, self.sensors.config.labels.target_point_m)}
         t0 = time.perf_counter()
         batch = make_batch([sample], self.model.cfg.max_points, device=self.device)

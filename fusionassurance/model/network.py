@@ -203,22 +203,26 @@ class HistogramLidar(nn.Module):
 # ------------------------------------------------------------------ heads
 class WaypointGru(nn.Module):
     """A single-layer GRU that emits the waypoints one after the other: step
-    k reads the k-th waypoint query, the previous waypoint and the goal point
-    and adds a displacement (InterFuser's generator)."""
+    k reads the k-th waypoint query, the previous waypoint, the goal point and
+    the measured speed, and adds a displacement (InterFuser's generator; the
+    speed input makes the first waypoints' spacing easy to learn)."""
 
     def __init__(self, d_model: int, hidden: int):
         super().__init__()
-        self.init = nn.Linear(d_model + 2, hidden)
-        self.cell = nn.GRUCell(d_model + 4, hidden)
+        self.init = nn.Linear(3, hidden)
+        self.cell = nn.GRUCell(d_model + 5, hidden)
         self.out = nn.Linear(hidden, 2)
 
-    def forward(self, queries: torch.Tensor, goal: torch.Tensor) -> torch.Tensor:
+    def forward(self, queries: torch.Tensor, goal: torch.Tensor, speed: torch.Tensor | None = None) -> torch.Tensor:
         goal_n = goal / 20.0  # the goal point is ~20 m ahead
-        h = torch.tanh(self.init(torch.cat([queries.mean(1), goal_n], 1)))
+        if speed is None:
+            speed = torch.zeros(queries.shape[0], dtype=queries.dtype, device=queries.device)
+        cond = torch.cat([goal_n, speed[:, None] / 10.0], 1)
+        h = torch.tanh(self.init(cond))
         x = torch.zeros(queries.shape[0], 2, dtype=queries.dtype, device=queries.device)
         out = []
         for k in range(queries.shape[1]):
-            h = self.cell(torch.cat([queries[:, k], x / 20.0, goal_n], 1), h)
+            h = self.cell(torch.cat([queries[:, k], x / 20.0, cond], 1), h)
             x = x + self.out(h)
             out.append(x)
         return torch.stack(out, 1)
@@ -302,7 +306,7 @@ class PlannerNet(nn.Module):
         bev_raw = self.bev_head(bev).view(n, BEV_CELLS_X, BEV_CELLS_Y, BEV_RAW)
         tl = self.traffic_head(traffic)
         return {
-            "waypoints": self.waypoints(wq, batch["target_point"].float()),
+            "waypoints": self.waypoints(wq, batch["target_point"].float(), batch["speed"].float()),
             "bev_logit": bev_raw[..., RawBev.LOGIT],
             "bev_reg": bev_regression(bev_raw),
             "red_light_logit": tl[:, 0],

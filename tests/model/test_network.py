@@ -52,8 +52,15 @@ def test_sine_encoding_distinct_positions():
 
 def test_waypoint_gru_is_autoregressive():
     gru = WaypointGru(32, 16)
-    wp = gru(torch.randn(3, 10, 32), torch.randn(3, 2))
+    q, goal = torch.randn(3, 10, 32), torch.randn(3, 2)
+    wp = gru(q, goal, torch.tensor([1.0, 2.0, 3.0]))
     assert wp.shape == (3, 10, 2)
+    # step k only sees queries 0..k: changing a later query leaves the earlier waypoints alone
+    q2 = q.clone()
+    q2[:, 6] += 1.0
+    wp2 = gru(q2, goal, torch.tensor([1.0, 2.0, 3.0]))
+    torch.testing.assert_close(wp[:, :6], wp2[:, :6])
+    assert not torch.allclose(wp[:, 6:], wp2[:, 6:])
 
 
 def test_bev_queries_read_the_lidar_grid_at_the_map_cells(tiny_cfg):

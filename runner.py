@@ -128,11 +128,33 @@ def cmd_bench(args) -> int:
         from fusionassurance.control.bench import run_mpc_benchmark
 
         result = run_mpc_benchmark(seed=args.seed)
+    elif args.what == "model":
+        from fusionassurance.model.bench import bench_inference
+
+        result = bench_inference(checkpoint=args.checkpoint, frames=args.frames)
     elif args.what == "sensors":
         from fusionassurance.sensors.bench import run_benchmark as run_sensor_benchmark
 
         result = run_sensor_benchmark(route_id=args.route, frames=args.frames)
     print(json.dumps(result, indent=None if args.json else 1))
+    return 0
+
+
+def cmd_collect(args) -> int:
+    from fusionassurance.model.collect import collect
+
+    index = collect(args.out, routes=args.routes_per_town, frames=args.frames, seed=args.seed,
+                    resume=not args.overwrite, frames_per_route=args.frames_per_route)
+    print(json.dumps({k: v for k, v in index.items() if not isinstance(v, (list, dict))}, indent=1))
+    return 0
+
+
+def cmd_train(args) -> int:
+    from fusionassurance.model.train import train
+
+    overrides = {"train": {"epochs": args.epochs}} if args.epochs else None
+    summary = train(args.config, args.data, args.out, overrides=overrides)
+    print(json.dumps(summary, indent=1, default=str))
     return 0
 
 
@@ -211,7 +233,8 @@ def parser() -> argparse.ArgumentParser:
     sp.set_defaults(func=cmd_build_nets)
 
     sp = sub.add_parser("bench", help="benchmarks that print JSON")
-    sp.add_argument("what", choices=["controller", "mpc", "sensors", "sim"])
+    sp.add_argument("what", choices=["controller", "mpc", "model", "sensors", "sim"])
+    sp.add_argument("--checkpoint", default=None, help="model: a checkpoint (default: an untrained default model)")
     sp.add_argument("--json", action="store_true", help="one line of JSON")
     sp.add_argument("--steps", type=int, default=200)
     sp.add_argument("--seed", type=int, default=0)
@@ -222,6 +245,22 @@ def parser() -> argparse.ArgumentParser:
     sp.add_argument("--sim-s", type=float, default=60.0, help="sim: simulated seconds")
     sp.add_argument("--scenarios", default=str(ROUTES_DIR), help="sim: folder of route files")
     sp.set_defaults(func=cmd_bench)
+
+    sp = sub.add_parser("collect", help="record expert driving with sensors and labels for training")
+    sp.add_argument("--out", default="data/planner", help="dataset folder (shards + index.json)")
+    sp.add_argument("--routes-per-town", type=int, default=25, help="random training routes per town")
+    sp.add_argument("--frames", type=int, default=None, help="stop after this many frames in all")
+    sp.add_argument("--frames-per-route", type=int, default=None)
+    sp.add_argument("--seed", type=int, default=0)
+    sp.add_argument("--overwrite", action="store_true", help="redo finished shards (default: resume)")
+    sp.set_defaults(func=cmd_collect)
+
+    sp = sub.add_parser("train", help="train the planner network on a collected dataset")
+    sp.add_argument("--data", default="data/planner")
+    sp.add_argument("--out", default="runs/planner")
+    sp.add_argument("--config", default=None, help="model/training TOML (default: fusionassurance/model/configs/default.toml)")
+    sp.add_argument("--epochs", type=int, default=None)
+    sp.set_defaults(func=cmd_train)
 
     sp = sub.add_parser("render", help="write what the sensors see at time T of a route (PNGs)")
     sp.add_argument("--route", required=True)

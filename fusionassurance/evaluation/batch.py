@@ -243,11 +243,14 @@ def run_ray(tasks: list[Task], workers: int | None = None, address: str | None =
     (default: the cluster's CPUs). Records, traces and FCD files come back
     to this machine and are written here. The nodes need this package
     installed (same version)."""
+    if address is None:  # a Ray started here binds to loopback only (read by ray at import)
+        os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
     import ray
 
     started_here = not ray.is_initialized()
     if started_here:
-        ray.init(address=address, include_dashboard=False, log_to_driver=False, configure_logging=False)
+        local = {"_node_ip_address": "127.0.0.1"} if address is None else {}
+        ray.init(address=address, include_dashboard=False, log_to_driver=False, configure_logging=False, **local)
     todo = to_run(tasks, overwrite)
     rep = _reporter(todo, progress)
     if len(todo) < len(tasks):

@@ -110,10 +110,13 @@ def test_error_record_has_the_full_schema():
 @pytest.fixture(scope="module")
 def local_ray():
     """A small Ray on this machine; its workers find the test agents module."""
+    # keep the test's Ray on loopback (read by ray at import): nothing but 127.0.0.1
+    os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
     ray = pytest.importorskip("ray")
     here = str(Path(__file__).resolve().parent)
     ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False, configure_logging=False,
-             runtime_env={"env_vars": {"PYTHONPATH": os.pathsep.join([here, os.environ.get("PYTHONPATH", "")])}})
+             _node_ip_address="127.0.0.1", runtime_env={"env_vars": {"PYTHONPATH": os.pathsep.join([here, os.environ.get("PYTHONPATH", "")])}})
+    assert all(n["NodeManagerAddress"] == "127.0.0.1" for n in ray.nodes())
     yield ray
     ray.shutdown()
 

@@ -131,7 +131,7 @@ def cmd_bench(args) -> int:
     elif args.what == "model":
         from fusionassurance.model.bench import bench_inference
 
-        result = bench_inference(checkpoint=args.checkpoint, frames=args.frames)
+        result = bench_inference(checkpoint=args.checkpoint, config=args.config, frames=args.frames)
     elif args.what == "sensors":
         from fusionassurance.sensors.bench import run_benchmark as run_sensor_benchmark
 
@@ -141,8 +141,12 @@ def cmd_bench(args) -> int:
 
 
 def cmd_collect(args) -> int:
-    from fusionassurance.model.collect import collect
+    from fusionassurance.model.collect import collect, merge
 
+    if args.merge:
+        index = merge(args.out, [p for p in args.merge.split(",") if p])
+        print(json.dumps({k: v for k, v in index.items() if not isinstance(v, (list, dict))}, indent=1))
+        return 0
     index = collect(args.out, routes=args.routes_per_town, frames=args.frames, seed=args.seed,
                     resume=not args.overwrite, frames_per_route=args.frames_per_route)
     print(json.dumps({k: v for k, v in index.items() if not isinstance(v, (list, dict))}, indent=1))
@@ -235,6 +239,7 @@ def parser() -> argparse.ArgumentParser:
     sp = sub.add_parser("bench", help="benchmarks that print JSON")
     sp.add_argument("what", choices=["controller", "mpc", "model", "sensors", "sim"])
     sp.add_argument("--checkpoint", default=None, help="model: a checkpoint (default: an untrained default model)")
+    sp.add_argument("--config", default=None, help="model: a model TOML, timed untrained (when no --checkpoint)")
     sp.add_argument("--json", action="store_true", help="one line of JSON")
     sp.add_argument("--steps", type=int, default=200)
     sp.add_argument("--seed", type=int, default=0)
@@ -253,6 +258,8 @@ def parser() -> argparse.ArgumentParser:
     sp.add_argument("--frames-per-route", type=int, default=None)
     sp.add_argument("--seed", type=int, default=0)
     sp.add_argument("--overwrite", action="store_true", help="redo finished shards (default: resume)")
+    sp.add_argument("--merge", default=None, metavar="DIR[,DIR...]",
+                    help="instead of collecting: make --out one dataset of these folders (collected in parallel)")
     sp.set_defaults(func=cmd_collect)
 
     sp = sub.add_parser("train", help="train the planner network on a collected dataset")

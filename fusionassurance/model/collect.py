@@ -89,7 +89,18 @@ class CollectConfig:
     min_route_m: float = 300.0
     max_route_m: float = 1200.0
     density: float = 1.0
-    """traffic density of the random routes"""
+    """traffic density of the random routes (when ``densities`` is empty)"""
+    densities: tuple[float, ...] = (0.5, 1.0, 1.0, 2.0, 3.0)
+    """traffic density cycled over the routes (sparse to dense traffic)"""
+    event_rate: float = 0.75
+    """fraction of routes that get one or two scripted events in their recorded part"""
+    event_types: tuple[str, ...] = ("pedestrian_dash", "cyclist_crossing", "lead_brake", "blocked_lane",
+                                    "cut_in", "control_loss", "oncoming_in_lane", "red_light_runner",
+                                    "crossing_traffic")
+    """event types drawn for training routes (``control_loss`` gives recovery data: the ego is
+    perturbed and the expert brings it back to the lane)"""
+    event_window_m: tuple[float, float] = (30.0, 260.0)
+    """route distances [m] where events are placed (the part of a route that is recorded)"""
 
 
 # ------------------------------------------------------------------ routes
@@ -111,14 +122,18 @@ def training_routes(per_town: int = CollectConfig.routes_per_town, seed: int = 0
     from ..world.random_routes import random_routes
     from ..world.route import preset_names
 
+    from ..world.network import RoadNetwork
+
     weathers, days = preset_names("weather"), preset_names("daylight")
     banned = _eval_keys()
+    rng = np.random.default_rng(seed + 7919)
     # every (weather, daylight) pair once per len(pairs) routes, in a seeded order
     pairs = [(w, d) for w in weathers for d in days]
     pairs = [pairs[i] for i in np.random.default_rng(seed).permutation(len(pairs))]
     out = []
     for ti, town in enumerate(towns):
         net = SUMO_NETS_DIR / town / f"{town}.net.xml"
+        road = RoadNetwork(net) if cfg.event_rate > 0 else None
         specs = random_routes(net, per_town, seed=seed * 100 + ti, min_m=cfg.min_route_m, max_m=cfg.max_route_m,
                               density=cfg.density)
         for spec in specs:
@@ -126,8 +141,37 @@ def training_routes(per_town: int = CollectConfig.routes_per_town, seed: int = 0
                 continue
             k = len(out)
             w, d = pairs[k % len(pairs)]
-            out.append(dataclasses.replace(spec, id=f"{town}_r{seed}_{k:04d}", weather=w, daylight=d))
+            density = cfg.densities[k % len(cfg.densities)] if cfg.densities else spec.density
+            spec = dataclasses.replace(spec, id=f"{town}_r{seed}_{k:04d}", weather=w, daylight=d, density=density)
+            if road is not None and rng.random() < cfg.event_rate:
+                spec = _with_events(spec, road, rng, cfg)
+            out.append(spec)
     return out
+
+
+def _with_events(spec, road, rng: np.random.Generator, cfg: CollectConfig):
+    """``spec`` with one or two random events that fit its route (types whose
+    place does not fit, e.g. no signalised junction ahead, are skipped)."""
+    from ..errors import ConfigError
+    from ..world.route import plan_route
+
+    events: list[dict] = []
+    lo, hi = cfg.event_window_m
+    for _ in range(int(rng.integers(1, 3))):
+        for _try in range(4):
+            ev = {"type": str(rng.choice(cfg.event_types)), "at_m": round(float(rng.uniform(lo, hi)), 1)}
+            if ev["type"] == "control_loss":  # recovery data: both directions, varying strength
+                ev["steer_noise_rad"] = round(float(rng.uniform(0.06, 0.15)), 3)
+            trial = sorted(events + [ev], key=lambda e: e["at_m"])
+            if any(abs(a["at_m"] - b["at_m"]) < 50.0 for a, b in zip(trial, trial[1:])):
+                continue
+            try:
+                plan_route(dataclasses.replace(spec, events=tuple(trial)), road)
+            except ConfigError:
+                continue
+            events = trial
+            break
+    return dataclasses.replace(spec, events=tuple(events)) if events else spec
 
 
 # ------------------------------------------------------------------ one route
@@ -299,4 +343,36 @@ def collect(out_dir: str | Path, routes: int | Iterable | None = None, frames: i
     _write_json_atomic(out / INDEX_FILE, index)
     if progress is True:
         sys.stderr.write("\n")
+    return index
+
+
+def merge(out_dir: str | Path, sources: Sequence[str | Path]) -> dict:
+    """One dataset folder from several collected in parallel (one process
+    each, different seeds): the shards are linked (symlinks, relative), not
+    copied, and the index lists them all. A shard name seen twice is an
+    error naming both folders."""
+    from ..errors import ConfigError
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    shards, origin = [], {}
+    for src in sources:
+        src = Path(src)
+        for s in read_index(src)["shards"]:
+            if s["name"] in origin:
+                raise ConfigError(src / INDEX_FILE, "shards", f"shard {s['name']} is also in {origin[s['name']]}")
+            origin[s["name"]] = src
+            if s["frames"]:
+                link = out / s["name"]
+                if link.is_symlink() or link.exists():
+                    if link.is_symlink():
+                        link.unlink()
+                    else:
+                        shutil.rmtree(link)
+                link.symlink_to(os.path.relpath((src / s["name"]).resolve(), out.resolve()))
+            shards.append(s)
+    index = {"version": FORMAT_VERSION, "seed": None, "sources": [str(s) for s in sources], "cameras": list(CAMERA_ORDER),
+             "record_period_s": CollectConfig.record_period_s, "shards": shards,
+             "frames": int(sum(s["frames"] for s in shards))}
+    _write_json_atomic(out / INDEX_FILE, index)
     return index

@@ -31,6 +31,12 @@ class ModelConfig:
     """ResNet-style stages: stem (1/4 after its max pool), 1/4, 1/8 of the image"""
     camera_token_pool: int = 2
     """average pooling of the 1/8 camera features before they become tokens (CPU budget; 1 = none)"""
+    bev_query_block: int = 1
+    """each BEV query of the decoder predicts a block of this many x this many map cells
+    (1 = one query per cell, InterFuser's 400; 2 = 100 queries, a quarter of the decoder's cost)"""
+    side_camera_downsample: int = 1
+    """the left and right images are average-pooled by this factor before the backbone (CPU
+    budget; the front camera, which sees the traffic lights, keeps its full resolution; 1 = none)"""
     lidar_x_range_m: tuple[float, float] = (0.0, 28.0)
     """lidar crop along ego x, [0, l_x] [m]"""
     lidar_y_range_m: tuple[float, float] = (-14.0, 14.0)
@@ -139,6 +145,10 @@ def _validate(cfg: Any, source: str) -> None:
             raise ConfigError(source, "d_model", "must be a multiple of 4 and of 'heads'")
         if cfg.camera_channels[-1] <= 0 or cfg.camera_token_pool < 1:
             raise ConfigError(source, "camera_token_pool", "must be >= 1")
+        if cfg.bev_query_block not in (1, 2, 4, 5):
+            raise ConfigError(source, "bev_query_block", "must divide the 20 x 20 map (1, 2, 4 or 5)")
+        if cfg.side_camera_downsample < 1:
+            raise ConfigError(source, "side_camera_downsample", "must be >= 1")
         for key in ("lidar_x_range_m", "lidar_y_range_m"):
             lo, hi = getattr(cfg, key)
             cells = (hi - lo) / cfg.pillar_m

@@ -61,9 +61,10 @@ def sine_encoding_2d(rows: int, cols: int, dim: int) -> torch.Tensor:
     return torch.cat([r[:, None].expand(rows, cols, half), c[None].expand(rows, cols, half)], 2).reshape(-1, dim)
 
 
-def _norm(ch: int) -> nn.GroupNorm:
-    # group norm: batch statistics of tiny CPU batches are too noisy for batch norm
-    return nn.GroupNorm(min(8, ch), ch)
+def _norm(ch: int) -> nn.Module:
+    # batch norm: at inference it is one multiply-add per channel (group norm costs as much as the
+    # convolutions of this small backbone on a CPU); training batches hold 32 frames x 3 cameras
+    return nn.BatchNorm2d(ch)
 
 
 class BasicBlock(nn.Module):
@@ -200,6 +201,85 @@ class HistogramLidar(nn.Module):
         return self.proj(self.cnn(self.histogram(points, batch, n)))
 
 
+# ------------------------------------------------------------------ transformer
+class Attention(nn.Module):
+    """Multi-head attention on ``F.scaled_dot_product_attention`` (the fused
+    kernel also for cross-attention, which ``nn.MultiheadAttention`` runs as
+    separate matrix products and a softmax on the CPU)."""
+
+    def __init__(self, d: int, heads: int, dropout: float):
+        super().__init__()
+        if d % heads:
+            raise ValueError(f"d_model {d} is not a multiple of heads {heads}")
+        self.heads, self.dropout = heads, dropout
+        self.q = nn.Linear(d, d)
+        self.kv = nn.Linear(d, 2 * d)
+        self.out = nn.Linear(d, d)
+
+    def forward(self, x: torch.Tensor, mem: torch.Tensor) -> torch.Tensor:
+        n, lq, d = x.shape
+        h = self.heads
+        q = self.q(x).view(n, lq, h, d // h).transpose(1, 2)
+        k, v = self.kv(mem).view(n, mem.shape[1], 2, h, d // h).permute(2, 0, 3, 1, 4)
+        y = F.scaled_dot_product_attention(q, k, v, dropout_p=self.dropout if self.training else 0.0)
+        return self.out(y.transpose(1, 2).reshape(n, lq, d))
+
+
+class DecoderLayer(nn.Module):
+    """A pre-norm transformer decoder layer (DETR): self-attention over the
+    queries, cross-attention to the encoder's memory, a feed-forward block."""
+
+    def __init__(self, d: int, heads: int, ff: int, dropout: float):
+        super().__init__()
+        self.self_attn, self.cross_attn = Attention(d, heads, dropout), Attention(d, heads, dropout)
+        self.n1, self.n2, self.n3 = nn.LayerNorm(d), nn.LayerNorm(d), nn.LayerNorm(d)
+        self.ff = nn.Sequential(nn.Linear(d, ff), nn.ReLU(), nn.Dropout(dropout), nn.Linear(ff, d))
+
+    def forward(self, x: torch.Tensor, mem: torch.Tensor) -> torch.Tensor:
+        y = self.n1(x)
+        x = x + self.self_attn(y, y)
+        x = x + self.cross_attn(self.n2(x), mem)
+        return x + self.ff(self.n3(x))
+
+
+class EncoderLayer(nn.Module):
+    """A pre-norm transformer encoder layer: self-attention, feed-forward."""
+
+    def __init__(self, d: int, heads: int, ff: int, dropout: float):
+        super().__init__()
+        self.attn = Attention(d, heads, dropout)
+        self.n1, self.n2 = nn.LayerNorm(d), nn.LayerNorm(d)
+        self.ff = nn.Sequential(nn.Linear(d, ff), nn.ReLU(), nn.Dropout(dropout), nn.Linear(ff, d))
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        y = self.n1(x)
+        x = x + self.attn(y, y)
+        return x + self.ff(self.n2(x))
+
+
+class Encoder(nn.Module):
+    def __init__(self, d: int, heads: int, ff: int, layers: int, dropout: float):
+        super().__init__()
+        self.layers = nn.ModuleList(EncoderLayer(d, heads, ff, dropout) for _ in range(layers))
+
+    def forward(self, tokens: torch.Tensor) -> torch.Tensor:
+        for layer in self.layers:
+            tokens = layer(tokens)
+        return tokens
+
+
+class Decoder(nn.Module):
+    def __init__(self, d: int, heads: int, ff: int, layers: int, dropout: float):
+        super().__init__()
+        self.layers = nn.ModuleList(DecoderLayer(d, heads, ff, dropout) for _ in range(layers))
+        self.norm = nn.LayerNorm(d)
+
+    def forward(self, queries: torch.Tensor, memory: torch.Tensor) -> torch.Tensor:
+        for layer in self.layers:
+            queries = layer(queries, memory)
+        return self.norm(queries)
+
+
 # ------------------------------------------------------------------ heads
 class WaypointGru(nn.Module):
     """A single-layer GRU that emits the waypoints one after the other: step
@@ -252,14 +332,15 @@ class PlannerNet(nn.Module):
         self.lidar = PointPillars(cfg) if cfg.lidar_encoder == "pointpillars" else HistogramLidar(cfg)
         self.type_embed = nn.Embedding(self.N_TYPES, d)
         self.ego = nn.Sequential(nn.Linear(3, d), nn.ReLU(), nn.Linear(d, d))
-        enc = nn.TransformerEncoderLayer(d, cfg.heads, cfg.ff_dim, cfg.dropout, batch_first=True, norm_first=True)
-        self.encoder = nn.TransformerEncoder(enc, cfg.encoder_layers, enable_nested_tensor=False)
-        dec = nn.TransformerDecoderLayer(d, cfg.heads, cfg.ff_dim, cfg.dropout, batch_first=True, norm_first=True)
-        self.decoder = nn.TransformerDecoder(dec, cfg.decoder_layers, norm=nn.LayerNorm(d))
-        self.bev_query = nn.Parameter(torch.zeros(BEV_CELLS_X * BEV_CELLS_Y, d))
+        self.encoder = Encoder(d, cfg.heads, cfg.ff_dim, cfg.encoder_layers, cfg.dropout)
+        self.decoder = Decoder(d, cfg.heads, cfg.ff_dim, cfg.decoder_layers, cfg.dropout)
+        blk = self.bev_block = cfg.bev_query_block
+        self.bev_rows, self.bev_cols = BEV_CELLS_X // blk, BEV_CELLS_Y // blk
+        self.bev_query = nn.Parameter(torch.zeros(self.bev_rows * self.bev_cols, d))
         self.traffic_query = nn.Parameter(torch.randn(1, d) * 0.02)
         self.waypoint_query = nn.Parameter(torch.randn(WAYPOINT_COUNT, d) * 0.02)
-        self.bev_head = nn.Sequential(nn.Linear(d, d), nn.ReLU(), nn.Linear(d, BEV_RAW))
+        # each BEV query predicts a block of bev_query_block x bev_query_block map cells
+        self.bev_head = nn.Sequential(nn.Linear(d, d), nn.ReLU(), nn.Linear(d, blk * blk * BEV_RAW))
         self.traffic_head = nn.Sequential(nn.Linear(d, d), nn.ReLU(), nn.Linear(d, 2))  # red light, stop sign
         self.junction_head = nn.Linear(d, 1)
         self.waypoints = WaypointGru(d, cfg.gru_hidden)
@@ -269,9 +350,9 @@ class PlannerNet(nn.Module):
         u = (g.y1 - by) / (g.y1 - g.y0) * 2.0 - 1.0  # columns run from y_max
         v = (g.x1 - bx) / (g.x1 - g.x0) * 2.0 - 1.0  # rows run from x_max
         self.register_buffer("bev_grid", torch.tensor(np.stack([u, v], -1), dtype=torch.float32)[None], False)
-        self.register_buffer("bev_pos", sine_encoding_2d(BEV_CELLS_X, BEV_CELLS_Y, d), False)
+        self.register_buffer("bev_pos", sine_encoding_2d(self.bev_rows, self.bev_cols, d), False)
         with torch.no_grad():  # objects are rare: start the map at P ~ 1 %
-            self.bev_head[-1].bias[RawBev.LOGIT] = -4.6
+            self.bev_head[-1].bias.view(blk * blk, BEV_RAW)[:, RawBev.LOGIT] = -4.6
         self._pos_cache: dict[tuple[int, int], torch.Tensor] = {}
 
     def _pos(self, rows: int, cols: int, ref: torch.Tensor) -> torch.Tensor:
@@ -288,22 +369,37 @@ class PlannerNet(nn.Module):
     def forward(self, batch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
         cams = batch["cameras"]
         n, k = cams.shape[:2]
-        x = cams.permute(0, 1, 4, 2, 3).reshape(n * k, 3, cams.shape[2], cams.shape[3]).float() / 255.0 - 0.5
-        cam_f = self.camera(x)
-        cam_f = cam_f.view(n, k, *cam_f.shape[1:])
+        x = cams.permute(0, 1, 4, 2, 3).float() / 255.0 - 0.5  # (n, k, 3, H, W)
+        down = self.cfg.side_camera_downsample
+        if down > 1 and k == 3:
+            # the front camera at full resolution; the side cameras pooled and placed side by side
+            # in one image (one backbone pass instead of two), their feature maps split again
+            front = self.camera(x[:, 0])
+            sides = F.avg_pool2d(x[:, 1:].reshape(n * 2, *x.shape[2:]), down).view(n, 2, 3, -1, x.shape[4] // down)
+            sides = self.camera(torch.cat([sides[:, 0], sides[:, 1]], 3))
+            half = sides.shape[3] // 2
+            cam_f = [front, sides[..., :half], sides[..., half:]]
+        else:
+            f = self.camera(x.reshape(n * k, *x.shape[2:]))
+            f = f.view(n, k, *f.shape[1:])
+            cam_f = [f[:, i] for i in range(k)]
         lidar_f = self.lidar(batch["points"].float(), batch["points_batch"], n)
         ego_in = torch.cat([batch["speed"].float()[:, None] / 10.0, batch["target_point"].float() / 20.0], 1)
-        tokens = [self._tokens(cam_f[:, i], i) for i in range(k)]
+        tokens = [self._tokens(cam_f[i], i) for i in range(k)]
         tokens.append(self._tokens(lidar_f, self.LIDAR_TYPE))
         tokens.append((self.ego(ego_in) + self.type_embed.weight[self.EGO_TYPE])[:, None])
         memory = self.encoder(torch.cat(tokens, 1))
         bev_q = F.grid_sample(lidar_f, self.bev_grid.expand(n, -1, -1, -1), align_corners=False)
+        if self.bev_block > 1:  # one query per block of cells: the mean of its cells' features
+            bev_q = F.avg_pool2d(bev_q, self.bev_block)
         bev_q = bev_q.flatten(2).transpose(1, 2) + self.bev_query + self.bev_pos
         nb = bev_q.shape[1]
         queries = torch.cat([bev_q, self.traffic_query.expand(n, -1, -1), self.waypoint_query.expand(n, -1, -1)], 1)
         out = self.decoder(queries, memory)
         bev, traffic, wq = out[:, :nb], out[:, nb], out[:, nb + 1:]
-        bev_raw = self.bev_head(bev).view(n, BEV_CELLS_X, BEV_CELLS_Y, BEV_RAW)
+        blk = self.bev_block
+        bev_raw = (self.bev_head(bev).view(n, self.bev_rows, self.bev_cols, blk, blk, BEV_RAW)
+                   .permute(0, 1, 3, 2, 4, 5).reshape(n, BEV_CELLS_X, BEV_CELLS_Y, BEV_RAW))
         tl = self.traffic_head(traffic)
         return {
             "waypoints": self.waypoints(wq, batch["target_point"].float(), batch["speed"].float()),

@@ -59,10 +59,10 @@ def cmd_evaluate(args) -> int:
 
     specs = _specs(args)
     agents = batch.agent_list(args.agent)
-    batch.validate(specs, agents)  # bad input stops here, before any simulation
+    batch.validate(specs, agents, args.checkpoint)  # bad input stops here, before any simulation
     out = Path(args.out) if args.out else RESULTS_DIR / "_".join(agents)
     tasks = batch.plan_tasks(specs, agents, args.seeds, args.density if not args.net else None, out,
-                             traces=not args.no_traces, fcd=args.fcd)
+                             traces=not args.no_traces, fcd=args.fcd, checkpoint=args.checkpoint)
     if args.gui:
         return _gui(tasks[0])
     existing = [t for t in tasks if Path(t.record_path).exists()]
@@ -189,6 +189,20 @@ def cmd_report(args) -> int:
     return 0
 
 
+def cmd_case(args) -> int:
+    from fusionassurance.evaluation.cases import run_case
+
+    out = Path(args.out) if args.out else RESULTS_DIR / "cases" / f"case{args.number}"
+    result = run_case(args.number, out, controllers=args.controllers.split(",") if args.controllers else None,
+                      traces=True, figures=not args.no_figures)
+    for e in result["controllers"]:
+        kinds = ",".join(sorted({i["type"] for i in e["infractions"]})) or "-"
+        md = "-" if e["min_distance_m"] is None else f"{e['min_distance_m']:.2f} m"
+        print(f"{e['controller']:<22} {e['status']:<10} min distance {md:<9} infractions {kinds}")
+    print(f"case: {out / 'case.json'}")
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="runner.py", description=__doc__)
     sub = p.add_subparsers(dest="command", required=True)
@@ -212,6 +226,8 @@ def parser() -> argparse.ArgumentParser:
 
     sp = sub.add_parser("evaluate", help="drive routes and write one record per route, agent and seed")
     sp.add_argument("--agent", default="expert", help="agent name, or several: NAME,NAME,...")
+    sp.add_argument("--checkpoint", default=None,
+                    help="planner checkpoint for the network agents (default: the shipped one of their lidar encoder)")
     route_args(sp)
     sp.add_argument("--seeds", type=int, default=1, help="repetitions per route (seed + 1000 k)")
     sp.add_argument("--density", type=float, default=None, help="traffic density multiplier (overrides the route's)")
@@ -279,6 +295,13 @@ def parser() -> argparse.ArgumentParser:
     sp.add_argument("--density", type=float, default=None)
     sp.set_defaults(func=cmd_render)
 
+    sp = sub.add_parser("case", help="drive the paper's corner case N (scenarios/cases/caseN.toml) with each controller")
+    sp.add_argument("number", help="1, 2 or 3 (or a case file)")
+    sp.add_argument("--out", default=None, help="folder for case.json, records, traces, figures (default results/cases/caseN)")
+    sp.add_argument("--controllers", default=None, help="only these controller labels or agent names (comma-separated)")
+    sp.add_argument("--no-figures", action="store_true")
+    sp.set_defaults(func=cmd_case)
+
     sp = sub.add_parser("summarize", help="rewrite the summary tables of a batch directory")
     sp.add_argument("dir")
     sp.set_defaults(func=cmd_summarize)
@@ -295,6 +318,11 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.func(args)
     except ConfigError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    except Exception as exc:  # a bad checkpoint: one line naming the file
+        if type(exc).__name__ != "CheckpointError":
+            raise
         print(f"error: {exc}", file=sys.stderr)
         return 2
 

@@ -12,6 +12,8 @@ SCENARIOS_DIR = REPO_ROOT / "scenarios"
 ROUTES_DIR = SCENARIOS_DIR / "routes"
 PRESETS_DIR = SCENARIOS_DIR / "presets"
 RESULTS_DIR = REPO_ROOT / "results"
+CHECKPOINTS_DIR = REPO_ROOT / "fusionassurance" / "model" / "checkpoints"
+"""the shipped planner checkpoints (trained by ``runner.py train``; see the README there)"""
 
 
 @lru_cache(maxsize=1)

@@ -1,10 +1,13 @@
 """The network agent: sensors -> planner network -> PlannerOutput (ego
 frame) -> a controller preset -> Command; the paper's full pipeline (Fig. 2).
 
-``NetworkAgent(checkpoint, controller='mpc_pf')``; the named variants pair a
-checkpoint with each controller (``FusionAssuranceAgent`` = MPC with
-potential fields, ``InterfuserNetworkAgent`` = InterFuser's controller, and
-``pid`` / ``mpc``). The sensors are rendered from the Observation the agent
+``NetworkAgent(checkpoint=None, controller='mpc_pf')``; the named variants
+pair a lidar encoder with each controller (``FusionAssuranceAgent`` =
+PointPillars + MPC with potential fields, ``InterfuserNetworkAgent`` =
+InterFuser's controller, and the ablation rows: pointpillars / histogram x
+pid / mpc / mpc_pf). Without ``checkpoint`` an agent loads the shipped one of
+its lidar encoder (``default_checkpoint``); a checkpoint whose encoder is not
+the agent's is refused, naming the file. The sensors are rendered from the Observation the agent
 receives, exactly as the collection rendered them (so signal heads off the
 route stay dark in both)."""
 
@@ -22,6 +25,7 @@ from ..control.base import EgoMeasurement
 from ..control.command import Command
 from ..control.factory import make_controller
 from ..control.vehicle_model import VehicleParams
+from ..paths import CHECKPOINTS_DIR
 from ..planner_output import PlannerOutput
 from ..sensors.labels import target_point
 from ..sensors.suite import SensorSuite
@@ -34,6 +38,26 @@ if TYPE_CHECKING:  # pragma: no cover
 CAMERA_ORDER = ("front", "left", "right")
 """the order the network was trained on (``model.collect.CAMERA_ORDER``)"""
 
+DEFAULT_CHECKPOINTS = {"pointpillars": CHECKPOINTS_DIR / "planner_pointpillars.pt",
+                       "histogram": CHECKPOINTS_DIR / "planner_histogram.pt"}
+"""the shipped checkpoint of each lidar encoder"""
+
+
+def default_checkpoint(lidar_encoder: str) -> Path:
+    return DEFAULT_CHECKPOINTS[lidar_encoder]
+
+
+def check_checkpoint(path: str | Path, lidar_encoder: str | None = None) -> dict:
+    """Load ``path`` once (``CheckpointError`` naming it when unusable, or when
+    its lidar encoder is not ``lidar_encoder``); returns its metadata."""
+    from ..model.train import CheckpointError, load_checkpoint
+
+    model, meta = load_checkpoint(path)
+    if lidar_encoder is not None and model.cfg.lidar_encoder != lidar_encoder:
+        raise CheckpointError(path, f"model_config.lidar_encoder is '{model.cfg.lidar_encoder}', this agent "
+                                    f"needs a '{lidar_encoder}' checkpoint")
+    return meta
+
 
 class NetworkAgent(Agent):
     """Planner network + a controller preset.
@@ -45,22 +69,38 @@ class NetworkAgent(Agent):
 
     name = "network"
     default_controller = "mpc_pf"
+    lidar_encoder = "pointpillars"
 
-    def __init__(self, checkpoint: str | Path, controller: str | Path | None = None, threads: int = 1,
+    def __init__(self, checkpoint: str | Path | None = None, controller: str | Path | None = None, threads: int = 1,
                  device: str = "cpu", vehicle: VehicleParams | None = None):
-        from ..model.train import load_checkpoint
+        from ..model.train import CheckpointError, load_checkpoint
 
         if device == "cpu" and threads > 0:
             torch.set_num_threads(int(threads))
         self.device = torch.device(device)
+        checkpoint = checkpoint or default_checkpoint(self.lidar_encoder)
         self.model, self.meta = load_checkpoint(checkpoint, self.device)
+        if self.model.cfg.lidar_encoder != self.lidar_encoder:
+            raise CheckpointError(checkpoint, f"model_config.lidar_encoder is '{self.model.cfg.lidar_encoder}', "
+                                              f"agent '{self.name}' needs a '{self.lidar_encoder}' checkpoint")
         self.checkpoint = str(checkpoint)
+        self.checkpoint_sha256 = _sha256(checkpoint)
+        self.controller_preset = str(controller or self.default_controller)
         self.vehicle = vehicle or VehicleParams()
         self.controller = make_controller(controller or self.default_controller, self.vehicle)
         self.sensors = SensorSuite(seed=0)
         self._last_plan: PlannerOutput | None = None
         self._infer_ms = 0.0
         self._nan_guard = 0
+
+    def config(self) -> dict:
+        """What defines this agent (its record's agent_config_hash): the
+        checkpoint (path and content hash), the model and the controller."""
+        from ..evaluation.episode import _config_of
+
+        return {"checkpoint": self.checkpoint, "checkpoint_sha256": self.checkpoint_sha256,
+                "checkpoint_epoch": self.meta.get("epoch"), "model_config": self.meta.get("model_config"),
+                "controller_preset": self.controller_preset, "controller": _config_of(self.controller)}
 
     def reset(self, route: "PlannedRoute | None" = None, seed: int = 0) -> None:
         self.controller.reset()
@@ -111,21 +151,39 @@ class NetworkAgent(Agent):
         return info
 
 
+def _sha256(path: str | Path) -> str:
+    import hashlib
+
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
+
+
 class FusionAssuranceAgent(NetworkAgent):
-    """network + MPC with potential fields (the paper's agent)."""
+    """PointPillars network + MPC with potential fields (the paper's agent)."""
 
     name, default_controller = "fusionassurance", "mpc_pf"
 
 
 class InterfuserNetworkAgent(NetworkAgent):
-    """network + InterFuser's rule-based controller."""
+    """the same network + InterFuser's rule-based safety controller (the paper's baseline)."""
 
     name, default_controller = "interfuser", "interfuser"
 
 
 class NetworkPidAgent(NetworkAgent):
-    name, default_controller = "network-pid", "pid"
+    name, default_controller = "pointpillars-pid", "pid"
 
 
 class NetworkMpcAgent(NetworkAgent):
-    name, default_controller = "network-mpc", "mpc"
+    name, default_controller = "pointpillars-mpc", "mpc"
+
+
+class HistogramPidAgent(NetworkAgent):
+    name, default_controller, lidar_encoder = "histogram-pid", "pid", "histogram"
+
+
+class HistogramMpcAgent(NetworkAgent):
+    name, default_controller, lidar_encoder = "histogram-mpc", "mpc", "histogram"
+
+
+class HistogramMpcPfAgent(NetworkAgent):
+    name, default_controller, lidar_encoder = "histogram-mpc-pf", "mpc_pf", "histogram"

@@ -21,7 +21,26 @@ _AGENTS: dict[str, tuple[str, str, str]] = {
                    "oracle perception + MPC without potential fields"),
     "oracle-mpc-pf": ("fusionassurance.agents.oracle", "OracleMpcPfAgent",
                       "oracle perception + MPC with potential fields and ACC (the paper's controller)"),
+    "fusionassurance": ("fusionassurance.agents.network", "FusionAssuranceAgent",
+                        "planner network (cameras + PointPillars lidar) + MPC with potential fields (the paper)"),
+    "interfuser": ("fusionassurance.agents.network", "InterfuserNetworkAgent",
+                   "the same planner network + InterFuser's rule-based safety controller"),
+    "pointpillars-pid": ("fusionassurance.agents.network", "NetworkPidAgent",
+                         "ablation: planner network (PointPillars) + TransFuser-style PID"),
+    "pointpillars-mpc": ("fusionassurance.agents.network", "NetworkMpcAgent",
+                         "ablation: planner network (PointPillars) + MPC without potential fields"),
+    "histogram-pid": ("fusionassurance.agents.network", "HistogramPidAgent",
+                      "ablation: planner network (2-D histogram lidar) + TransFuser-style PID"),
+    "histogram-mpc": ("fusionassurance.agents.network", "HistogramMpcAgent",
+                      "ablation: planner network (2-D histogram lidar) + MPC without potential fields"),
+    "histogram-mpc-pf": ("fusionassurance.agents.network", "HistogramMpcPfAgent",
+                         "ablation: planner network (2-D histogram lidar) + MPC with potential fields"),
 }
+
+NETWORK_AGENTS = {"fusionassurance": "pointpillars", "interfuser": "pointpillars", "pointpillars-pid": "pointpillars",
+                  "pointpillars-mpc": "pointpillars", "histogram-pid": "histogram", "histogram-mpc": "histogram",
+                  "histogram-mpc-pf": "histogram"}
+"""agents that run the planner network, and the lidar encoder each needs; they take ``checkpoint``"""
 
 
 def register(name: str, module: str, attr: str, description: str) -> None:
@@ -37,6 +56,23 @@ def available() -> dict[str, str]:
 def check_name(name: str) -> None:
     if name not in _AGENTS:
         raise ConfigError("--agent", None, f"unknown agent '{name}'; known agents: {', '.join(sorted(_AGENTS))}")
+
+
+def agent_kwargs_for(name: str, checkpoint: str | None = None) -> dict:
+    """The keyword arguments ``name`` is made with for a ``--checkpoint``
+    option (only the network agents take one)."""
+    return {"checkpoint": str(checkpoint)} if checkpoint and name in NETWORK_AGENTS else {}
+
+
+def check_agent(name: str, checkpoint: str | None = None) -> None:
+    """The name, and for a network agent its checkpoint (the given one or
+    the shipped default): loaded once, ``CheckpointError`` naming the file."""
+    check_name(name)
+    if name in NETWORK_AGENTS:
+        from .network import check_checkpoint, default_checkpoint
+
+        enc = NETWORK_AGENTS[name]
+        check_checkpoint(checkpoint or default_checkpoint(enc), enc)
 
 
 def make_agent(name: str, **kwargs) -> Agent:

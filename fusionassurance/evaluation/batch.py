@@ -18,7 +18,6 @@ from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Callable, Iterable
 
-from ..agents.registry import check_name
 from ..world.route import RouteSpec
 from ..world.town import net_name
 from .episode import RECORD_VERSION, run_episode, setup_route
@@ -41,6 +40,8 @@ class Task:
     record_path: str
     trace_path: str | None
     fcd_path: str | None = None
+    agent_kwargs: dict | None = None
+    """keyword arguments the agent is made with (a network agent's ``checkpoint``)"""
 
     @property
     def label(self) -> str:
@@ -63,7 +64,9 @@ def seeds_for(spec: RouteSpec, n: int) -> list[int]:
 
 
 def plan_tasks(specs: list[RouteSpec], agent: str | Iterable[str], n_seeds: int, density: float | None,
-               out_dir: Path, traces: bool = True, fcd: bool = False) -> list[Task]:
+               out_dir: Path, traces: bool = True, fcd: bool = False, checkpoint: str | None = None) -> list[Task]:
+    from ..agents.registry import agent_kwargs_for
+
     out_dir = Path(out_dir)
     tasks = []
     for name in agent_list(agent):
@@ -73,15 +76,19 @@ def plan_tasks(specs: list[RouteSpec], agent: str | Iterable[str], n_seeds: int,
                 stem = rec[:-len(".json")]
                 tasks.append(Task(spec, name, seed, k, density, str(out_dir / "records" / rec),
                                   str(out_dir / "traces" / f"{stem}.parquet") if traces else None,
-                                  str(out_dir / "fcd" / f"{stem}.fcd.xml.gz") if fcd else None))
+                                  str(out_dir / "fcd" / f"{stem}.fcd.xml.gz") if fcd else None,
+                                  agent_kwargs_for(name, checkpoint) or None))
     return tasks
 
 
-def validate(specs: list[RouteSpec], agent: str | Iterable[str]) -> None:
+def validate(specs: list[RouteSpec], agent: str | Iterable[str], checkpoint: str | None = None) -> None:
     """Everything that can be checked before a simulation starts: the agent
-    names, each network and each route on it (ConfigError names file/field)."""
+    names, a network agent's checkpoint, each network and each route on it
+    (ConfigError / CheckpointError name file and field)."""
+    from ..agents.registry import check_agent
+
     for name in agent_list(agent) or [""]:
-        check_name(name)
+        check_agent(name, checkpoint)
     nets: dict = {}
     for spec in specs:
         key = str(spec.net_path)
@@ -98,7 +105,8 @@ def execute(task: Task) -> dict:
         profile: dict = {}
         rec = run_episode(setup, task.agent, task.seed, task.density,
                           trace_path=Path(task.trace_path) if task.trace_path else None,
-                          fcd_path=Path(task.fcd_path) if task.fcd_path else None, profile=profile)
+                          fcd_path=Path(task.fcd_path) if task.fcd_path else None, profile=profile,
+                          agent_kwargs=task.agent_kwargs)
         rec["wall_split_s"] = profile
     except Exception as exc:  # noqa: BLE001 - anything here is this route's error
         rec = error_record(task, f"{type(exc).__name__}: {exc}")

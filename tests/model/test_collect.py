@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 
 import numpy as np
+import pytest
 
 from fusionassurance.model.collect import (CAMERA_ORDER, FRAME_ARRAYS, INDEX_FILE, collect, read_index,
                                            training_routes)
@@ -67,3 +68,34 @@ def test_training_routes_avoid_evaluation_routes_and_cycle_presets():
     assert {s.weather for s in specs} == set(preset_names("weather"))
     assert {s.daylight for s in specs} == set(preset_names("daylight"))
     assert training_routes(6, seed=0) == specs
+
+
+def test_training_routes_carry_events_and_varied_density():
+    """Training routes get scripted events that fit them (control_loss among
+    the kinds: recovery data) and densities from sparse to dense traffic."""
+    from fusionassurance.model.collect import CollectConfig
+    from fusionassurance.world.network import RoadNetwork
+    from fusionassurance.world.route import plan_route
+
+    specs = training_routes(6, seed=3, towns=("train01", "train02", "town03"))
+    with_events = [s for s in specs if s.events]
+    assert len(with_events) >= len(specs) // 2
+    assert {s.density for s in specs} == set(CollectConfig.densities)
+    lo, hi = CollectConfig.event_window_m
+    nets: dict = {}
+    for s in with_events:
+        assert all(lo <= e["at_m"] <= hi for e in s.events)
+        net = nets.setdefault(str(s.net_path), RoadNetwork(s.net_path))
+        assert len(plan_route(s, net).events) == len(s.events)  # every event resolves on its route
+
+
+def test_merge_links_parallel_collections(tmp_path, tiny_dataset):
+    from fusionassurance.errors import ConfigError
+    from fusionassurance.model.collect import merge
+    from fusionassurance.model.train import FrameDataset
+
+    idx = merge(tmp_path / "all", [tiny_dataset])
+    assert idx["frames"] == read_index(tiny_dataset)["frames"] and (tmp_path / "all" / "index.json").is_file()
+    assert len(FrameDataset(tmp_path / "all")) == idx["frames"]
+    with pytest.raises(ConfigError, match="shards"):  # the same shard twice
+        merge(tmp_path / "twice", [tiny_dataset, tiny_dataset])

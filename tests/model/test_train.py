@@ -67,3 +67,41 @@ def test_network_agent_acts(short_run, tiny_routes):
                 break
     info = agent.debug_info()
     assert info["infer_ms"] > 0.0 and 0.0 <= info["p_junction"] <= 1.0
+
+
+def test_network_agents_are_registered_and_check_their_checkpoint(short_run, tmp_path):
+    from fusionassurance.agents.registry import NETWORK_AGENTS, agent_kwargs_for, available, check_agent
+    from fusionassurance.model.train import CheckpointError
+
+    out, _ = short_run
+    names = set(available())
+    assert {"fusionassurance", "interfuser", "pointpillars-pid", "pointpillars-mpc", "histogram-pid",
+            "histogram-mpc", "histogram-mpc-pf"} <= names
+    check_agent("fusionassurance", str(out / "best.pt"))  # a pointpillars checkpoint: accepted
+    with pytest.raises(CheckpointError, match="histogram"):  # the wrong lidar encoder is refused, naming the file
+        check_agent("histogram-mpc-pf", str(out / "best.pt"))
+    bad = tmp_path / "bad.pt"
+    bad.write_bytes(b"not a checkpoint")
+    with pytest.raises(CheckpointError, match="bad.pt"):
+        check_agent("interfuser", str(bad))
+    assert agent_kwargs_for("fusionassurance", "x.pt") == {"checkpoint": "x.pt"}
+    assert agent_kwargs_for("expert", "x.pt") == {}  # only network agents take one
+    assert set(NETWORK_AGENTS) <= names
+
+
+def test_batch_drives_a_network_agent_with_its_checkpoint(short_run, tmp_path):
+    """runner.py evaluate --agent interfuser --checkpoint: the task carries the
+    checkpoint into the worker and the record names it in the agent's config."""
+    from fusionassurance.evaluation import batch
+    from fusionassurance.world.route import load_routes, select_routes
+
+    out, _ = short_run
+    spec = select_routes(load_routes(), "town01_01")[0]
+    tasks = batch.plan_tasks([spec], "interfuser,expert", 1, None, tmp_path, traces=False,
+                             checkpoint=str(out / "best.pt"))
+    assert tasks[0].agent_kwargs == {"checkpoint": str(out / "best.pt")} and tasks[1].agent_kwargs is None
+    from fusionassurance.evaluation.episode import run_episode, setup_route
+
+    rec = run_episode(setup_route(spec), "interfuser", spec.seed, agent_kwargs=tasks[0].agent_kwargs, max_sim_s=2.0)
+    assert rec["agent"] == "interfuser" and rec["steps"] > 0
+    assert rec["agent_config"]["config"]["checkpoint"] == str(out / "best.pt")

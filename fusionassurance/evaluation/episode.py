@@ -120,16 +120,25 @@ def _scalar(v):
     return None
 
 
+def _actors_json(actors) -> str:
+    """The observed actors of a step, compact, for replays (viz.replay):
+    [[x, y, yaw, length, width, class initial, speed], ...]."""
+    return json.dumps([[round(a.x, 2), round(a.y, 2), round(a.yaw, 3), round(a.length, 2), round(a.width, 2),
+                        a.cls[:1], round(a.speed, 2)] for a in actors], separators=(",", ":"))
+
+
 # ---------------------------------------------------------------- episode
 def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float | None = None,
                 gui: bool = False, trace_path: Path | None = None, agent_kwargs: dict | None = None,
                 max_sim_s: float | None = None, fcd_path: Path | None = None,
-                monitor_config: MonitorConfig | None = None, profile: dict | None = None) -> dict:
+                monitor_config: MonitorConfig | None = None, profile: dict | None = None,
+                world_hook=None) -> dict:
     """Drive the route; never raises for a SUMO or agent failure mid-route:
     the record says what happened. ``profile``, if given, is filled with the
     wall-time split (sumo, observation, agent, scoring) [s] and the
     real-time factor; it is kept out of the record so that the same seed
-    gives the same record."""
+    gives the same record. ``world_hook(world)``, if given, is called once
+    on the world before it starts (a corner case adds its actors there)."""
     spec, route = setup.spec, setup.route
     density = spec.density if density is None else float(density)
     wall0 = time.perf_counter()
@@ -144,6 +153,8 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
         Path(fcd_path).parent.mkdir(parents=True, exist_ok=True)
     world = _EvalWorld(route, setup.network, setup.town, seed, density, WorldConfig(gui=gui),
                        extra_sumo_args=fcd_args(Path(fcd_path)) if fcd_path is not None else ())
+    if world_hook is not None:
+        world_hook(world)
     error = None
     events: list[dict] = []
     pc = time.perf_counter
@@ -171,7 +182,8 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
                 rows.append((obs.t, e.x, e.y, e.yaw, e.vx, e.vy, e.omega, e.accel, e.steer, cmd.accel, cmd.steer,
                              obs.route_s, obs.lateral_offset_m, float(len(obs.actors))))
                 row = {"speed_limit_mps": obs.speed_limit_mps, "lane_id": obs.lane_id,
-                       "wall_observe_ms": 1e3 * (t1 - t0), "wall_agent_ms": 1e3 * (t2 - t1)}
+                       "wall_observe_ms": 1e3 * (t1 - t0), "wall_agent_ms": 1e3 * (t2 - t1),
+                       "actors_json": _actors_json(obs.actors)}
                 for k, v in info.items():
                     sv = _scalar(v)
                     if sv is not None:

@@ -203,6 +203,27 @@ def cmd_case(args) -> int:
     return 0
 
 
+def cmd_stress(args) -> int:
+    from fusionassurance.evaluation import batch
+    from fusionassurance.evaluation.stress import run_stress
+
+    specs = _specs(args)
+    agents = batch.agent_list(args.agent)
+    batch.validate(specs, agents)
+    try:
+        densities = [float(x) for x in args.densities.split(",") if x.strip()]
+    except ValueError:
+        raise ConfigError("--densities", None, f"expected numbers separated by commas, got {args.densities!r}")
+    if not densities or any(not 0.0 <= d <= 10.0 for d in densities):
+        raise ConfigError("--densities", None, "each density must be in [0, 10]")
+    out = Path(args.out) if args.out else RESULTS_DIR / "stress"
+    print(f"stress: {len(specs)} route(s) x {len(densities)} densities x {', '.join(agents)} -> {out}", flush=True)
+    data = run_stress(specs, agents, densities, out, seeds=args.seeds, workers=args.workers,
+                      resume=not args.overwrite, sensor_frames=args.sensor_frames)
+    print((out / "stress.md").read_text())
+    return 0 if all(r.get("n") for r in data["rows"]) else 1
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="runner.py", description=__doc__)
     sub = p.add_subparsers(dest="command", required=True)
@@ -301,6 +322,18 @@ def parser() -> argparse.ArgumentParser:
     sp.add_argument("--controllers", default=None, help="only these controller labels or agent names (comma-separated)")
     sp.add_argument("--no-figures", action="store_true")
     sp.set_defaults(func=cmd_case)
+
+    sp = sub.add_parser("stress", help="sweep traffic density: DS, RC, deadlock/collision rates and compute per step")
+    sp.add_argument("--agent", default="expert", help="agent name, or several: NAME,NAME,...")
+    route_args(sp)
+    sp.add_argument("--densities", default="0.5,1,2,3", help="traffic density multipliers, comma-separated")
+    sp.add_argument("--seeds", type=int, default=1)
+    sp.add_argument("--workers", type=int, default=1, help="simulations at once (default 1)")
+    sp.add_argument("--out", default=None, help="folder (default results/stress): d<density>/ batches, stress.md/json/png")
+    sp.add_argument("--overwrite", action="store_true", help="rerun finished routes (default: resume)")
+    sp.add_argument("--sensor-frames", type=int, default=0,
+                    help="also time the sensor suite at each density on the first route (frames; 0 = off)")
+    sp.set_defaults(func=cmd_stress)
 
     sp = sub.add_parser("summarize", help="rewrite the summary tables of a batch directory")
     sp.add_argument("dir")

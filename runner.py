@@ -184,7 +184,19 @@ def cmd_summarize(args) -> int:
 def cmd_report(args) -> int:
     from fusionassurance.evaluation.report import report
 
-    md, _ = report([Path(d) for d in args.dirs], Path(args.out) if args.out else None)
+    dirs = [Path(d) for d in args.dirs]
+    if args.html:
+        from fusionassurance.viz.html import write_html
+
+        for d in dirs:
+            if not d.is_dir():
+                raise ConfigError(d, None, "no such directory")
+            cases = [Path(c) for c in args.cases.split(",")] if args.cases else None
+            page = write_html(d, cases=cases, replays=not args.no_replays, max_frames=args.replay_frames)
+            print(f"html: {page}")
+        if not all((d / "records").is_dir() and not (d / "case.json").is_file() for d in dirs):
+            return 0
+    md, _ = report(dirs, Path(args.out) if args.out else None)
     print(md)
     return 0
 
@@ -342,6 +354,11 @@ def parser() -> argparse.ArgumentParser:
     sp = sub.add_parser("report", help="rebuild summaries from records and compare batch directories")
     sp.add_argument("dirs", nargs="+", metavar="DIR")
     sp.add_argument("--out", default=None, help="folder for report.md/.json and figures (default: DIR if only one)")
+    sp.add_argument("--html", action="store_true",
+                    help="also write DIR/report.html per directory: tables, outcome bars, case figures, GIF replays")
+    sp.add_argument("--cases", default=None, help="with --html: corner-case folders to show too (comma-separated)")
+    sp.add_argument("--no-replays", action="store_true", help="with --html: no GIF replays")
+    sp.add_argument("--replay-frames", type=int, default=40, help="with --html: frames per replay")
     sp.set_defaults(func=cmd_report)
     return p
 

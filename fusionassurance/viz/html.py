@@ -1,0 +1,190 @@
+"""``runner.py report DIR --html``: one static HTML page per run directory,
+readable straight from disk (no server; images by relative path, tables
+and bars inline): the summary tables, one outcome bar per route, the
+corner cases' figures when there are any, and for each route a BEV replay
+(animated GIF: the ego's trajectory, the actors, the potential field)."""
+
+from __future__ import annotations
+
+import json
+import os
+from html import escape
+from pathlib import Path
+
+from ..evaluation.records import read_records
+from ..evaluation.scoring import INFRACTION_TYPES
+from ..evaluation.summary import write_summary
+from ..paths import RESULTS_DIR, SUMO_NETS_DIR
+
+STATUS_COLOURS = {"completed": "#55a868", "blocked": "#dd8452", "deadlock": "#c44e52", "timeout": "#8172b3",
+                  "deviated": "#937860", "failed": "#222222", "stopped": "#8c8c8c"}
+
+CSS = """
+body{font-family:system-ui,sans-serif;margin:24px auto;max-width:1200px;color:#222}
+h1{font-size:22px}h2{font-size:18px;margin-top:28px;border-bottom:1px solid #ccc}
+table{border-collapse:collapse;font-size:12px;margin:8px 0}
+td,th{border:1px solid #ddd;padding:3px 6px;text-align:right}th{background:#f3f3f3}
+td:first-child,th:first-child{text-align:left}
+.bars td{border:none;padding:1px 4px}.bar{height:12px;display:inline-block;vertical-align:middle}
+.replays{display:flex;flex-wrap:wrap;gap:10px}.replay{font-size:11px;width:270px}
+.replay img{width:260px;height:260px;border:1px solid #ccc}
+figure{display:inline-block;margin:6px}figure img{max-width:1150px;border:1px solid #eee}
+.note{color:#666;font-size:12px}
+"""
+
+
+def _rel(target: Path, page_dir: Path) -> str:
+    return Path(os.path.relpath(Path(target).resolve(), Path(page_dir).resolve())).as_posix()
+
+
+def _table(header: list[str], rows: list[list], cls: str = "") -> str:
+    out = [f'<table class="{cls}">' if cls else "<table>",
+           "<tr>" + "".join(f"<th>{escape(str(h))}</th>" for h in header) + "</tr>"]
+    for r in rows:
+        out.append("<tr>" + "".join(f"<td>{_cell(v)}</td>" for v in r) + "</tr>")
+    out.append("</table>")
+    return "\n".join(out)
+
+
+def _cell(v) -> str:
+    if v is None:
+        return "-"
+    if isinstance(v, float):
+        return f"{v:.3f}" if abs(v) < 10 else f"{v:.1f}"
+    return escape(str(v))
+
+
+def summary_section(summary: dict) -> str:
+    rows = []
+    for agent, g in summary["agents"].items():
+        if not g.get("n"):
+            continue
+        rows.append([agent, g["n"], f"{g['route_completion']:.2f} ± {g['route_completion_std']:.2f}",
+                     f"{g['infraction_score']:.3f} ± {g['infraction_score_std']:.3f}",
+                     f"{g['driving_score']:.2f} ± {g['driving_score_std']:.2f}", f"{100 * g['success_rate']:.1f}%",
+                     ", ".join(f"{k} {v}" for k, v in g["outcomes"].items() if v)])
+    html = "<h2>Summary</h2>\n" + _table(["agent", "runs", "RC", "IS", "DS", "success", "outcomes"], rows, "summary")
+    inf_rows = [[a, *[g["infractions"].get(t, 0) for t in INFRACTION_TYPES]] for a, g in summary["agents"].items()
+                if g.get("n")]
+    html += "<h3>Infractions</h3>\n" + _table(["agent", *INFRACTION_TYPES], inf_rows, "infractions")
+    return html
+
+
+def outcome_bars(records: list[dict]) -> str:
+    """One row per (route, agent, seed): a bar as long as RC, coloured by the
+    outcome, with the DS drawn inside it."""
+    rows = ['<table class="bars">', "<tr><th>route</th><th>agent</th><th>seed</th><th>status</th>"
+            "<th>RC / DS (bar 0..100)</th><th>infractions</th></tr>"]
+    for r in sorted(records, key=lambda r: (r.get("route_id"), r.get("agent"), r.get("seed"))):
+        rc, ds = float(r.get("route_completion") or 0.0), float(r.get("driving_score") or 0.0)
+        colour = STATUS_COLOURS.get(r.get("status"), "#999")
+        kinds: dict[str, int] = {}
+        for i in r.get("infractions") or []:
+            kinds[i["type"]] = kinds.get(i["type"], 0) + 1
+        bar = (f'<span class="bar" style="width:{2.4 * rc:.0f}px;background:{colour}" title="RC {rc:.1f}">'
+               f'<span class="bar" style="width:{2.4 * ds:.0f}px;background:rgba(0,0,0,.35)" title="DS {ds:.1f}">'
+               f"</span></span> {rc:.1f} / {ds:.1f}")
+        rows.append(f'<tr class="route-row" data-route="{escape(str(r.get("route_id")))}"><td>{escape(str(r.get("route_id")))}</td>'
+                    f"<td>{escape(str(r.get('agent')))}</td><td>{r.get('seed')}</td>"
+                    f'<td style="color:{colour}">{escape(str(r.get("status")))}</td><td style="text-align:left">{bar}</td>'
+                    f"<td>{escape(', '.join(f'{k} {v}' for k, v in sorted(kinds.items())) or '-')}</td></tr>")
+    rows.append("</table>")
+    legend = " ".join(f'<span class="bar" style="width:10px;background:{c}"></span> {s}' for s, c in STATUS_COLOURS.items())
+    return "<h2>Per-route outcomes</h2>\n<p class='note'>bar length: RC; dark part: DS; colour: " + legend + "</p>\n" + \
+        "\n".join(rows)
+
+
+def _case_dirs(run_dir: Path, cases: list[Path] | None) -> list[Path]:
+    found = []
+    for d in ([run_dir] + sorted(run_dir.glob("case*/")) + list(cases or [])):
+        if (Path(d) / "case.json").is_file() and Path(d) not in found:
+            found.append(Path(d))
+    return found
+
+
+def cases_section(case_dirs: list[Path], page_dir: Path) -> str:
+    if not case_dirs:
+        return ""
+    html = ["<h2>Corner cases</h2>"]
+    for d in case_dirs:
+        c = json.loads((d / "case.json").read_text())
+        html.append(f"<h3>Case {c['case']}: {escape(c['title'])}</h3><p class='note'>{escape(c.get('paper', ''))}; "
+                    f"<code>{escape(c.get('source', ''))}</code></p>")
+        rows = [[e["controller"], e["status"], e["min_distance_m"],
+                 ", ".join(sorted({i["type"] for i in e["infractions"]})) or "-", e.get("paper") or ""]
+                for e in c["controllers"]]
+        html.append(_table(["controller", "status", "min distance [m]", "infractions", "the paper"], rows, "case"))
+        for f in c.get("figures", []):
+            html.append(f'<figure><img class="case-figure" src="{escape(_rel(d / f, page_dir))}" alt="{escape(f)}">'
+                        f"<figcaption class='note'>{escape(f)}</figcaption></figure>")
+    return "\n".join(html)
+
+
+def _network_for(record: dict):
+    from ..world.network import RoadNetwork
+
+    town = record.get("town")
+    path = SUMO_NETS_DIR / str(town) / f"{town}.net.xml"
+    return RoadNetwork(path) if path.is_file() else None
+
+
+def replays_section(run_dir: Path, records: list[dict], page_dir: Path, max_frames: int = 40,
+                    rebuild: bool = False) -> str:
+    from .replay import write_gif
+
+    nets: dict = {}
+    items = []
+    for p in sorted((run_dir / "records").glob("*.json")):
+        r = json.loads(p.read_text())
+        stem = p.stem  # traces/ and replays/ are named like the record
+        trace = run_dir / "traces" / f"{stem}.parquet"
+        gif = run_dir / "replays" / f"{stem}.gif"
+        if trace.is_file() and (rebuild or not gif.is_file()):
+            town = r.get("town")
+            if town not in nets:
+                nets[town] = _network_for(r)
+            write_gif(trace, gif, nets[town], max_frames=max_frames)
+        who = r.get("controller_label") or r.get("agent")
+        label = f"{r.get('route_id')} / {who} / seed {r.get('seed')}: {r.get('status')}"
+        if gif.is_file():
+            items.append(f'<div class="replay"><img class="replay-gif" src="{escape(_rel(gif, page_dir))}" '
+                         f'alt="replay {escape(stem)}"><br>{escape(label)}</div>')
+        else:
+            items.append(f'<div class="replay no-trace">{escape(label)}<br>(no trace: run evaluate with traces)</div>')
+    return ("<h2>Replays</h2>\n<p class='note'>BEV around the ego (50 m square, north up): ego red with its trajectory, "
+            "vehicles blue, cyclists green, pedestrians orange, the obstacle potential field F_O of eq. (2)-(3) "
+            "(mpc_pf preset) in red shades.</p>\n<div class='replays'>" + "\n".join(items) + "</div>")
+
+
+def write_html(run_dir: Path, out: Path | None = None, cases: list[Path] | None = None, replays: bool = True,
+               max_frames: int = 40, title: str | None = None) -> Path:
+    """Write run_dir/report.html (or out) and the replays under run_dir/replays/."""
+    run_dir = Path(run_dir)
+    page = Path(out) if out else run_dir / "report.html"
+    page.parent.mkdir(parents=True, exist_ok=True)
+    parts = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{escape(title or run_dir.name)}</title>"
+             f"<style>{CSS}</style></head><body>", f"<h1>{escape(title or f'Run: {run_dir}')}</h1>"]
+    cfg = run_dir / "config.json"
+    if cfg.is_file():
+        cmd = " ".join(json.loads(cfg.read_text()).get("command", []))
+        parts.append(f"<p class='note'>command: <code>{escape(cmd)}</code></p>")
+    records = read_records(run_dir) if (run_dir / "records").is_dir() else []
+    if records and not (run_dir / "case.json").is_file():
+        summary = write_summary(run_dir)
+        parts.append(summary_section(summary))
+        parts.append(outcome_bars(records))
+    parts.append(cases_section(_case_dirs(run_dir, cases), page.parent))
+    if records and replays:
+        parts.append(replays_section(run_dir, records, page.parent, max_frames=max_frames))
+    # after load, the page notes how many of its images decoded (a headless browser's DOM dump shows it)
+    parts.append("<script>window.addEventListener('load',function(){var im=[].slice.call(document.images);"
+                 "document.body.setAttribute('data-images',im.length);document.body.setAttribute('data-images-loaded',"
+                 "im.filter(function(i){return i.complete&&i.naturalWidth>0}).length)});</script>")
+    parts.append("</body></html>\n")
+    page.write_text("\n".join(p for p in parts if p))
+    return page
+
+
+def default_cases() -> list[Path]:
+    """The committed corner-case folders (results/cases/case*), if any."""
+    return sorted(p for p in (RESULTS_DIR / "cases").glob("case*") if (p / "case.json").is_file())

@@ -1,0 +1,70 @@
+"""runner.py report DIR --html: the page opens from disk in headless
+Chromium with its tables, outcome bars, case figures and GIF replays."""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+
+import pytest
+
+from fusionassurance.evaluation.batch import plan_tasks, run_local
+from fusionassurance.evaluation.cases import run_case
+from fusionassurance.viz.html import write_html
+from fusionassurance.world.route import parse_route
+
+
+def _chromium() -> str:
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        path = shutil.which(name)
+        if path:
+            return path
+    if os.environ.get("CI"):
+        pytest.fail("chromium is not installed (.ci/run installs Debian's chromium package)")
+    pytest.skip("chromium is not installed (apt-get install chromium)")
+
+
+def _dom(page) -> str:
+    proc = subprocess.run([_chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--allow-file-access-from-files",
+                           "--virtual-time-budget=10000", "--dump-dom", page.resolve().as_uri()],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    return proc.stdout
+
+
+@pytest.fixture(scope="module")
+def run_dir(tmp_path_factory):
+    out = tmp_path_factory.mktemp("run")
+    specs = [parse_route({"id": f"html_{k}", "town": "town01", "via_edges": ["sw_s"], "density": 0.5, "seed": k,
+                          "arrival_margin_m": 150.0}, f"html_{k}.toml") for k in (1, 2)]
+    run_local(plan_tasks(specs, ["expert"], 1, None, out), workers=1, progress=lambda line: None)
+    case = out / "case3"
+    run_case(3, case, controllers=["MPC+PF"], figures=True)
+    return out, case
+
+
+def test_html_report_opens_from_disk_with_tables_bars_cases_and_replays(run_dir):
+    out, case = run_dir
+    page = write_html(out, cases=[case], max_frames=12)
+    assert page == out / "report.html"
+    dom = _dom(page)
+    assert re.search(r'<table class="summary">.*?<td>expert</td>', dom, re.S), "summary table with the agent row"
+    assert len(re.findall(r'class="route-row"', dom)) == 2, "one outcome bar per route"
+    assert len(re.findall(r'class="replay-gif"', dom)) == 2, "one replay per route"
+    assert len(re.findall(r'class="case-figure"', dom)) >= 2, "the case's figures"
+    assert "Case 3:" in dom
+    n = int(re.search(r'data-images="(\d+)"', dom).group(1))
+    loaded = int(re.search(r'data-images-loaded="(\d+)"', dom).group(1))
+    assert n >= 4 and loaded == n, f"{loaded} of {n} images decoded from disk"
+    for gif in (out / "replays").glob("*.gif"):
+        assert gif.read_bytes()[:6] == b"GIF89a"
+
+
+def test_html_report_of_a_case_folder_shows_its_replays(run_dir):
+    _, case = run_dir
+    dom = _dom(write_html(case, max_frames=8))
+    assert len(re.findall(r'class="replay-gif"', dom)) == 1 and "MPC+PF" in dom
+    loaded = int(re.search(r'data-images-loaded="(\d+)"', dom).group(1))
+    assert loaded == int(re.search(r'data-images="(\d+)"', dom).group(1)) >= 3

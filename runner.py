@@ -236,6 +236,25 @@ def cmd_stress(args) -> int:
     return 0 if all(r.get("n") for r in data["rows"]) else 1
 
 
+def cmd_paper(args) -> int:
+    from fusionassurance.agents.registry import available
+    from fusionassurance.evaluation import batch
+    from fusionassurance.evaluation.paper import paper_rows, run_paper
+
+    specs = _specs(args)
+    rows = paper_rows(list(available()))
+    agents = batch.agent_list(args.rows) if args.rows else rows["run"]
+    batch.validate(specs, agents)
+    for method, why in rows["missing"].items():
+        print(f"row missing: {method}: {why}")
+    out = Path(args.out) if args.out else RESULTS_DIR / "paper"
+    print(f"paper: {len(specs)} route(s) x {args.seeds} seed(s) x {len(agents)} rows ({', '.join(agents)}) -> {out}",
+          flush=True)
+    run_paper(specs, agents, args.seeds, out, workers=args.workers, resume=not args.overwrite)
+    print((out / "paper.md").read_text())
+    return 0
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="runner.py", description=__doc__)
     sub = p.add_subparsers(dest="command", required=True)
@@ -346,6 +365,16 @@ def parser() -> argparse.ArgumentParser:
     sp.add_argument("--sensor-frames", type=int, default=0,
                     help="also time the sensor suite at each density on the first route (frames; 0 = off)")
     sp.set_defaults(func=cmd_stress)
+
+    sp = sub.add_parser("paper", help="the paper's Tables I and II: every row the testbed fields, on the same seeds")
+    route_args(sp)
+    sp.add_argument("--seeds", type=int, default=3, help="repetitions per route (seed + 1000 k)")
+    sp.add_argument("--rows", default=None, help="only these agents (default: every registered row of the tables, "
+                                                 "the network ablations, the oracle agents and the expert)")
+    sp.add_argument("--workers", type=int, default=1)
+    sp.add_argument("--out", default=None, help="folder (default results/paper): records, traces, paper.md/json")
+    sp.add_argument("--overwrite", action="store_true", help="rerun finished routes (default: resume)")
+    sp.set_defaults(func=cmd_paper)
 
     sp = sub.add_parser("summarize", help="rewrite the summary tables of a batch directory")
     sp.add_argument("dir")

@@ -1,0 +1,132 @@
+"""``runner.py paper --seeds N``: the paper's Table I (comparison) and
+Table II (ablation) as this testbed measures them, beside the paper's CARLA
+numbers. Every row the testbed can field runs through the batch evaluation
+on the same routes and traffic seeds (route seed + 1000 k); the rows come
+from the agent registry, so a row appears as soon as its agent is
+registered, and the rows that cannot run say why."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+from .batch import plan_tasks, run_local
+from .records import read_records, write_json_atomic
+from .summary import build_summary
+
+# The paper's numbers (CARLA 0.9.10, 42 routes), Tables I and II, as copied in
+# shared/reference/scoring.md. agent: the registry name that fields the row
+# here (None: not reimplemented in this testbed).
+TABLE_I = (
+    {"method": "InterFuser (reproduced)", "agent": "interfuser", "rc": 93.827, "is": 0.865, "ds": 81.084},
+    {"method": "Latent TransFuser (pretrained)", "agent": None, "rc": 87.359, "is": 0.756, "ds": 63.570},
+    {"method": "TransFuser++ (pretrained)", "agent": None, "rc": 91.989, "is": 0.982, "ds": 90.203},
+    {"method": "TCP (pretrained)", "agent": None, "rc": 90.946, "is": 0.912, "ds": 82.991},
+    {"method": "FusionAssurance (ours)", "agent": "fusionassurance", "rc": 99.966, "is": 0.907, "ds": 90.683},
+)
+TABLE_II = (
+    {"method": "FusionAssur(histogram) PID", "agent": "histogram-pid", "rc": 93.827, "is": 0.865, "ds": 81.084},
+    {"method": "FusionAssur(histogram) MPC+PF", "agent": "histogram-mpc-pf", "rc": 97.177, "is": 0.857, "ds": 83.184},
+    {"method": "FusionAssur(pointpillar) PID", "agent": "pointpillars-pid", "rc": 96.970, "is": 0.840, "ds": 81.435},
+    {"method": "FusionAssur(pointpillar) MPC", "agent": "pointpillars-mpc", "rc": 97.839, "is": 0.844, "ds": 82.576},
+    {"method": "FusionAssur(pointpillar) MPC+PF", "agent": "fusionassurance", "rc": 99.966, "is": 0.907, "ds": 90.683},
+)
+NOT_REIMPLEMENTED = "not reimplemented: its network is not part of this testbed"
+TESTBED_ROWS = ("expert", "oracle-pid", "oracle-interfuser", "oracle-mpc", "oracle-mpc-pf")
+"""rows of this testbed beyond the paper's: the privileged expert and each controller on oracle perception"""
+OUTCOMES = ("completed", "blocked", "deadlock", "timeout", "deviated", "failed")
+COLLISIONS = ("collision_vehicle", "collision_pedestrian", "collision_static")
+
+
+def paper_rows(registered: list[str]) -> dict:
+    """Which agents to run: the paper's rows that are registered, the extra
+    registered network rows (ablations not in the paper's tables) and the
+    testbed rows; and the paper's rows that are missing, with why."""
+    wanted = [r["agent"] for r in TABLE_I + TABLE_II if r["agent"]]
+    extra_net = [a for a in registered if a not in wanted and a not in TESTBED_ROWS
+                 and (a.startswith("histogram-") or a.startswith("pointpillars-"))]
+    run = []
+    for a in wanted + extra_net + [a for a in TESTBED_ROWS]:
+        if a in registered and a not in run:
+            run.append(a)
+    missing = {}
+    for r in TABLE_I + TABLE_II:
+        if r["agent"] is None:
+            missing[r["method"]] = NOT_REIMPLEMENTED
+        elif r["agent"] not in registered:
+            missing[r["method"]] = f"agent '{r['agent']}' is not registered yet"
+    return {"run": run, "missing": missing}
+
+
+def run_paper(specs: list, agents: list[str], seeds: int, out: Path, workers: int = 1, resume: bool = True,
+              progress=None) -> dict:
+    out = Path(out)
+    tasks = plan_tasks(specs, agents, seeds, None, out, traces=True)
+    run_local(tasks, workers, overwrite=not resume, progress=progress)
+    return write_paper(out, agents, [s.id for s in specs], seeds)
+
+
+def _measured(groups: dict, agent: str | None) -> dict | None:
+    g = groups.get(agent) if agent else None
+    return g if g and g.get("n") else None
+
+
+def _pm(mean, std, digits) -> str:
+    return f"{mean:.{digits}f} ± {std:.{digits}f}"
+
+
+def _row(entry: dict, g: dict | None, missing: dict) -> list[str]:
+    paper = [f"{entry['rc']:.3f}", f"{entry['is']:.3f}", f"{entry['ds']:.3f}"]
+    if g is None:
+        why = missing.get(entry["method"], "not run in this batch")
+        return [entry["method"], *paper, f"— ({why})", "", "", "", ""]
+    outcomes = ", ".join(f"{k} {g['outcomes'].get(k, 0)}" for k in OUTCOMES if g["outcomes"].get(k, 0))
+    coll = ", ".join(f"{k.split('_')[1]} {g['infractions'].get(k, 0)}" for k in COLLISIONS if g["infractions"].get(k, 0))
+    return [entry["method"], *paper, _pm(g["route_completion"], g["route_completion_std"], 2),
+            _pm(g["infraction_score"], g["infraction_score_std"], 3), _pm(g["driving_score"], g["driving_score_std"], 2),
+            outcomes, coll or "none"]
+
+
+HEADER = ["method", "paper RC", "paper IS", "paper DS", "RC (ours)", "IS (ours)", "DS (ours)", "outcomes", "collisions"]
+
+
+def _md_table(rows: list[list[str]]) -> str:
+    out = ["| " + " | ".join(HEADER) + " |", "|" + " --- |" * len(HEADER)]
+    out += ["| " + " | ".join(r) + " |" for r in rows]
+    return "\n".join(out)
+
+
+def write_paper(out: Path, agents: list[str], route_ids: list[str], seeds: int) -> dict:
+    from ..agents.registry import available
+
+    out = Path(out)
+    records = [r for r in read_records(out) if r.get("agent") in agents and r.get("route_id") in route_ids]
+    summary = build_summary(records)
+    groups = summary["agents"]
+    rows = paper_rows(list(available()))
+    t1 = [_row(e, _measured(groups, e["agent"]), rows["missing"]) for e in TABLE_I]
+    t2 = [_row(e, _measured(groups, e["agent"]), rows["missing"]) for e in TABLE_II]
+    extra_agents = [a for a in agents if a not in {e["agent"] for e in TABLE_I + TABLE_II}]
+    t3 = [_row({"method": a, "rc": float("nan"), "is": float("nan"), "ds": float("nan")}, _measured(groups, a), {})
+          for a in extra_agents]
+    for r in t3:
+        r[1:4] = ["", "", ""]
+    n_routes, n_runs = len(route_ids), len(records)
+    md = [f"# The paper's tables in this testbed", "",
+          f"{n_routes} route(s) x {seeds} seed(s) (seed + 1000 k), the same traffic seeds for every row; "
+          f"{n_runs} route runs. Ours: plain means over route x seed, ± the spread over seeds (std of the per-seed "
+          "means). The paper's numbers are CARLA 0.9.10 on its 42 routes (shared/reference/scoring.md); ours are "
+          "SUMO on this testbed's 42 routes (or the subset named here), so they compare in kind, not digit for digit.",
+          "", f"Routes: {', '.join(route_ids)}", "",
+          "## Table I: comparison with the state of the art", "", _md_table(t1), "",
+          "## Table II: ablation of the network structure and the safety controller", "", _md_table(t2), "",
+          "## Rows of this testbed beyond the paper's", "",
+          "The privileged expert and each controller on oracle perception (ground truth turned into the planner's "
+          "output), and any registered network ablation not in the paper's tables.", "", _md_table(t3), ""]
+    if rows["missing"]:
+        md += ["## Rows not fielded", ""] + [f"- {k}: {v}" for k, v in rows["missing"].items()] + [""]
+    data = {"routes": route_ids, "seeds": seeds, "agents": agents, "missing": rows["missing"],
+            "table_i": t1, "table_ii": t2, "testbed_rows": t3, "header": HEADER, "summary": summary}
+    write_json_atomic(out / "paper.json", json.loads(json.dumps(data, default=str)))
+    (out / "paper.md").write_text("\n".join(md))
+    return data

@@ -1,0 +1,42 @@
+"""runner.py paper: rows from the registry, the paper's layout beside its
+CARLA numbers, rows that cannot run named with why."""
+
+from __future__ import annotations
+
+import json
+import re
+
+from fusionassurance.agents.registry import available
+from fusionassurance.evaluation.paper import NOT_REIMPLEMENTED, TABLE_I, paper_rows, run_paper
+from fusionassurance.world.route import parse_route
+
+
+def test_rows_come_from_the_registry_and_missing_ones_say_why():
+    rows = paper_rows(["expert", "oracle-mpc-pf", "interfuser"])
+    assert rows["run"] == ["interfuser", "expert", "oracle-mpc-pf"]
+    assert rows["missing"]["TCP (pretrained)"] == NOT_REIMPLEMENTED
+    assert rows["missing"]["TransFuser++ (pretrained)"] == NOT_REIMPLEMENTED
+    assert "not registered" in rows["missing"]["FusionAssurance (ours)"]
+    full = paper_rows(list(available()))
+    assert set(full["run"]) <= set(available())
+    for r in TABLE_I:  # every paper row is either run or explained
+        assert (r["agent"] in full["run"]) or (r["method"] in full["missing"])
+
+
+def test_paper_tables_on_one_short_route_two_seeds(tmp_path):
+    spec = parse_route({"id": "paper_t", "town": "town01", "via_edges": ["sw_s"], "density": 0.5, "seed": 4,
+                        "arrival_margin_m": 150.0}, "paper_t.toml")
+    data = run_paper([spec], ["expert", "oracle-mpc-pf"], 2, tmp_path)
+    md = (tmp_path / "paper.md").read_text()
+    assert "## Table I" in md and "## Table II" in md
+    assert "TCP (pretrained) | 90.946 | 0.912 | 82.991 | — (not reimplemented" in md
+    testbed = {r[0]: r for r in data["testbed_rows"]}
+    assert set(testbed) == {"expert", "oracle-mpc-pf"}
+    assert "±" in testbed["expert"][6]
+    counts = re.findall(r"(completed|blocked|deadlock|timeout|deviated|failed) (\d+)", testbed["expert"][7])
+    assert sum(int(n) for _, n in counts) == 2, testbed["expert"][7]  # the outcome of each of the 2 runs
+    recs = sorted((tmp_path / "records").glob("*.json"))
+    assert len(recs) == 4  # 2 agents x 2 seeds, the same traffic seeds for both
+    seeds = {(json.loads(p.read_text())["agent"], json.loads(p.read_text())["seed"]) for p in recs}
+    assert seeds == {(a, s) for a in ("expert", "oracle-mpc-pf") for s in (4, 1004)}
+    assert json.loads((tmp_path / "paper.json").read_text())["seeds"] == 2

@@ -38,23 +38,41 @@ OUTCOMES = ("completed", "blocked", "deadlock", "timeout", "deviated", "failed")
 COLLISIONS = ("collision_vehicle", "collision_pedestrian", "collision_static")
 
 
-def paper_rows(registered: list[str]) -> dict:
-    """Which agents to run: the paper's rows that are registered, the extra
-    registered network rows (ablations not in the paper's tables) and the
-    testbed rows; and the paper's rows that are missing, with why."""
+def _check(name: str) -> None:
+    from ..agents.registry import check_agent
+
+    check_agent(name)
+
+
+def paper_rows(registered: list[str], check=_check) -> dict:
+    """Which agents to run: the paper's rows that are registered and can run
+    (``check(name)`` raises when not, e.g. a network agent without its
+    checkpoint), the extra registered network rows (ablations not in the
+    paper's tables) and the testbed rows; and the rows that cannot run, with why."""
     wanted = [r["agent"] for r in TABLE_I + TABLE_II if r["agent"]]
     extra_net = [a for a in registered if a not in wanted and a not in TESTBED_ROWS
                  and (a.startswith("histogram-") or a.startswith("pointpillars-"))]
-    run = []
+    run, cannot = [], {}
     for a in wanted + extra_net + [a for a in TESTBED_ROWS]:
-        if a in registered and a not in run:
-            run.append(a)
+        if a not in registered or a in run or a in cannot:
+            continue
+        try:
+            check(a)
+        except Exception as exc:  # noqa: BLE001 - any reason it cannot run is reported, not raised
+            cannot[a] = f"agent '{a}' is registered but cannot run: {str(exc).splitlines()[0] if str(exc) else type(exc).__name__}"
+            continue
+        run.append(a)
     missing = {}
     for r in TABLE_I + TABLE_II:
         if r["agent"] is None:
             missing[r["method"]] = NOT_REIMPLEMENTED
+        elif r["agent"] in cannot:
+            missing[r["method"]] = cannot[r["agent"]]
         elif r["agent"] not in registered:
             missing[r["method"]] = f"agent '{r['agent']}' is not registered yet"
+    for a, why in cannot.items():
+        if a not in wanted:
+            missing[a] = why
     return {"run": run, "missing": missing}
 
 
@@ -103,7 +121,7 @@ def write_paper(out: Path, agents: list[str], route_ids: list[str], seeds: int) 
     records = [r for r in read_records(out) if r.get("agent") in agents and r.get("route_id") in route_ids]
     summary = build_summary(records)
     groups = summary["agents"]
-    rows = paper_rows(list(available()))
+    rows = paper_rows(list(available()), check=lambda name: None if name in agents else _check(name))
     t1 = [_row(e, _measured(groups, e["agent"]), rows["missing"]) for e in TABLE_I]
     t2 = [_row(e, _measured(groups, e["agent"]), rows["missing"]) for e in TABLE_II]
     extra_agents = [a for a in agents if a not in {e["agent"] for e in TABLE_I + TABLE_II}]

@@ -12,11 +12,18 @@ from fusionassurance.world.route import parse_route
 
 
 def test_rows_come_from_the_registry_and_missing_ones_say_why():
-    rows = paper_rows(["expert", "oracle-mpc-pf", "interfuser"])
+    rows = paper_rows(["expert", "oracle-mpc-pf", "interfuser"], check=lambda name: None)
     assert rows["run"] == ["interfuser", "expert", "oracle-mpc-pf"]
     assert rows["missing"]["TCP (pretrained)"] == NOT_REIMPLEMENTED
     assert rows["missing"]["TransFuser++ (pretrained)"] == NOT_REIMPLEMENTED
     assert "not registered" in rows["missing"]["FusionAssurance (ours)"]
+    def no_checkpoint(name):
+        if name == "interfuser":
+            raise FileNotFoundError("planner.pt: checkpoint not found")
+
+    rows = paper_rows(["expert", "interfuser"], check=no_checkpoint)
+    assert rows["run"] == ["expert"]
+    assert "cannot run: planner.pt: checkpoint not found" in rows["missing"]["InterFuser (reproduced)"]
     full = paper_rows(list(available()))
     assert set(full["run"]) <= set(available())
     for r in TABLE_I:  # every paper row is either run or explained

@@ -31,13 +31,18 @@ def bench_inference(checkpoint: str | Path | None = None, config: str | Path | d
                     data_dir: str | Path | None = None, frames: int = 100, warmup: int = 10,
                     threads: int = 1, seed: int = 0) -> dict:
     """Median and p99 wall time [ms] of one frame through the network
-    (batching included, sensors excluded): the checkpoint's model, or a
-    freshly initialised one of ``config`` (same cost)."""
+    (batching included, sensors excluded): the checkpoint's model (default:
+    the shipped one), or a freshly initialised one of ``config`` (same cost)."""
     from .config import load_config
     from .network import PlannerNet, make_batch, parameter_count
     from .train import load_checkpoint
 
     torch.set_num_threads(int(threads))
+    if checkpoint is None and config is None:  # the shipped model when there is one
+        from ..agents.network import default_checkpoint
+
+        shipped = default_checkpoint("pointpillars")
+        checkpoint = shipped if shipped.is_file() else None
     if checkpoint is not None:
         model, _ = load_checkpoint(checkpoint)
     else:

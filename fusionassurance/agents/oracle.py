@@ -64,7 +64,21 @@ class OracleConfig:
     stop_sign_range_m: float = _f(10.0, lo=0.0)
     """P(stop sign) = 1 for a stop line this close [m]"""
     stop_served_mps: float = _f(0.1, lo=0.0)
-    """a stop sign is served once the speed drops below this near its line [m/s]"""
+    """a stop sign is served ("cleared", P(stop sign) back to 0) once the ego
+    has stood still (speed below this) while the sign was visible, i.e. its
+    line within ``stop_sign_range_m`` ahead [m/s]"""
+    standing_mps: float = _f(0.5, lo=0.0)
+    """an actor slower than this stands [m/s]"""
+    standing_wait_s: float = _f(3.0, lo=0.0)
+    """a vehicle standing alone in the route this long is not planned around:
+    the waypoints go on along the route and the controller decides to stop
+    behind it or to pass it [s]"""
+    queue_free_m: float = _f(40.0, lo=0.0)
+    """... alone: nothing else within this far ahead of it in its lane [m]"""
+    signal_clear_m: float = _f(30.0, lo=0.0)
+    """... and no signal, stop line or junction entry from this far before the
+    standing vehicle (and 50 m past it): a vehicle waiting there is queued,
+    and the plan waits behind it [m]"""
 
 
 @dataclass(frozen=True)
@@ -139,6 +153,16 @@ class AnomalyLatch:
 
 
 # ---------------------------------------------------------------- adapter
+def box_distance(points: np.ndarray, ob: Obstacle) -> np.ndarray:
+    """(M,) distance [m] from each of (M, 2) points to the box of ``ob``
+    (same frame; 0 inside it)."""
+    c, s = math.cos(ob.yaw), math.sin(ob.yaw)
+    ex, ey = points[:, 0] - ob.x, points[:, 1] - ob.y
+    dx = np.maximum(np.abs(c * ex + s * ey) - 0.5 * ob.length, 0.0)
+    dy = np.maximum(np.abs(-s * ex + c * ey) - 0.5 * ob.width, 0.0)
+    return np.hypot(dx, dy)
+
+
 class OracleAdapter:
     """Observation (ground truth) -> PlannerOutput."""
 
@@ -152,10 +176,14 @@ class OracleAdapter:
     def reset(self, seed: int = 0) -> None:
         self.rng = np.random.default_rng(seed)
         self.stops_served: set[str] = set()
+        self.standing_since: dict[str, float] = {}
         self.anomaly = AnomalyLatch()
         self.stop_kinds: list[str] = []
         self.limit = ""
         """what limits the planned speed at the last plan ('' = cruise)"""
+        self.limit_actor: tuple | None = None
+        """(id, ego x, ego y, speed) of the actor that limits it, if one does"""
+        self.stop_actors: dict[int, tuple] = {}
 
     # ------------------------------------------------------------ pieces
     @staticmethod
@@ -174,6 +202,7 @@ class OracleAdapter:
         c, front = self.cfg, self.vehicle.cog_to_front_m
         stops = [float(s[-1])]  # end of the route
         kinds = ["route_end"]
+        self.stop_actors: dict[int, tuple] = {}
         for light in obs.lights:
             stoppable = light.is_yellow and speed**2 / (2 * c.decel_mps2) < light.distance_m - c.stop_margin_m
             if (light.is_red or stoppable) and light.distance_m < c.lookahead_m:
@@ -184,29 +213,64 @@ class OracleAdapter:
         for st in obs.stops:
             if st.junction_id in self.stops_served or st.distance_m > c.lookahead_m:
                 continue
-            if speed < c.stop_served_mps and st.distance_m < c.stop_margin_m + 2.0:
-                self.stops_served.add(st.junction_id)
+            if speed < c.stop_served_mps and st.distance_m <= c.stop_sign_range_m:
+                self.stops_served.add(st.junction_id)  # stopped at it while it was visible: cleared
                 continue
             stops.append(st.distance_m - c.stop_margin_m)
             kinds.append("stop_sign")
         pose = Pose2D(obs.ego.x, obs.ego.y, obs.ego.yaw)
+        on_route = []
         for actor in obs.actors:
             ob = Obstacle(actor.x, actor.y, actor.yaw, actor.length, actor.width, actor.speed).to_ego(pose)
             if ob.x <= 0.0 or math.hypot(ob.x, ob.y) > c.lookahead_m:
                 continue
-            d = np.hypot(path[:, 0] - ob.x, path[:, 1] - ob.y)
-            i = int(np.argmin(d))
+            gap = box_distance(path, ob)
+            i = int(np.argmin(gap))
+            if gap[i] > c.path_half_width_m:  # its box stays clear of the ego's corridor
+                continue
             seg = path[min(i + 1, len(path) - 1)] - path[max(i - 1, 0)]
             rel = ob.yaw - math.atan2(seg[1], seg[0]) if np.hypot(*seg) > 1e-9 else ob.yaw
-            across = 0.5 * (ob.width * abs(math.cos(rel)) + ob.length * abs(math.sin(rel)))
             along_half = 0.5 * (ob.length * abs(math.cos(rel)) + ob.width * abs(math.sin(rel)))
-            if d[i] - across > c.path_half_width_m:
-                continue
+            on_route.append((float(s[i]), along_half, rel, actor, ob))
+        signals = [l.distance_m for l in obs.lights] + [x.distance_m for x in obs.stops] + \
+                  [j.entry_m for j in obs.junctions]
+        for s_i, along_half, rel, actor, ob in on_route:
+            if self._stands_alone(obs, actor, s_i, along_half, on_route, signals):
+                continue  # the planner's waypoints go on; the controller decides
             v_along = max(0.0, ob.speed * math.cos(rel))
-            stops.append(float(s[i]) - along_half - front - c.follow_gap_m + v_along * c.follow_headway_s)
+            stops.append(s_i - along_half - front - c.follow_gap_m + v_along * c.follow_headway_s)
             kinds.append(f"actor:{actor.cls}")
+            self.stop_actors[len(kinds) - 1] = (actor.id, ob.x, ob.y, actor.speed)
         self.stop_kinds = kinds
         return stops
+
+    def _track_standing(self, obs: "Observation") -> None:
+        c = self.cfg
+        seen = {}
+        for a in obs.actors:
+            if a.speed < c.standing_mps:
+                seen[a.id] = self.standing_since.get(a.id, obs.t)
+        self.standing_since = seen
+
+    def _stands_alone(self, obs: "Observation", actor, s_i: float, along_half: float, on_route: list,
+                      signals: list[float]) -> bool:
+        """A vehicle standing (for ``standing_wait_s``) in the route, not in a
+        queue and not waiting at a signal, stop line or junction: a parked or
+        broken-down car (the blocked_lane event). An expert-trained planner's
+        waypoints go on along the route past it (the expert passes it); the
+        controller decides whether to stop behind it or to go around."""
+        c = self.cfg
+        if actor.cls != "vehicle" or obs.in_junction:
+            return False
+        since = self.standing_since.get(actor.id)
+        if since is None or obs.t - since < c.standing_wait_s:
+            return False
+        if any(0.0 < s2 - s_i < c.queue_free_m for s2, *_ in on_route if s2 != s_i):
+            return False  # something else in the route just beyond it: a queue
+        gap = s_i - along_half - self.vehicle.cog_to_front_m
+        if any(-c.signal_clear_m < d < gap + 2 * along_half + 50.0 for d in signals):
+            return False
+        return True
 
     def _waypoints(self, obs: "Observation", pose: Pose2D) -> np.ndarray:
         c = self.cfg
@@ -227,6 +291,7 @@ class OracleAdapter:
         limits = [math.sqrt(2.0 * c.decel_mps2 * max(0.0, st)) for st in stops]
         k = int(np.argmin(limits)) if limits else -1
         self.limit = self.stop_kinds[k] if k >= 0 and limits[k] < v_cruise else ""
+        self.limit_actor = self.stop_actors.get(k) if self.limit else None
 
         dt, sub = 0.1, int(round(WAYPOINT_DT_S / 0.1))
         pos, v, s_wp = 0.0, speed, []
@@ -262,6 +327,7 @@ class OracleAdapter:
     def plan(self, obs: "Observation") -> PlannerOutput:
         c, d = self.cfg, self.degrade
         pose = Pose2D(obs.ego.x, obs.ego.y, obs.ego.yaw)
+        self._track_standing(obs)
         obstacles = self._obstacles(obs, pose)
         wp = self._waypoints(obs, pose)
         if d.waypoint_noise_m > 0.0:
@@ -338,6 +404,9 @@ class OracleAgent(Agent):
             info.update({"p_red_light": p.p_red_light, "p_stop_sign": p.p_stop_sign, "p_junction": p.p_junction,
                          "objects": float(len(p.obstacles())), "planned_speed_mps": planned,
                          "plan_limit": self.adapter.limit})
+            if self.adapter.limit_actor is not None:
+                aid, ax, ay, av = self.adapter.limit_actor
+                info.update({"plan_actor": aid, "plan_actor_x": ax, "plan_actor_y": ay, "plan_actor_v": av})
             if not reason and self._speed < 0.5:
                 reason = self.adapter.limit or ("controller" if planned > 1.0 else "planner")
         if self._nan_guard:

@@ -262,13 +262,28 @@ class PotentialFieldConfig:
     range_m: float = _f(30.0, lo=0.0, lo_open=True)
     """obstacles farther than this from the ego are left out [m]"""
     relevance_gating: bool = _f(True)
-    """leave out of F_O the obstacles that never come within
-    ``relevance_clearance_m`` of the reference path or of the previous
-    predicted trajectory over the horizon (a pedestrian walking along the
-    pavement, a car parked beyond the kerb): the 1/q tail of eq. (2) is long,
-    and such objects otherwise slow the ego or push it out of its lane"""
-    relevance_clearance_m: float = _f(1.5, lo=0.0)
+    """leave out of F_O the obstacles that are no threat: those whose
+    prediction never comes within ``relevance_clearance_m`` of the reference
+    point of the same horizon step (a pedestrian walking along the pavement,
+    a car parked beyond the kerb, traffic in the next lane, a crossing car
+    that is gone before we get there), and those wholly behind the ego (a car
+    following us). The 1/q tail of eq. (2) is long, and such objects
+    otherwise slow the ego or push it out of its lane
+    (``safety_controller.relevant_obstacles``)"""
+    relevance_clearance_m: float = _f(0.8, lo=0.0)
     """edge-to-edge clearance below which an obstacle is relevant [m]"""
+    pass_multistart: bool = _f(True)
+    """for a vehicle standing on the path, also solve from a swerve past it
+    and keep the cheaper local optimum (``MpcController._solve_passing``)"""
+    pass_standing_mps: float = _f(0.5, lo=0.0)
+    """... a vehicle slower than this stands [m/s]"""
+    pass_range_m: float = _f(20.0, lo=0.0)
+    """... within this bumper gap [m]"""
+    pass_lane_offset_m: float = _f(3.3, lo=0.0)
+    """... which weighs also the obstacles near the route shifted this far to
+    the passing side (the next lane) [m]"""
+    pass_steer_rad: float = _f(0.3, lo=0.0)
+    """... the initial swerve: one sine period of steer of this amplitude over the horizon [rad]"""
     max_obstacles: int = _f(20, lo=0, hi=64)
     """the solver's obstacle slots (nearest first)"""
     acc_gain_kc: float = _f(10.0, lo=0.0)

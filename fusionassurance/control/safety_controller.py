@@ -23,10 +23,12 @@ from .vehicle_model import InputIndex, StateIndex, VehicleParams
 
 
 def front_obstacle(obstacles_ego: list[Obstacle], path_ego: np.ndarray, half_width_m: float,
-                   range_m: float) -> tuple[Obstacle, float] | None:
+                   range_m: float, min_rear_x_m: float = -math.inf) -> tuple[Obstacle, float] | None:
     """The obstacle on the ego's path (ego frame): centre within
     ``half_width_m`` (plus its own half width) of the path, extended
-    straight past its end, nearest along the path within ``range_m``.
+    straight past its end, nearest along the path within ``range_m``, and
+    its rear end ahead of ``min_rear_x_m`` (an obstacle the ego is already
+    beside, e.g. while passing it, is not in front of it any more).
     Returns (obstacle, arc length to its projection [m])."""
     if not obstacles_ego:
         return None
@@ -50,28 +52,50 @@ def front_obstacle(obstacles_ego: list[Obstacle], path_ego: np.ndarray, half_wid
         i = int(np.argmin(d))
         if ob.x <= 0.0 or d[i] > half_width_m + 0.5 * ob.width or s[i] > range_m:
             continue
+        rear_x = ob.x - 0.5 * (ob.length * abs(math.cos(ob.yaw)) + ob.width * abs(math.sin(ob.yaw)))
+        if rear_x < min_rear_x_m:
+            continue
         if best is None or s[i] < best[1]:
             best = (ob, float(s[i]))
     return best
 
 
 def relevant_obstacles(obstacles: list[Obstacle], path_xyphi: np.ndarray, times_s: np.ndarray,
-                       ego_half_width_m: float, clearance_m: float) -> list[bool]:
-    """Which obstacles (constant-speed predictions at ``times_s``) come
-    within ``clearance_m`` (edge to edge, across the path) of any point of
-    ``path_xyphi`` ((M, 3) x, y, heading; same frame)."""
+                       ego_half_width_m: float, clearance_m: float, ego_xyphi: tuple[float, float, float] | None = None,
+                       ego_rear_m: float = math.inf) -> list[bool]:
+    """Which obstacles are a threat to the ego's planned motion: the
+    constant-speed prediction of the obstacle at ``times_s[k]`` comes within
+    ``clearance_m`` (edge to edge, across the path) of the reference point
+    ``path_xyphi[k]`` ((N+1, 3) x, y, heading; same frame) at the SAME time
+    k, and (with ``ego_xyphi``) the obstacle is not wholly behind the ego's
+    rear bumper (``ego_rear_m`` behind its centre of mass).
+
+    Left out, so that they never push the ego out of its lane: a car that
+    follows us, traffic in the next lane (3 m or more to the side), a car
+    parked beyond the kerb, and a crossing vehicle that is past (or not yet
+    at) our path when we get there."""
     if not obstacles:
         return []
     pts, phi = path_xyphi[:, :2], path_xyphi[:, 2]
+    t = np.asarray(times_s, dtype=np.float64)[:len(pts)]
+    pts, phi = pts[:len(t)], phi[:len(t)]
     out = []
     for ob in obstacles:
         c, s = math.cos(ob.yaw), math.sin(ob.yaw)
-        pred = np.stack([ob.x + ob.speed * times_s * c, ob.y + ob.speed * times_s * s], axis=1)
-        d = np.linalg.norm(pred[:, None, :] - pts[None, :, :], axis=2)  # (T, M)
-        i, j = np.unravel_index(int(np.argmin(d)), d.shape)
-        rel = ob.yaw - phi[j]
-        across = 0.5 * (ob.width * abs(math.cos(rel)) + ob.length * abs(math.sin(rel)))
-        out.append(bool(d[i, j] - ego_half_width_m - across <= clearance_m))
+        if ego_xyphi is not None:
+            ex, ey, eyaw = ego_xyphi
+            ce, se = math.cos(eyaw), math.sin(eyaw)
+            x_e = ce * (ob.x - ex) + se * (ob.y - ey)
+            rel_e = ob.yaw - eyaw
+            reach = 0.5 * (ob.length * abs(math.cos(rel_e)) + ob.width * abs(math.sin(rel_e)))
+            if x_e + reach < -ego_rear_m:  # wholly behind the ego: not in its way
+                out.append(False)
+                continue
+        pred = np.stack([ob.x + ob.speed * t * c, ob.y + ob.speed * t * s], axis=1)
+        d = np.hypot(*(pred - pts).T)  # (N+1,) same-time distances
+        rel = ob.yaw - phi
+        across = 0.5 * (ob.width * np.abs(np.cos(rel)) + ob.length * np.abs(np.sin(rel)))
+        out.append(bool(np.min(d - ego_half_width_m - across) <= clearance_m))
     return out
 
 
@@ -117,6 +141,7 @@ class MpcController(Controller):
         """(N, 2) inputs of the last usable solution, for the fallback"""
         self.plan_age = 0
         self.last_predicted: np.ndarray | None = None
+        self._pass_problem = None
 
     # ---------------------------------------------------------------- helpers
     def _stop_sign_cap(self, p_stop: float, speed: float) -> tuple[float | None, bool]:
@@ -188,6 +213,32 @@ class MpcController(Controller):
         self._debug = {"solve_ms": 0.0, "iters": 0.0, "status": status, "solver_ok": 0.0, "fallback": fallback}
         return Command(accel=accel, steer=steer)
 
+    def _solve_passing(self, x0, xref, weights, rows, front, accel_cap, ob_ego: Obstacle) -> MpcSolution | None:
+        """A second start of the same NLP for a vehicle standing on the path:
+        eq. (2)'s field is symmetric about an obstacle centred in the lane, so
+        its gradient never says which side to take and a warm-started solve
+        stays behind it. This solve starts from a swerve to the side of the
+        obstacle with more room (left, the overtaking side, when it is
+        centred); the controller keeps whichever local optimum has the lower
+        cost of eq. (5), so the cost alone decides to pass or to wait (the
+        other obstacles' fields, e.g. oncoming traffic, count in it)."""
+        if not hasattr(self.problem, "clone"):
+            return None
+        if self._pass_problem is None:
+            self._pass_problem = self.problem.clone()
+        prob, n = self._pass_problem, self.cfg.horizon.steps
+        side = -1.0 if ob_ego.y > 0.05 else 1.0
+        # one sine period: turn out, then back to the route's heading (within the rate limits)
+        steer = side * self.cfg.potential_field.pass_steer_rad * np.sin(2.0 * np.pi * np.arange(n) / n)
+        U = np.zeros((n, 2))
+        U[:, 1] = steer
+        prob._warm = U.ravel().copy()
+        sol = prob.solve(x0, self.u_prev, xref, weights, rows, front, accel_max_mps2=accel_cap, shift=0,
+                         warm_start=True)
+        if not (sol.success and np.isfinite(sol.u).all() and np.isfinite(sol.x).all()):
+            return None
+        return sol
+
     # ------------------------------------------------------------------- step
     def step(self, plan: PlannerOutput, ego: EgoMeasurement, dt_s: float = CONTROL_DT_S) -> Command:
         cfg, veh = self.cfg, self.vehicle
@@ -227,7 +278,8 @@ class MpcController(Controller):
         front[ObstacleParam.A] = 1e3
         gap_m, follow_cap = math.inf, math.inf
         if pf.enabled:
-            hit = front_obstacle(obstacles_ego, plan.waypoints_m, pf.acc_corridor_half_width_m, pf.acc_range_m)
+            hit = front_obstacle(obstacles_ego, plan.waypoints_m, pf.acc_corridor_half_width_m, pf.acc_range_m,
+                                 veh.cog_to_front_m - 0.5)
             if hit is not None:
                 ob_ego = hit[0]
                 ob = obstacles_rel[obstacles_ego.index(ob_ego)]
@@ -240,6 +292,15 @@ class MpcController(Controller):
                     follow_cap = acc_follow_speed(gap_m, v_lead, pf.acc_min_gap_m, pf.acc_time_gap_s,
                                                   pf.acc_decel_mps2)
 
+        standing_front = None
+        if pf.enabled and gap_m < math.inf and abs(hit[0].speed) < pf.pass_standing_mps and gap_m < pf.pass_range_m:
+            side = 1.0 if hit[0].y <= 0.05 else -1.0
+            lane = side * pf.pass_lane_offset_m
+            # the next lane must be free of moving traffic as far as the BEV map reaches
+            busy = any(o is not hit[0] and o.speed >= pf.pass_standing_mps and o.x > -2.0
+                       and abs(o.y - lane) < 0.5 * pf.pass_lane_offset_m + 0.5 * o.width for o in obstacles_ego)
+            if not busy:
+                standing_front = hit[0]
         # 3. reference trajectory: spline through the waypoints (eq. (5)'s x_ref,k)
         path = np.vstack([np.zeros((1, 2)), waypoints_map])
         spline = PathSpline(path)
@@ -261,22 +322,56 @@ class MpcController(Controller):
         # 4. eq. (7)-(8): P(on road) scales K_o and the position/yaw weights
         weights = self._weights(p_on_road)
         relevant = obstacles_rel
-        if pf.enabled and pf.relevance_gating and obstacles_rel:
-            paths = [xref[:, [StateIndex.PX, StateIndex.PY, StateIndex.PHI]]]
-            if self.last_predicted is not None:
-                paths.append(self.last_predicted - np.array([origin[0], origin[1], 0.0]))
-            keep = relevant_obstacles(obstacles_rel, np.vstack(paths), np.arange(n + 1) * h_dt,
-                                      0.5 * veh.width_m, pf.relevance_clearance_m)
-            relevant = [o for o, k in zip(obstacles_rel, keep) if k]
+        times = np.arange(n + 1) * h_dt
+        rear = veh.length_m - veh.cog_to_front_m
+
+        def gate(paths: list[np.ndarray]) -> list[Obstacle]:
+            if not (pf.enabled and pf.relevance_gating and obstacles_rel):
+                return list(obstacles_rel)
+            keep = np.zeros(len(obstacles_rel), dtype=bool)
+            for path_k in paths:
+                keep |= np.array(relevant_obstacles(obstacles_rel, path_k, times, 0.5 * veh.width_m,
+                                                    pf.relevance_clearance_m, (0.0, 0.0, yaw), rear))
+            return [o for o, k in zip(obstacles_rel, keep) if k]
+
+        ref_path = xref[:, [StateIndex.PX, StateIndex.PY, StateIndex.PHI]]
+        gate_paths = [ref_path]
+        if self.last_predicted is not None:  # where the last plan goes (e.g. past a standing car), same times
+            prev = self.last_predicted - np.array([origin[0], origin[1], 0.0])
+            k_sh = max(1, int(round(dt_s / h_dt)))
+            prev = np.vstack([prev[k_sh:], np.repeat(prev[-1:], k_sh, axis=0)])
+            gate_paths.append(prev)
+        relevant = gate(gate_paths)
         rows = obstacle_rows(relevant, np.zeros(2), p_on_road, pf, traffic.on_road_modulation) \
             if pf.enabled and pf.max_obstacles else np.zeros((0, OBSTACLE_PARAMS))
+        rows_pass = None
+        if standing_front is not None and pf.pass_multistart and pf.max_obstacles:
+            # the passing start also weighs whatever is in the lane it would swerve into
+            side = 1.0 if standing_front.y <= 0.05 else -1.0  # left of the obstacle unless it sits left
+            shifted = ref_path.copy()
+            shifted[:, 0] -= side * pf.pass_lane_offset_m * np.sin(ref_path[:, 2])
+            shifted[:, 1] += side * pf.pass_lane_offset_m * np.cos(ref_path[:, 2])
+            extra = [o for o in gate([shifted]) if not any(o is r for r in relevant)]
+            rows_pass = obstacle_rows(relevant + extra, np.zeros(2), p_on_road, pf, traffic.on_road_modulation)
 
+        near_field = (math.nan, math.nan, math.nan)
+        if relevant:
+            o = min(relevant, key=lambda o: math.hypot(o.x, o.y))
+            c_, s_ = math.cos(yaw), math.sin(yaw)
+            near_field = (c_ * o.x + s_ * o.y, -s_ * o.x + c_ * o.y, o.speed)  # ego frame
         # 6. solve eq. (6), warm-started from the shifted previous solution
         x0 = np.zeros(len(StateIndex))
         x0[StateIndex.PHI], x0[StateIndex.VX] = yaw, speed
         x0[StateIndex.VY], x0[StateIndex.OMEGA] = ego.vy, ego.omega
         shift = max(1, int(round(dt_s / h_dt)))
         sol = self._solve(x0, xref, weights, rows, front, accel_cap, shift)
+        passing = 0.0
+        if pf.enabled and pf.pass_multistart and standing_front is not None and sol.success:
+            alt = self._solve_passing(x0, xref, weights, rows_pass if rows_pass is not None else rows, front,
+                                      accel_cap, standing_front)
+            if alt is not None and alt.cost < sol.cost:
+                sol, passing = alt, 1.0
+                self.problem._warm = self._pass_problem._warm.copy()  # go on from the passing optimum
         self.last_solution = sol
 
         # 7. command = first input of a usable solution, else the shifted
@@ -300,7 +395,8 @@ class MpcController(Controller):
             "v_ref_mps": float(v_ref[min(1, n)]), "red": float(red),
             "stop_brake": float(stop_brake), "obstacles": float(len(obstacles_rel)),
             "obstacles_in_field": float(len(relevant)), "front_gap_m": gap_m,
-            "follow_cap_mps": follow_cap,
+            "follow_cap_mps": follow_cap, "passing": passing,
+            "field_x": near_field[0], "field_y": near_field[1], "field_v": near_field[2],
             "potential": float(field_value(np.zeros((1, 2)), rows, 0.0, pf.epsilon)[0]) if len(rows) else 0.0,
         }
         return Command(accel=accel, steer=steer)

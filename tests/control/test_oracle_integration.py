@@ -204,3 +204,16 @@ def test_oracle_agents_stop_at_a_stop_sign_then_go_on(cls):
             break
     assert stood_at is not None and stood_at < 10.0
     assert crossed_t is not None and crossed_t < 40.0
+
+
+def test_d_safety_only_for_an_obstacle_ahead_of_the_front_bumper():
+    # eq. (4)'s D_safety is the gap to the obstacle in the ego's moving
+    # trajectory: a car the ego is already beside (passing it) is not in front
+    # of it, and a zero gap to it must not lock the throttle
+    from fusionassurance.control.safety_controller import front_obstacle
+    path = np.stack([np.arange(1.0, 31.0), np.zeros(30)], axis=1)
+    ahead = Obstacle(12.0, 0.5, 0.0, 4.6, 1.9)
+    beside = Obstacle(1.0, 1.5, 0.0, 4.6, 1.9)
+    hit = front_obstacle([beside, ahead], path, 1.8, 30.0, min_rear_x_m=1.95)
+    assert hit is not None and hit[0] is ahead
+    assert front_obstacle([beside, ahead], path, 1.8, 30.0)[0] is beside  # without the rule

@@ -325,10 +325,19 @@ def collect(out_dir: str | Path, routes: int | Iterable | None = None, frames: i
         if name in done:
             continue
         cap = cfg.frames_per_route if frames is None else min(cfg.frames_per_route, int(frames) - total)
-        arrays = record_route(spec, cfg, cap, sensor_seed=seed * 100003 + i)
+        error = None
+        try:
+            arrays = record_route(spec, cfg, cap, sensor_seed=seed * 100003 + i)
+        except Exception as exc:  # noqa: BLE001 - a SUMO failure on one route must not lose the others
+            arrays, error = {}, f"{type(exc).__name__}: {exc}"
+            say(f"collect: route {i + 1}/{len(specs)} {name} failed ({error}); going on")
+            if progress is True:
+                sys.stderr.write("\n")
         n = len(arrays.get("t_s", ()))
         meta = {"route_id": spec.id, "net": str(spec.net_path), "weather": spec.weather, "daylight": spec.daylight,
-                "seed": spec.seed, "density": spec.density, "frames": n}
+                "seed": spec.seed, "density": spec.density, "events": [e["type"] for e in spec.events], "frames": n}
+        if error:
+            meta["error"] = error
         if n:
             write_shard(out, name, arrays, meta)
         index["shards"].append({"name": name, **meta})
@@ -373,6 +382,23 @@ def merge(out_dir: str | Path, sources: Sequence[str | Path]) -> dict:
             shards.append(s)
     index = {"version": FORMAT_VERSION, "seed": None, "sources": [str(s) for s in sources], "cameras": list(CAMERA_ORDER),
              "record_period_s": CollectConfig.record_period_s, "shards": shards,
-             "frames": int(sum(s["frames"] for s in shards))}
+             "frames": int(sum(s["frames"] for s in shards)), "summary": dataset_summary(shards)}
     _write_json_atomic(out / INDEX_FILE, index)
     return index
+
+
+def dataset_summary(shards: Sequence[dict]) -> dict:
+    """Frames by town, weather, daylight and density; routes with events."""
+    from collections import Counter
+
+    def by(key) -> dict:
+        c: Counter = Counter()
+        for s in shards:
+            c[str(key(s))] += s["frames"]
+        return dict(sorted(c.items()))
+
+    return {"routes": len(shards), "frames": int(sum(s["frames"] for s in shards)),
+            "frames_by_town": by(lambda s: Path(s["net"]).name.split(".")[0]),
+            "frames_by_weather": by(lambda s: s["weather"]), "frames_by_daylight": by(lambda s: s["daylight"]),
+            "frames_by_density": by(lambda s: s["density"]),
+            "frames_by_event": by(lambda s: "not recorded" if "events" not in s else (",".join(sorted(s["events"])) or "none"))}

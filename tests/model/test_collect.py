@@ -99,3 +99,20 @@ def test_merge_links_parallel_collections(tmp_path, tiny_dataset):
     assert len(FrameDataset(tmp_path / "all")) == idx["frames"]
     with pytest.raises(ConfigError, match="shards"):  # the same shard twice
         merge(tmp_path / "twice", [tiny_dataset, tiny_dataset])
+
+
+def test_a_failing_route_does_not_stop_the_collection(tmp_path, tiny_routes, monkeypatch):
+    from fusionassurance.model import collect as collect_mod
+
+    real = collect_mod.record_route
+
+    def flaky(spec, *a, **kw):
+        if spec.id == tiny_routes[0].id:
+            raise RuntimeError("SUMO step failed at t=13.80s: Disconnected walk for person 'ped465'.")
+        return real(spec, *a, **kw)
+
+    monkeypatch.setattr(collect_mod, "record_route", flaky)
+    idx = collect_mod.collect(tmp_path / "d", routes=tiny_routes, frames_per_route=2, seed=0, progress=False)
+    first, second = idx["shards"]
+    assert first["frames"] == 0 and "Disconnected walk" in first["error"]
+    assert second["frames"] == 2 and "error" not in second and idx["frames"] == 2

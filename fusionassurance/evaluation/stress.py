@@ -118,7 +118,8 @@ def write_stress(out: Path, agents: list[str], densities: list[float], sensors: 
             traces = [dd / "traces" / f"{r['route_id']}__{a}__s{r['seed']}.parquet" for r in mine]
             row = {"agent": a, "density": d, **stress_row(mine, traces)}
             if sensors is not None:
-                s = sensors.get("densities", {}).get(str(d)) or sensors.get("densities", {}).get(d) or {}
+                dens = sensors.get("densities", {})
+                s = dens.get(f"{d:g}") or dens.get(str(d)) or dens.get(d) or {}
                 row["sensors_ms"] = _sensor_total(s)
             rows.append(row)
     data = {"agents": agents, "densities": densities, "routes": route_ids, "rows": rows, "sensor_bench": sensors}
@@ -132,8 +133,9 @@ def write_stress(out: Path, agents: list[str], densities: list[float], sensors: 
 
 
 def _sensor_total(s: dict) -> float | None:
-    parts = [v.get("median_ms") for k, v in s.items() if isinstance(v, dict) and "median_ms" in v]
-    return round(float(sum(parts)), 2) if parts else None
+    """Median wall time of one frame of all sensors (the bench's 'total') [ms]."""
+    total = s.get("total") if isinstance(s, dict) else None
+    return round(float(total["median_ms"]), 2) if isinstance(total, dict) and "median_ms" in total else None
 
 
 def _fmt(v, digits=2) -> str:
@@ -149,18 +151,21 @@ def stress_markdown(data: dict) -> str:
           f"Routes: {', '.join(data.get('routes') or [])}; one batch evaluation per density "
           "(`d<density>/`). Rates are shares of the route runs; compute per step from the records' wall-time "
           "split (SUMO per 0.05 s step, observation and agent per 0.1 s agent step) and the traces "
-          "(the MPC's solve, the network's inference: median / p95).", "",
-          "| agent | density | n | DS | RC | completed | deadlock | blocked | collision rate | collisions/km "
+          "(the MPC's solve, the network's inference: median / p95). Sensors: one frame of all sensors (cameras, lidar, "
+          "BEV) at that density, timed by `bench sensors` on the first route with the expert (the oracle agents and "
+          "the expert do not render sensors; a network agent renders them every agent step).", "",
+          "| agent | density | n | DS | RC | completed | deadlock | blocked | timeout | collision rate | collisions/km "
           "| SUMO ms/step | observe ms | agent ms | MPC solve ms (med / p95) | inference ms | actors seen (mean / max) "
           "| obstacles near the path (mean / max) |" + (" sensors ms |" if any("sensors_ms" in r for r in data["rows"]) else ""),
-          "|" + " --- |" * (17 + any("sensors_ms" in r for r in data["rows"]))]
+          "|" + " --- |" * (18 + any("sensors_ms" in r for r in data["rows"]))]
     for r in data["rows"]:
         if not r.get("n"):
-            md.append(f"| {r['agent']} | {r['density']:g} | 0 |" + " - |" * 14)
+            md.append(f"| {r['agent']} | {r['density']:g} | 0 |" + " - |" * 15)
             continue
         line = (f"| {r['agent']} | {r['density']:g} | {r['n']} | {_fmt(r['driving_score'], 1)} | "
                 f"{_fmt(r['route_completion'], 1)} | {_fmt(r['completed_rate'])} | {_fmt(r['deadlock_rate'])} | "
-                f"{_fmt(r['blocked_rate'])} | {_fmt(r['collision_rate'])} | {_fmt(r['collisions_per_km'])} | "
+                f"{_fmt(r['blocked_rate'])} | {_fmt(r['timeout_rate'])} | {_fmt(r['collision_rate'])} | "
+                f"{_fmt(r['collisions_per_km'])} | "
                 f"{_fmt(r['sumo_ms_per_step'])} | {_fmt(r['observation_ms_per_agent_step'])} | "
                 f"{_fmt(r['agent_ms_per_agent_step'])} | {_fmt(r.get('solve_median_ms'), 3)} / "
                 f"{_fmt(r.get('solve_p95_ms'), 3)} | {_fmt(r.get('infer_median_ms'))} | "

@@ -19,6 +19,7 @@ records and traces, the actors' poses and the figures of
 from __future__ import annotations
 
 import dataclasses
+import importlib
 import json
 import math
 import tomllib
@@ -204,7 +205,6 @@ def overridden_preset(agent_name: str, override: dict, dest: Path) -> Path | Non
     if not override:
         return None
     from ..agents.registry import _AGENTS
-    import importlib
 
     module, attr, _ = _AGENTS[agent_name]
     base_name = getattr(getattr(importlib.import_module(module), attr), "default_preset", None)
@@ -234,6 +234,7 @@ class CaseEventRunner(EventRunner):
         super().__init__(plans)
         self.case_actors = list(actors)
         self._waiting = list(range(len(actors)))
+        self._frames: dict = {}
         self.poses: list[tuple] = []
         """(t, id, x, y, yaw, speed, length, width, waiting)"""
         self._n = 0
@@ -264,8 +265,6 @@ class CaseEventRunner(EventRunner):
                     self.poses.append((round(world.t, 3), a.sumo_id, round(a.last_xy[0], 3), round(a.last_xy[1], 3),
                                        round(a.last_yaw, 4), round(a.speed, 3), length, width, int(a.waiting)))
         self._n += 1
-
-    _frames: dict = {}
 
     def _route_to_map(self, route, s: float, d: float) -> tuple[float, float, float]:
         """Route frame -> map with the normal of the heading interpolated
@@ -323,7 +322,6 @@ def run_case(number: int | str, out: Path, controllers: list[str] | None = None,
     """Drive every controller of the case through its scene; write
     DIR/case.json (+ records/, traces/, actors/, figures). ``controllers``
     picks some labels or agent names (default: all of the case's)."""
-    from ..world.route import RouteSpec  # noqa: F401 - parse_route returns one
     from .episode import run_episode, setup_route
 
     case = load_case(number)

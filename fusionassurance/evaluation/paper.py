@@ -59,7 +59,10 @@ def paper_rows(registered: list[str], check=_check) -> dict:
         try:
             check(a)
         except Exception as exc:  # noqa: BLE001 - any reason it cannot run is reported, not raised
-            cannot[a] = f"agent '{a}' is registered but cannot run: {str(exc).splitlines()[0] if str(exc) else type(exc).__name__}"
+            from ..paths import REPO_ROOT
+
+            why = (str(exc).splitlines()[0] if str(exc) else type(exc).__name__).replace(f"{REPO_ROOT}/", "")
+            cannot[a] = f"agent '{a}' is registered but cannot run: {why}"
             continue
         run.append(a)
     missing = {}

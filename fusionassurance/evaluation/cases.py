@@ -368,6 +368,7 @@ def run_case(number: int | str, out: Path, controllers: list[str] | None = None,
             "trace": f"traces/case{case.number}__{slug}.parquet" if traces else None,
             "actors": f"actors/case{case.number}__{slug}.csv",
             "paper": case.paper_outcome.get(c.label),
+            "actors_waiting_at_end": _waiting_at_end(out / "actors" / f"case{case.number}__{slug}.csv"),
         })
     result = {"case": case.number, "title": case.title, "paper": case.paper, "description": case.description,
               "source": str(Path(case.source).resolve().relative_to(SCENARIOS_DIR.parent))
@@ -391,9 +392,25 @@ def redraw(out: Path) -> dict:
     case = load_case(SCENARIOS_DIR.parent / result["source"] if not Path(result["source"]).is_absolute()
                      else result["source"])
     setup = setup_route(parse_route(case.route, case.source))
+    for e in result["controllers"]:
+        e.setdefault("actors_waiting_at_end", _waiting_at_end(out / e["actors"]))
     result["figures"] = case_figures(case, result, out, setup.route)
     write_json_atomic(out / "case.json", result)
     return result
+
+
+def _waiting_at_end(path: Path) -> list[str]:
+    """The rule-based case actors that were standing, waiting for the ego, at
+    the end of the run (with the ego standing too: a mutual standstill)."""
+    import pandas as pd
+
+    if not Path(path).is_file():
+        return []
+    df = pd.read_csv(path)
+    if df.empty:
+        return []
+    last = df[df["t"] == df["t"].max()]
+    return sorted(last.loc[last["waiting"] == 1, "id"].astype(str))
 
 
 def _write_poses(path: Path, poses: list[tuple]) -> None:

@@ -111,9 +111,14 @@ def cases_section(case_dirs: list[Path], page_dir: Path) -> str:
         html.append(f"<h3>Case {c['case']}: {escape(c['title'])}</h3><p class='note'>{escape(c.get('paper', ''))}; "
                     f"<code>{escape(c.get('source', ''))}</code></p>")
         rows = [[e["controller"], e["status"], e["min_distance_m"],
-                 ", ".join(sorted({i["type"] for i in e["infractions"]})) or "-", e.get("paper") or ""]
+                 ", ".join(sorted({i["type"] for i in e["infractions"]})) or "-",
+                 ", ".join(e.get("actors_waiting_at_end") or []) or "-", e.get("paper") or ""]
                 for e in c["controllers"]]
-        html.append(_table(["controller", "status", "min distance [m]", "infractions", "the paper"], rows, "case"))
+        html.append(_table(["controller", "status", "min distance [m]", "infractions", "waiting for the ego at the end",
+                            "the paper"], rows, "case"))
+        page = d / "report.html"
+        if page.is_file() and page.resolve() != (page_dir / "report.html").resolve():
+            html.append(f"<p><a href='{escape(_rel(page, page_dir))}'>this case's page, with the replays</a></p>")
         for f in c.get("figures", []):
             html.append(f'<figure><img class="case-figure" src="{escape(_rel(d / f, page_dir))}" alt="{escape(f)}">'
                         f"<figcaption class='note'>{escape(f)}</figcaption></figure>")

@@ -57,6 +57,7 @@ def test_case2_rule_based_stands_face_to_face_mpc_pf_swerves_and_completes(case2
     poses = pd.read_csv(out / itf["actors"])
     last = poses.iloc[-1]
     assert last["waiting"] == 1 and last["speed"] == 0.0, "the target must be waiting for the ego at the end"
+    assert itf["actors_waiting_at_end"] == ["target"] and pf["actors_waiting_at_end"] == []
     assert itf["min_distance_m"] < 6.0
     assert pf["status"] == "completed" and not _collisions(pf)
     trace = pd.read_parquet(out / pf["trace"])

@@ -336,6 +336,10 @@ def train(config: str | Path | dict | None, data_dir: str | Path, out_dir: str |
             for k, v in loss.items():
                 sums[k] = sums.get(k, 0.0) + float(v.detach())
             nb += 1
+            if nb % 50 == 0:
+                el = time.perf_counter() - te
+                say(f"epoch {epoch}/{tcfg.epochs}: batch {nb}/{len(train_loader)}, loss {sums['total'] / nb:.3f}, "
+                    f"{nb * tcfg.batch_size / el:.1f} frames/s")
         row: dict[str, Any] = {"epoch": epoch, "time_s": round(time.perf_counter() - t0, 1),
                                "epoch_s": round(time.perf_counter() - te, 1), "lr": sched.get_last_lr()[0]}
         row.update({f"train_{k}": v / max(nb, 1) for k, v in sums.items()})

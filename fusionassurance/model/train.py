@@ -364,4 +364,28 @@ def train(config: str | Path | dict | None, data_dir: str | Path, out_dir: str |
                "val_frames": len(val_set) if val_set else 0, "device": str(device),
                "wall_s": round(time.perf_counter() - t0, 1), "last": history[-1] if history else {}}
     (out / "summary.json").write_text(json.dumps(summary, indent=1))
+    write_log_table(out)
     return summary
+
+
+def write_log_table(run_dir: str | Path) -> Path:
+    """``RUN/log.md``: one row per epoch of ``log.jsonl`` (losses and the validation metrics)."""
+    run = Path(run_dir)
+    rows = [json.loads(l) for l in (run / "log.jsonl").read_text().splitlines() if l.strip()]
+    cols = [("epoch", "epoch", "{:d}"), ("epoch_s", "time [s]", "{:.0f}"), ("train_total", "train loss", "{:.3f}"),
+            ("val_loss_total", "val loss", "{:.3f}"), ("val_wp_l2_0.5s", "wp L2 0.5 s [m]", "{:.2f}"),
+            ("val_wp_l2_1.0s", "1 s", "{:.2f}"), ("val_wp_l2_2.0s", "2 s", "{:.2f}"), ("val_wp_l2_5.0s", "5 s", "{:.2f}"),
+            ("val_wp_l2_mean", "mean", "{:.2f}"), ("val_bev_precision", "BEV precision", "{:.2f}"),
+            ("val_bev_recall", "BEV recall", "{:.2f}"), ("val_red_light_accuracy", "red light acc", "{:.3f}"),
+            ("val_stop_sign_accuracy", "stop sign acc", "{:.3f}"), ("val_junction_accuracy", "junction acc", "{:.3f}")]
+    cols = [c for c in cols if rows and c[0] in rows[0]]
+    lines = ["| " + " | ".join(c[1] for c in cols) + " |", "|" + "---|" * len(cols)]
+    for r in rows:
+        cells = []
+        for key, _, fmt in cols:
+            v = r.get(key)
+            cells.append("-" if v is None or (isinstance(v, float) and math.isnan(v)) else fmt.format(v))
+        lines.append("| " + " | ".join(cells) + " |")
+    path = run / "log.md"
+    path.write_text("\n".join(lines) + "\n")
+    return path

@@ -34,6 +34,8 @@ def test_training_logs_validation_metrics(short_run):
     assert 0.0 <= r["val_junction_accuracy"] <= 1.0
     header = (out / "log.csv").read_text().splitlines()[0].split(",")
     assert header == list(rows[0])
+    table = (out / "log.md").read_text().splitlines()
+    assert len(table) == 2 + len(rows) and table[0].startswith("| epoch |") and "BEV recall" in table[0]
 
 
 def test_checkpoints_load(short_run, tiny_model_dict):

@@ -133,9 +133,13 @@ def write_stress(out: Path, agents: list[str], densities: list[float], sensors: 
 
 
 def _sensor_total(s: dict) -> float | None:
-    """Median wall time of one frame of all sensors (the bench's 'total') [ms]."""
+    """Median CPU time of one frame of all sensors (the bench's 'total'; CPU
+    rather than wall time, which on a shared machine counts other processes) [ms]."""
     total = s.get("total") if isinstance(s, dict) else None
-    return round(float(total["median_ms"]), 2) if isinstance(total, dict) and "median_ms" in total else None
+    if not isinstance(total, dict):
+        return None
+    v = total.get("cpu_median_ms", total.get("median_ms"))
+    return round(float(v), 2) if v is not None else None
 
 
 def _fmt(v, digits=2) -> str:
@@ -151,12 +155,12 @@ def stress_markdown(data: dict) -> str:
           f"Routes: {', '.join(data.get('routes') or [])}; one batch evaluation per density "
           "(`d<density>/`). Rates are shares of the route runs; compute per step from the records' wall-time "
           "split (SUMO per 0.05 s step, observation and agent per 0.1 s agent step) and the traces "
-          "(the MPC's solve, the network's inference: median / p95). Sensors: one frame of all sensors (cameras, lidar, "
-          "BEV) at that density, timed by `bench sensors` on the first route with the expert (the oracle agents and "
+          "(the MPC's solve, the network's inference: median / p95). Sensors: the median CPU time of one frame of all sensors (cameras, "
+          "lidar, BEV) at that density, timed by `bench sensors` on the first route with the expert (the oracle agents and "
           "the expert do not render sensors; a network agent renders them every agent step).", "",
           "| agent | density | n | DS | RC | completed | deadlock | blocked | timeout | collision rate | collisions/km "
           "| SUMO ms/step | observe ms | agent ms | MPC solve ms (med / p95) | inference ms | actors seen (mean / max) "
-          "| obstacles near the path (mean / max) |" + (" sensors ms |" if any("sensors_ms" in r for r in data["rows"]) else ""),
+          "| obstacles near the path (mean / max) |" + (" sensors CPU ms/frame |" if any("sensors_ms" in r for r in data["rows"]) else ""),
           "|" + " --- |" * (18 + any("sensors_ms" in r for r in data["rows"]))]
     for r in data["rows"]:
         if not r.get("n"):

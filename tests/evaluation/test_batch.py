@@ -55,8 +55,9 @@ def test_crash_and_hang_are_recorded_and_other_routes_kept(tmp_path):
              + batch.plan_tasks([hang], "test_hanger", 1, None, tmp_path, traces=False))
     lines: list[str] = []
     t0 = time.monotonic()
-    # the good route takes ~1 s of wall time (spawn + import + 25 s of simulation at density 0)
-    batch.run_local(tasks, workers=3, route_wall_s=6.0, progress=lines.append)
+    # the good route takes ~1 s of wall time on a quiet machine (spawn + import + 25 s of simulation at
+    # density 0); the limit leaves room for a loaded one, where it took more than 6 s
+    batch.run_local(tasks, workers=3, route_wall_s=20.0, progress=lines.append)
     wall = time.monotonic() - t0
     assert batch.expected_complete(tasks)
     recs = {json.loads(Path(t.record_path).read_text())["route_id"]: json.loads(Path(t.record_path).read_text())
@@ -68,8 +69,8 @@ def test_crash_and_hang_are_recorded_and_other_routes_kept(tmp_path):
     assert recs["crash"]["agent"] == "test_crasher" and recs["crash"]["route_completion"] == 0.0
     assert recs["crash"]["driving_score"] == 0.0
     assert recs["hang"]["status"] == "failed"
-    assert recs["hang"]["error"] == "killed after 6 s wall time"
-    assert 6.0 <= wall < 60.0
+    assert recs["hang"]["error"] == "killed after 20 s wall time"
+    assert 20.0 <= wall < 90.0
     assert len(lines) == 3 and any("crash test_crasher seed 4: failed" in l for l in lines)
 
 

@@ -181,7 +181,7 @@ def stress_markdown(data: dict) -> str:
     md += ["", "Obstacles near the path: those the MPC's relevance gating keeps (its `obstacles_in_field`); the "
                "solver's problem has a fixed number of obstacle slots (`max_obstacles` of the preset, 20) and takes "
                "the nearest of them, so its size and its solve time do not grow with the actors seen "
-               "(tests/evaluation/test_stress.py checks both).", ""]
+               "(tests/evaluation/test_stress.py checks the slots; the solve time is measured above).", ""]
     return "\n".join(md)
 
 

@@ -48,7 +48,7 @@ def _solve_stats(n_obstacles: int, steps: int = 40) -> tuple[float, float, int]:
     return float(np.median(times)), float(np.mean(seen)), int(max(in_field))
 
 
-def test_mpc_cost_does_not_grow_with_actors_beyond_its_slots():
+def test_mpc_problem_does_not_grow_with_actors_beyond_its_slots():
     ctrl = make_controller("mpc_pf")
     slots = ctrl.cfg.potential_field.max_obstacles
     _solve_stats(slots, steps=5)  # warm: generated code loaded
@@ -57,8 +57,8 @@ def test_mpc_cost_does_not_grow_with_actors_beyond_its_slots():
     # the solver never holds more obstacles than its slots, however many the map holds
     assert field_full <= slots and field_many <= slots
     assert seen_many > slots, "the map must hold more obstacles than the solver has slots"
-    # and the solve costs the same: the problem's size is fixed (generous bound for a shared machine)
-    assert t_many <= 2.0 * t_full + 0.5, (t_full, t_many)
+    # the solve time itself is measured by `runner.py stress` (MPC solve per density), not asserted here:
+    # a timed assertion fails on a loaded machine (brief: targets are benchmarks, never timed tests)
     print(f"solve median: {slots} obstacles {t_full:.3f} ms, {10 * slots} obstacles {t_many:.3f} ms "
           f"(mean {seen_many:.0f} in the map)")
 

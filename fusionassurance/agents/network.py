@@ -47,16 +47,21 @@ def default_checkpoint(lidar_encoder: str) -> Path:
     return DEFAULT_CHECKPOINTS[lidar_encoder]
 
 
-def check_checkpoint(path: str | Path, lidar_encoder: str | None = None) -> dict:
-    """Load ``path`` once (``CheckpointError`` naming it when unusable, or when
-    its lidar encoder is not ``lidar_encoder``); returns its metadata."""
+def load_planner(path: str | Path, lidar_encoder: str | None = None, device: str | torch.device = "cpu"):
+    """(model, metadata) of ``path``; ``CheckpointError`` naming it when
+    unusable, or when its lidar encoder is not ``lidar_encoder``."""
     from ..model.train import CheckpointError, load_checkpoint
 
-    model, meta = load_checkpoint(path)
+    model, meta = load_checkpoint(path, device)
     if lidar_encoder is not None and model.cfg.lidar_encoder != lidar_encoder:
         raise CheckpointError(path, f"model_config.lidar_encoder is '{model.cfg.lidar_encoder}', this agent "
                                     f"needs a '{lidar_encoder}' checkpoint")
-    return meta
+    return model, meta
+
+
+def check_checkpoint(path: str | Path, lidar_encoder: str | None = None) -> dict:
+    """Load ``path`` once, as the agent will (see ``load_planner``); returns its metadata."""
+    return load_planner(path, lidar_encoder)[1]
 
 
 class NetworkAgent(Agent):
@@ -73,16 +78,11 @@ class NetworkAgent(Agent):
 
     def __init__(self, checkpoint: str | Path | None = None, controller: str | Path | None = None, threads: int = 1,
                  device: str = "cpu", vehicle: VehicleParams | None = None):
-        from ..model.train import CheckpointError, load_checkpoint
-
         if device == "cpu" and threads > 0:
             torch.set_num_threads(int(threads))
         self.device = torch.device(device)
         checkpoint = checkpoint or default_checkpoint(self.lidar_encoder)
-        self.model, self.meta = load_checkpoint(checkpoint, self.device)
-        if self.model.cfg.lidar_encoder != self.lidar_encoder:
-            raise CheckpointError(checkpoint, f"model_config.lidar_encoder is '{self.model.cfg.lidar_encoder}', "
-                                              f"agent '{self.name}' needs a '{self.lidar_encoder}' checkpoint")
+        self.model, self.meta = load_planner(checkpoint, self.lidar_encoder, self.device)
         self.checkpoint = str(checkpoint)
         self.checkpoint_sha256 = _sha256(checkpoint)
         self.controller_preset = str(controller or self.default_controller)

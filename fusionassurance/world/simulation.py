@@ -104,6 +104,9 @@ class World:
             "--collision.check-junctions", "true",
             "--device.rerouting.threads", "0",
             "--pedestrian.model", "striping",
+            # a walk SUMO cannot follow across a junction (findIntermodalRoute returns some) would
+            # raise "Disconnected walk for person", fatal to the whole libsumo simulation: move on instead
+            "--ignore-route-errors", "true",
             "--no-step-log", "true",
             "--no-warnings", "true",
             "--duration-log.disable", "true",

@@ -132,3 +132,21 @@ def test_live_pose_and_route_sync(town01_net, town01_info, plan_town01):
     # it really turned left (east -> north) and got well onto c_n
     assert math.cos(yaws[0]) > 0.99 and math.sin(yaws[-1]) > 0.99
     assert final_s > 300.0
+
+
+def test_a_disconnected_walk_does_not_end_the_simulation(town01_net, town01_info, plan_town01):
+    """SUMO's striping model raises "Disconnected walk for person" (fatal to a
+    libsumo simulation) when a walk's next edge cannot be reached across a
+    junction; findIntermodalRoute returns such walks now and then. The world
+    runs SUMO with --ignore-route-errors: the person moves on and the route
+    goes on."""
+    route = plan_town01(["sw_s", "s_c", "c_n"], depart_pos_m=120.0)
+    with World(route, town01_net, town01_info, seed=0, density=0.0, config=WorldConfig()) as world:
+        world.start()
+        sim = world.sim
+        sim.person.add("lost", "c_e", 0.0, depart=-3)
+        sim.person.appendWalkingStage("lost", ["c_e", "nw_n"], arrivalPos=-1)  # c_e and nw_n do not meet
+        t_end = sim.simulation.getTime() + 300.0  # the walk reaches the gap at about 130 s
+        sim.simulationStep(t_end)  # raised FatalTraCIError before
+        assert sim.simulation.getTime() == pytest.approx(t_end)
+        world.step(Command(0.0, 0.0))  # and the world still steps

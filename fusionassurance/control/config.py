@@ -12,6 +12,7 @@ raises ``ConfigError(file, field, message)`` naming the dotted field.
 from __future__ import annotations
 
 import dataclasses
+import math
 import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -344,9 +345,12 @@ class SolverConfig:
     """convergence tolerance (sqp_fast: relative cost decrease of a full step)"""
     warm_start: bool = _f(True)
     """initialise from the shifted previous solution"""
-    max_time_ms: float = _f(50.0, lo=0.0, lo_open=True)
-    """a solve that takes longer than this counts as failed [ms] (the agent
-    acts every 100 ms)"""
+    max_time_ms: float = _f(math.inf, lo=0.0, lo_open=True)
+    """a solve that takes longer than this counts as failed [ms]; inf (the
+    default) sets no wall-clock limit, so a record does not depend on how
+    loaded the machine was (``max_iter`` bounds the work). A finite value
+    (e.g. 50: the agent acts every 100 ms) emulates a real-time deadline, and
+    makes records vary with load."""
     fallback_brake_mps2: float = _f(3.0, lo=0.0, lo_open=True)
     """with no usable solution (failed, timed out or non-finite, and the
     previous solution used up) brake at this rate, steering held [m/s^2]"""

@@ -90,6 +90,26 @@ def test_shifted_solution_replays_the_last_plan():
     assert out[-1][1]["fallback"] == "none"
 
 
+@pytest.mark.parametrize("preset", ["mpc", "mpc_pf"])
+def test_commands_do_not_depend_on_how_fast_the_machine_solves(preset, monkeypatch):
+    """Same inputs, same commands, however slow the solves: the shipped presets
+    set no wall-clock limit (a loaded machine must not change a record)."""
+    import fusionassurance.control.fast_mpc as fast_mpc
+
+    quick = _drive(make_controller(preset), 6)
+    clock = {"t": 0.0}
+
+    def slow_clock():  # every reading 80 ms after the last: each solve "takes" hundreds of ms
+        clock["t"] += 0.08
+        return clock["t"]
+
+    monkeypatch.setattr(fast_mpc.time, "perf_counter", slow_clock)
+    slow = _drive(make_controller(preset), 6)
+    assert [d["status"] for _, d in slow] == [d["status"] for _, d in quick]
+    assert all(d["fallback"] == "none" for _, d in slow)
+    assert [(c.accel, c.steer) for c, _ in slow] == [(c.accel, c.steer) for c, _ in quick]
+
+
 def test_timeout_counts_as_failure():
     cfg = load_preset("mpc_pf")
     cfg = dataclasses.replace(cfg, solver=dataclasses.replace(cfg.solver, max_time_ms=1e-6))

@@ -278,7 +278,12 @@ class DeadlockWatch:
     """While the ego stands, which standing actors block it: a standing
     actor whose box reaches into the corridor ahead of the ego's front
     bumper ('ahead'), and, if the ego also stands in that actor's corridor,
-    'mutual' (two road users waiting for each other, the paper's case 2)."""
+    'mutual' (two road users waiting for each other, the paper's case 2).
+
+    The ego's corridor is the straight box ahead of its bumper and, when the
+    route is known, the ego-wide band along the route's next ``corridor_m``
+    metres: an ego that stands inside a turn faces across its own path, and
+    the actor it waits for stands on the route, not straight ahead."""
 
     def __init__(self, corridor_m: float = 5.0, speed_mps: float = 0.1, period_s: float = 0.5):
         self.corridor_m = corridor_m
@@ -295,7 +300,20 @@ class DeadlockWatch:
         d = length / 2.0 + ahead_m / 2.0
         return geometry.box_corners(x + d * c, y + d * s, yaw, ahead_m, width)
 
-    def update(self, t: float, ego: EgoState, actors: list[Actor]) -> None:
+    @staticmethod
+    def _band(path: np.ndarray, width: float) -> list[np.ndarray]:
+        """boxes, ``width`` wide, over the segments of a polyline"""
+        out = []
+        for (x0, y0), (x1, y1) in zip(path[:-1], path[1:]):
+            seg = math.hypot(x1 - x0, y1 - y0)
+            if seg > 1e-6:
+                out.append(geometry.box_corners((x0 + x1) / 2.0, (y0 + y1) / 2.0, math.atan2(y1 - y0, x1 - x0),
+                                                seg + 0.2, width))
+        return out
+
+    def update(self, t: float, ego: EgoState, actors: list[Actor], path_ahead: np.ndarray | None = None) -> None:
+        """``path_ahead``: (M, 2) route points from the ego's front bumper
+        on, ``corridor_m`` of route (None: the straight corridor only)."""
         if ego.speed >= self.speed_mps:
             self.current = {}
             self._last_t = -math.inf
@@ -303,9 +321,11 @@ class DeadlockWatch:
         if t - self._last_t < self.period_s - 1e-9:
             return
         self._last_t = t
-        mine = self._corridor(ego.cx, ego.cy, ego.yaw, ego.length, ego.width, self.corridor_m)
+        mine = [self._corridor(ego.cx, ego.cy, ego.yaw, ego.length, ego.width, self.corridor_m)]
+        if path_ahead is not None and len(path_ahead) >= 2:
+            mine += self._band(np.asarray(path_ahead, float), ego.width)
         ego_box = geometry.box_corners(ego.cx, ego.cy, ego.yaw, ego.length, ego.width)
-        reach = ego.length / 2.0 + self.corridor_m + 1.0
+        reach = ego.length / 2.0 + self.corridor_m + 1.0  # the route band lies within this too
         now: dict[str, Blocker] = {}
         for a in actors:
             if a.speed >= self.speed_mps:
@@ -313,7 +333,7 @@ class DeadlockWatch:
             if math.hypot(a.x - ego.cx, a.y - ego.cy) > reach + math.hypot(a.length, a.width) / 2.0:
                 continue
             box = geometry.box_corners(a.x, a.y, a.yaw, a.length, a.width)
-            if not geometry.boxes_overlap(mine, box):
+            if not any(geometry.boxes_overlap(m, box) for m in mine):
                 continue
             theirs = self._corridor(a.x, a.y, a.yaw, a.length, max(a.width, 0.5), self.corridor_m)
             rel = "mutual" if geometry.boxes_overlap(theirs, ego_box) else "ahead"

@@ -11,6 +11,8 @@ import math
 from dataclasses import dataclass, field
 from typing import Mapping
 
+import numpy as np
+
 from ..world.observation import Actor, EgoState
 from .criteria import (Collision, CollisionRule, CriteriaConfig, DeadlockWatch, OutsideLanesRule, RedLightRule,
                        StopLine, StopSignRule)
@@ -41,8 +43,10 @@ class MonitorConfig:
     completion_min_pct: float = 99.0
     completion_tol_m: float = 10.0
     """the route is complete once RC > completion_min_pct and the ego is within completion_tol_m of its end"""
-    deadlock_corridor_m: float = 5.0
-    """deadlock: a standing actor reaching into this much road ahead of the ego's bumper [m]"""
+    deadlock_corridor_m: float = 8.0
+    """deadlock: a standing actor reaching into this much road ahead of the ego's bumper, straight
+    ahead or along the route [m]; the safety controllers stop 4-6 m short of an obstacle that
+    faces them (case 2: InterFuser's controller waits 4.8 m from the car waiting for it)"""
     deadlock_min_share: float = 0.5
     """... that has stood there for at least this share of blocked_time_s"""
     metrics_every: int = 2
@@ -162,7 +166,7 @@ class RouteMonitor:
                                               f"from the route")
         if ego.speed < cfg.blocked_speed_mps:
             self.still_since = t if self.still_since is None else self.still_since
-            self._deadlock.update(t, ego, actors)
+            self._deadlock.update(t, ego, actors, self._path_ahead(front_s))
             if t - self.still_since >= cfg.blocked_time_s:
                 self.blocked_by = self._deadlock.blockers(t, cfg.deadlock_min_share * cfg.blocked_time_s)
                 if self.blocked_by:
@@ -175,6 +179,15 @@ class RouteMonitor:
         if t >= self.timeout_s:
             return self._end(t, TIMEOUT, f"route timeout {self.timeout_s:.1f}s")
         return None
+
+    def _path_ahead(self, front_s: float):
+        """route points over [front_s, front_s + deadlock corridor] (None without a route)"""
+        pts, s = getattr(self.route, "points", None), getattr(self.route, "s", None)
+        if pts is None or s is None or len(pts) < 2:
+            return None
+        lo = int(np.searchsorted(s, front_s))
+        hi = int(np.searchsorted(s, front_s + self.cfg.deadlock_corridor_m, side="right"))
+        return pts[max(0, lo - 1):min(len(pts), hi + 1)]
 
     def fail(self, reason: str, t: float | None = None) -> str:
         return self._end(t, FAILED, reason)

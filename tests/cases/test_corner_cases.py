@@ -53,7 +53,8 @@ def test_case2_rule_based_stands_face_to_face_mpc_pf_swerves_and_completes(case2
     out, result = case2
     e = _by_label(result)
     itf, pf = e["InterFuser"], e["MPC+PF"]
-    assert itf["status"] in ("blocked", "deadlock")
+    assert itf["status"] == "deadlock"  # the car it waits for stands on its turn: a standoff, not a plain block
+    assert [b["actor_id"] for b in itf["blocked_by"]] == ["target"]
     poses = pd.read_csv(out / itf["actors"])
     last = poses.iloc[-1]
     assert last["waiting"] == 1 and last["speed"] == 0.0, "the target must be waiting for the ego at the end"

@@ -9,8 +9,10 @@ from types import SimpleNamespace
 import numpy as np
 import pytest
 
+from fusionassurance.evaluation.criteria import DeadlockWatch
 from fusionassurance.evaluation.monitor import BLOCKED, DEADLOCK, DEVIATED, MonitorConfig, RouteMonitor
 from fusionassurance.evaluation.scoring import (PENALTY, driving_score, global_scores, infraction_score)
+from fusionassurance.world.geometry import box_corners, boxes_overlap
 from fusionassurance.world.network import LaneInfo
 from fusionassurance.world.observation import Actor, EgoState
 from fusionassurance.world.route import RouteLight, RouteStop
@@ -224,6 +226,30 @@ def test_standing_nose_to_nose_with_a_standing_car_is_a_deadlock():
     assert "blocked by other (mutual)" in m.reason
     # the route ended with no penalty: RC 5 %, IS 1
     assert m.route_completion == pytest.approx(5.0) and m.infraction_score == 1.0
+
+
+def test_a_car_standing_on_the_route_inside_a_turn_is_a_deadlock_not_blocked():
+    """The paper's case 2: the ego stands at the start of a tight left turn,
+    still facing east; the car it waits for stands on the turn, facing the ego,
+    outside the straight corridor ahead of the bumper."""
+    r = 6.0  # a left turn of 6 m radius around (50, 6), starting at (50, 0)
+    a = np.linspace(0.0, math.pi / 2.0, 40)
+    turn = np.stack([50.0 + r * np.sin(a), r - r * np.cos(a)], 1)
+    points = np.concatenate([np.stack([np.arange(0.0, 50.0), np.zeros(50)], 1), turn])
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+    curve = SimpleNamespace(points=points, s=s, lights=[], stops=[])
+    phi = 7.0 / r  # the car's centre 7 m of route past the ego's bumper (its nose 4.7 m), facing the ego
+    cx, cy, cyaw = 50.0 + r * math.sin(phi), r - r * math.cos(phi), phi + math.pi
+    car = lambda t, x: [actor("oncoming", cx, cy, yaw=cyaw)]
+    straight = DeadlockWatch._corridor(50.0 - L_EGO / 2.0, 0.0, 0.0, L_EGO, W_EGO, MonitorConfig().deadlock_corridor_m)
+    assert not boxes_overlap(straight, box_corners(cx, cy, cyaw, 4.6, 1.8))  # a straight-ahead test misses it
+    for rt, expect in ((None, BLOCKED), (curve, DEADLOCK)):
+        m = RouteMonitor(1000.0, route=rt)
+        drive(m, np.arange(0.0, 50.0 - L_EGO / 2.0, 0.25), y=0.0)
+        out, _ = drive(m, [50.0 - L_EGO / 2.0] * 4000, y=0.0, v=0.0, t0=10.0, actors=car)
+        assert out == expect
+    (b,) = m.blocked_by
+    assert b["actor_id"] == "oncoming" and b["relation"] == "ahead"
 
 
 def test_a_car_that_just_arrived_does_not_make_a_deadlock():

@@ -25,6 +25,7 @@ from ..control.base import EgoMeasurement
 from ..control.command import Command
 from ..control.factory import make_controller
 from ..control.vehicle_model import VehicleParams
+from ..model.collect import CAMERA_ORDER  # the order the network was trained on
 from ..paths import CHECKPOINTS_DIR
 from ..planner_output import PlannerOutput
 from ..sensors.labels import target_point
@@ -35,8 +36,6 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..world.observation import Observation
     from ..world.route import PlannedRoute
 
-CAMERA_ORDER = ("front", "left", "right")
-"""the order the network was trained on (``model.collect.CAMERA_ORDER``)"""
 
 DEFAULT_CHECKPOINTS = {"pointpillars": CHECKPOINTS_DIR / "planner_pointpillars.pt",
                        "histogram": CHECKPOINTS_DIR / "planner_histogram.pt"}

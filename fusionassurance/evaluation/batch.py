@@ -141,9 +141,10 @@ def error_record(task: Task, error: str) -> dict:
 
 
 # --------------------------------------------------------------- resume
-def finished(task: Task) -> bool:
+def finished(task: Task, config_hash: str | None = None) -> bool:
     """The task's record exists, is readable, is of this task (density,
-    agent, seed) and did not fail: a resumed batch skips it."""
+    agent, seed and, when ``config_hash`` is given, the agent configuration:
+    checkpoint, controller settings) and did not fail: a resumed batch skips it."""
     p = Path(task.record_path)
     if not p.is_file():
         return False
@@ -153,11 +154,43 @@ def finished(task: Task) -> bool:
         return False
     want_density = task.spec.density if task.density is None else task.density
     return (rec.get("status") not in (None, FAILED) and rec.get("agent") == task.agent
-            and rec.get("seed") == task.seed and rec.get("density") == want_density)
+            and rec.get("seed") == task.seed and rec.get("density") == want_density
+            and (config_hash is None or rec.get("agent_config_hash") == config_hash))
 
 
-def to_run(tasks: list[Task], overwrite: bool = False) -> list[Task]:
-    return list(tasks) if overwrite else [t for t in tasks if not finished(t)]
+def agent_config_hashes(tasks: list[Task]) -> list[str]:
+    """The agent_config_hash each task's record would carry: one agent is
+    built per (agent, keyword arguments)."""
+    from ..agents.registry import make_agent
+    from .episode import agent_config, config_hash
+
+    by_agent: dict[str, str] = {}
+    out = []
+    for t in tasks:
+        key = json.dumps([t.agent, t.agent_kwargs or {}], sort_keys=True, default=str)
+        if key not in by_agent:
+            by_agent[key] = config_hash(agent_config(make_agent(t.agent, **(t.agent_kwargs or {})), t.agent_kwargs))
+        out.append(by_agent[key])
+    return out
+
+
+def to_run(tasks: list[Task], overwrite: bool = False, progress: Callable[[str], None] | None = None) -> list[Task]:
+    """The tasks a batch must run: all with ``overwrite``, else those without
+    a finished record made by the same agent configuration (a record of
+    another checkpoint or other controller settings is run again)."""
+    if overwrite:
+        return list(tasks)
+    hashes = agent_config_hashes(tasks)
+    todo, stale = [], 0
+    for t, h in zip(tasks, hashes):
+        if finished(t, h):
+            continue
+        stale += finished(t)
+        todo.append(t)
+    if stale and progress is not None:
+        progress(f"{stale} record(s) were made with another agent configuration (checkpoint or settings): "
+                 f"running them again")
+    return todo
 
 
 def _line(task: Task, rec: dict, wall_s: float) -> str:
@@ -176,7 +209,7 @@ def run_local(tasks: list[Task], workers: int, overwrite: bool = False, route_wa
     """Run tasks in spawned processes, at most `workers` at once; returns
     the records written. ``progress`` receives one line per finished route
     (default: stdout, with a live bar and ETA when it is a terminal)."""
-    todo = to_run(tasks, overwrite)
+    todo = to_run(tasks, overwrite, progress or print)
     rep = _reporter(todo, progress)
     if len(todo) < len(tasks):
         rep.message(f"{len(tasks) - len(todo)} record(s) finished already; running {len(todo)}")
@@ -259,7 +292,7 @@ def run_ray(tasks: list[Task], workers: int | None = None, address: str | None =
     if started_here:
         local = {"_node_ip_address": "127.0.0.1"} if address is None else {}
         ray.init(address=address, include_dashboard=False, log_to_driver=False, configure_logging=False, **local)
-    todo = to_run(tasks, overwrite)
+    todo = to_run(tasks, overwrite, progress or print)
     rep = _reporter(todo, progress)
     if len(todo) < len(tasks):
         rep.message(f"{len(tasks) - len(todo)} record(s) finished already; running {len(todo)}")

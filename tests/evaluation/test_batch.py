@@ -87,13 +87,22 @@ def test_error_record_town_matches_episode_record_town(tmp_path):
 def test_resume_reruns_failed_missing_and_stale_records_only(tmp_path):
     a, b, c, d = (_spec(x) for x in "abcd")
     tasks = batch.plan_tasks([a, b, c, d], "expert", 1, None, tmp_path, traces=False)
+    (expert_hash,) = set(batch.agent_config_hashes(tasks))
     for t, status in zip(tasks[:3], ["completed", "failed", "blocked"]):
         Path(t.record_path).parent.mkdir(parents=True, exist_ok=True)
-        Path(t.record_path).write_text(json.dumps({"status": status, "agent": "expert", "seed": 4, "density": 0.0}))
+        Path(t.record_path).write_text(json.dumps({"status": status, "agent": "expert", "seed": 4, "density": 0.0,
+                                                   "agent_config_hash": expert_hash}))
     Path(tasks[2].record_path).write_text(Path(tasks[2].record_path).read_text().replace("0.0", "1.0"))  # other density
     assert [batch.finished(t) for t in tasks] == [True, False, False, False]
     assert [t.spec.id for t in batch.to_run(tasks)] == ["b", "c", "d"]
     assert len(batch.to_run(tasks, overwrite=True)) == 4
+    # a record of another agent configuration (another checkpoint, other controller settings) runs again
+    rec = json.loads(Path(tasks[0].record_path).read_text())
+    Path(tasks[0].record_path).write_text(json.dumps({**rec, "agent_config_hash": "0123456789abcdef"}))
+    said = []
+    assert batch.finished(tasks[0]) and not batch.finished(tasks[0], expert_hash)
+    assert [t.spec.id for t in batch.to_run(tasks, progress=said.append)] == ["a", "b", "c", "d"]
+    assert said and "another agent configuration" in said[0]
     Path(tasks[0].record_path).write_text("{ half a reco")  # a torn file (not from our atomic writes) reruns
     assert not batch.finished(tasks[0])
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 import os
 import tempfile
 from pathlib import Path
@@ -12,11 +13,24 @@ def record_name(route_id: str, agent: str, seed: int) -> str:
     return f"{route_id}__{agent}__s{seed}.json"
 
 
+def json_safe(value):
+    """``value`` with every non-finite float written as the string 'inf',
+    '-inf' or 'nan' (JSON has no such numbers; jq and browsers refuse them)."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return str(value)
+    if isinstance(value, dict):
+        return {k: json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_safe(v) for v in value]
+    return value
+
+
 def write_json_atomic(path: Path, data: dict) -> None:
+    """Standard JSON (see ``json_safe``), written to a temporary file and renamed."""
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=path.name, suffix=".tmp", dir=path.parent)
     with os.fdopen(fd, "w") as fh:
-        json.dump(data, fh, indent=1, sort_keys=True)
+        json.dump(json_safe(data), fh, indent=1, sort_keys=True, allow_nan=False)
         fh.write("\n")
     os.replace(tmp, path)
 

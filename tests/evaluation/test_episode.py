@@ -79,6 +79,15 @@ def test_records_atomic_write_and_read(tmp_path):
     assert read_records(tmp_path) == [{"x": 1}, {"a": [1], "b": 3}]  # sorted by file name
 
 
+def test_records_are_standard_json_even_with_non_finite_numbers(tmp_path):
+    p = tmp_path / "r.json"
+    write_json_atomic(p, {"solver": {"max_time_ms": float("inf")}, "ttc": [float("nan"), 1.5, -float("inf")]})
+    text = p.read_text()
+    assert "Infinity" not in text and "NaN" not in text
+    assert json.loads(text, parse_constant=lambda c: pytest.fail(f"non-standard JSON constant {c}")) == {
+        "solver": {"max_time_ms": "inf"}, "ttc": ["nan", 1.5, "-inf"]}
+
+
 def _rec(agent, route_id, seed, status, rc, is_, infractions=(), rep=0, town="town01", **kw):
     return {"agent": agent, "route_id": route_id, "town": town, "seed": seed, "repetition": rep, "density": 1.0,
             "weather": "clear", "daylight": "noon", "route_length_m": 500.0, "status": status,

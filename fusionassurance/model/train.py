@@ -115,12 +115,17 @@ class Collate:
 
 # ------------------------------------------------------------------ losses
 def focal_loss(logit: torch.Tensor, target: torch.Tensor, gamma: float, alpha: float) -> torch.Tensor:
-    """Sigmoid focal loss (RetinaNet), mean over cells."""
+    """Sigmoid focal loss (RetinaNet): summed over cells and divided by the
+    number of object cells in the batch (at least one).
+
+    Objects are about 1.3 of the 400 cells of a frame; a mean over all cells
+    lets the empty cells drown them (the first shipped checkpoint, trained
+    that way, never put a cell above P = 0.5: BEV recall 0)."""
     ce = F.binary_cross_entropy_with_logits(logit, target, reduction="none")
     p = torch.sigmoid(logit)
     pt = p * target + (1 - p) * (1 - target)
     w = alpha * target + (1 - alpha) * (1 - target)
-    return (w * (1 - pt) ** gamma * ce).mean() * 10.0  # x10: on the scale of the other terms
+    return (w * (1 - pt) ** gamma * ce).sum() / target.sum().clamp(min=1.0)
 
 
 def bev_targets(bev: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:

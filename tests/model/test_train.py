@@ -107,3 +107,25 @@ def test_batch_drives_a_network_agent_with_its_checkpoint(short_run, tmp_path):
     rec = run_episode(setup_route(spec), "interfuser", spec.seed, agent_kwargs=tasks[0].agent_kwargs, max_sim_s=2.0)
     assert rec["agent"] == "interfuser" and rec["steps"] > 0
     assert rec["agent_config"]["config"]["checkpoint"] == str(out / "best.pt")
+
+
+def test_focal_loss_weighs_each_object_cell_the_same_however_many_empty_cells_surround_it():
+    """Normalised by the object cells (RetinaNet), not averaged over all cells:
+    with the mean, the ~1.3 object cells of a 400-cell map drowned and the first
+    checkpoint never detected anything (BEV recall 0)."""
+    import torch
+
+    from fusionassurance.model.train import focal_loss
+
+    def one_object(cells):
+        logit = torch.full((1, cells), -6.0)  # confident empty cells: almost no loss
+        target = torch.zeros((1, cells))
+        logit[0, 0], target[0, 0] = 0.0, 1.0  # one object cell at P = 0.5
+        return focal_loss(logit, target, gamma=2.0, alpha=0.75)
+
+    small, large = float(one_object(400)), float(one_object(4000))
+    # the object's term: alpha (1 - p)^gamma * ln 2 = 0.75 * 0.25 * 0.693
+    assert small == pytest.approx(0.75 * 0.25 * math.log(2.0), rel=0.02)
+    assert large == pytest.approx(small, rel=0.05)
+    empty = focal_loss(torch.full((2, 400), -6.0), torch.zeros((2, 400)), 2.0, 0.75)
+    assert float(empty) < 1e-3  # no objects: the sum over cells divided by one

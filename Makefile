@@ -1,12 +1,13 @@
 # Two commands for a fresh machine (only Python 3.11, pip and gcc needed):
-#   make evaluate   set up .venv and run the main job (expert on the benchmark routes)
+#   make evaluate   set up .venv and run the main job (the fusionassurance agent on the 42 benchmark routes)
+#   make expert     the privileged expert on the same routes (the reference row)
 #   make test       set up .venv and run the test suite
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: setup evaluate test nets clean
+.PHONY: setup evaluate expert test nets clean
 
 setup: $(STAMP)
 
@@ -17,6 +18,9 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 evaluate: $(STAMP)
+	$(PY) runner.py evaluate --agent fusionassurance --routes all --out results/network --workers 2 --resume
+
+expert: $(STAMP)
 	$(PY) runner.py evaluate --agent expert --routes all --out results/expert --resume
 
 test: $(STAMP)

@@ -277,7 +277,8 @@ def parser() -> argparse.ArgumentParser:
     sp.set_defaults(func=cmd_agents)
 
     sp = sub.add_parser("evaluate", help="drive routes and write one record per route, agent and seed")
-    sp.add_argument("--agent", default="expert", help="agent name, or several: NAME,NAME,...")
+    sp.add_argument("--agent", default="fusionassurance",
+                    help="agent name, or several: NAME,NAME,... (default: fusionassurance, the paper's agent)")
     sp.add_argument("--checkpoint", default=None,
                     help="planner checkpoint for the network agents (default: the shipped one of their lidar encoder)")
     route_args(sp)

@@ -63,6 +63,10 @@ class ModelConfig:
     """transformer dropout (its random masks cost ~10 % of a CPU training step)"""
     gru_hidden: int = 64
     """hidden size of the waypoint GRU"""
+    speed_input: bool = True
+    """feed the measured ego speed to the ego token and the waypoint GRU; false: the
+    network sees only the sensors and the goal point (TransFuser's choice; a cure for
+    the inertia problem, where a network that stands predicts that it keeps standing)"""
     image_height_px: int = 120
     image_width_px: int = 160
     cameras: int = 3

@@ -384,7 +384,8 @@ class PlannerNet(nn.Module):
             f = f.view(n, k, *f.shape[1:])
             cam_f = [f[:, i] for i in range(k)]
         lidar_f = self.lidar(batch["points"].float(), batch["points_batch"], n)
-        ego_in = torch.cat([batch["speed"].float()[:, None] / 10.0, batch["target_point"].float() / 20.0], 1)
+        speed = batch["speed"].float() if self.cfg.speed_input else torch.zeros_like(batch["speed"].float())
+        ego_in = torch.cat([speed[:, None] / 10.0, batch["target_point"].float() / 20.0], 1)
         tokens = [self._tokens(cam_f[i], i) for i in range(k)]
         tokens.append(self._tokens(lidar_f, self.LIDAR_TYPE))
         tokens.append((self.ego(ego_in) + self.type_embed.weight[self.EGO_TYPE])[:, None])
@@ -402,7 +403,7 @@ class PlannerNet(nn.Module):
                    .permute(0, 1, 3, 2, 4, 5).reshape(n, BEV_CELLS_X, BEV_CELLS_Y, BEV_RAW))
         tl = self.traffic_head(traffic)
         return {
-            "waypoints": self.waypoints(wq, batch["target_point"].float(), batch["speed"].float()),
+            "waypoints": self.waypoints(wq, batch["target_point"].float(), speed),
             "bev_logit": bev_raw[..., RawBev.LOGIT],
             "bev_reg": bev_regression(bev_raw),
             "red_light_logit": tl[:, 0],

@@ -96,6 +96,23 @@ def test_planner_net_outputs(tiny_cfg, synthetic_batch, lidar):
     assert BEV_RAW == 8
 
 
+@pytest.mark.parametrize("speed_input", [True, False])
+def test_speed_input_switch(tiny_cfg, synthetic_batch, speed_input):
+    """speed_input = false: the outputs do not depend on the measured speed
+    (the inertia problem's cure); true: they do."""
+    import dataclasses
+
+    torch.manual_seed(0)
+    model = PlannerNet(dataclasses.replace(tiny_cfg, speed_input=speed_input)).eval()
+    batch, _ = synthetic_batch(2)
+    still = {**batch, "speed": torch.zeros_like(batch["speed"])}
+    fast = {**batch, "speed": torch.full_like(batch["speed"], 8.0)}
+    with torch.no_grad():
+        a, b = model(still), model(fast)
+    same = all(torch.equal(a[k], b[k]) for k in ("waypoints", "bev_logit", "red_light_logit"))
+    assert same is (not speed_input)
+
+
 def test_default_model_is_cpu_sized():
     from fusionassurance.model.config import load_config
     from fusionassurance.model.network import parameter_count

@@ -18,7 +18,7 @@ from .scoring import INFRACTION_TYPES, STATUSES, global_scores
 
 COLUMNS = ["agent", "route_id", "town", "seed", "repetition", "density", "weather", "daylight", "route_length_m",
            "status", "route_completion", "infraction_score", "driving_score", "infractions",
-           *INFRACTION_TYPES, "outside_lanes_pct", "completed_km", "min_ttc_s", "min_distance_m",
+           *INFRACTION_TYPES, "collisions_not_at_fault", "outside_lanes_pct", "completed_km", "min_ttc_s", "min_distance_m",
            "drivable_area_compliant", "comfortable", "events", "events_passed", "sim_time_s", "wall_time_s"]
 
 
@@ -34,6 +34,9 @@ def records_frame(records: list[dict]) -> pd.DataFrame:
                                      "infraction_score", "driving_score", "outside_lanes_pct",
                                      "sim_time_s", "wall_time_s")}
         row.update({"infractions": len(infs), **{k: sum(1 for i in infs if i.get("type") == k) for k in INFRACTION_TYPES},
+                    # contacts the fault heuristic puts on the other road user (the leaderboard counts them all)
+                    "collisions_not_at_fault": sum(1 for i in infs if str(i.get("type", "")).startswith("collision")
+                                                   and (i.get("detail") or {}).get("ego_at_fault") is False),
                     "completed_km": rc / 100.0 * float(length) / 1000.0,
                     "min_ttc_s": m.get("min_ttc_s"), "min_distance_m": m.get("min_distance_m"),
                     "drivable_area_compliant": m.get("drivable_area_compliant"), "comfortable": m.get("comfortable"),
@@ -70,6 +73,7 @@ def group_summary(df: pd.DataFrame) -> dict:
         "success_rate": round(float(((df["status"] == "completed") & (df["infractions"] == 0)).mean()), 4),
         "completed_km": round(km, 3),
         "infractions": counts,
+        "collisions_not_at_fault": int(df["collisions_not_at_fault"].sum()),
         "infractions_per_km": {k: (round(v / km, 4) if km > 0 else None) for k, v in counts.items()},
         "outcomes": {k: int(v) for k, v in df["status"].value_counts().sort_index().items()},
         "min_ttc_s": None if ttc.isna().all() else round(float(ttc.min()), 3),
@@ -139,9 +143,12 @@ def summary_markdown(summary: dict, title: str) -> str:
          f"several seeds); success: completed with no infraction.\n\n"
     md += markdown_table(["agent", *SCORE_HEADER[1:]], score_rows(agents)) + "\n"
     md += "## Infractions (count, per km)\n\n"
-    md += markdown_table(["agent", "km", *INFRACTION_TYPES],
+    md += markdown_table(["agent", "km", *INFRACTION_TYPES, "collisions the ego did not cause"],
                          [[a, g["completed_km"], *[f"{g['infractions'][k]} ({g['infractions_per_km'][k] or 0:.3f})"
-                                                   for k in INFRACTION_TYPES]] for a, g in agents.items()]) + "\n"
+                                                   for k in INFRACTION_TYPES], g["collisions_not_at_fault"]]
+                          for a, g in agents.items()]) + "\n"
+    md += ("The last column counts the collisions whose record says `ego_at_fault: false` (another road user ran "
+           "into the ego); they are in the collision columns too, as the leaderboard counts them.\n\n")
     md += "## Outcomes\n\n" + markdown_table(["agent", *STATUSES],
                                              [[a, *[g["outcomes"].get(s, 0) for s in STATUSES]] for a, g in agents.items()]) + "\n"
     md += "## Safety and comfort (nuPlan-style)\n\n" + markdown_table(

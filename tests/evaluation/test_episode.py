@@ -139,3 +139,16 @@ def test_summary_tables(tmp_path):
     assert "| expert | 4 | 60.000 ± " in md and "| other | 1 | 100.000 | 0.700 | 70.000 | 0.0% |" in md
     assert "## Per ability" in md and "## Per town: expert" in md
     assert pd.read_csv(tmp_path / "summary.csv")["route_id"].tolist() == ["a", "a", "b", "b", "a"]
+
+
+def test_summary_counts_the_collisions_the_ego_did_not_cause():
+    hit = lambda at_fault: {"type": "collision_vehicle", "t": 1.0, "detail": {"ego_at_fault": at_fault}}
+    recs = [_rec("expert", "a", 0, "completed", 100.0, 0.36, infractions=()),
+            _rec("expert", "b", 0, "completed", 100.0, 0.6)]
+    recs[0]["infractions"] = [hit(False), hit(True), hit(None),
+                              {"type": "collision_pedestrian", "t": 2.0, "detail": {"ego_at_fault": False}},
+                              {"type": "red_light", "t": 3.0, "detail": {"ego_at_fault": False}}]
+    df = records_frame(recs)
+    assert list(df["collisions_not_at_fault"]) == [2, 0]  # unknown fault (None) and a red light do not count
+    e = build_summary(recs)["agents"]["expert"]
+    assert e["collisions_not_at_fault"] == 2 and e["infractions"]["collision_vehicle"] == 3  # all still count

@@ -180,12 +180,14 @@ def to_run(tasks: list[Task], overwrite: bool = False, progress: Callable[[str],
     another checkpoint or other controller settings is run again)."""
     if overwrite:
         return list(tasks)
-    hashes = agent_config_hashes(tasks)
+    done = [t for t in tasks if finished(t)]
+    # agents are built only for tasks with a finished record (a fresh batch builds none)
+    hashes = dict(zip(map(id, done), agent_config_hashes(done)))
     todo, stale = [], 0
-    for t, h in zip(tasks, hashes):
-        if finished(t, h):
+    for t in tasks:
+        if id(t) in hashes and finished(t, hashes[id(t)]):
             continue
-        stale += finished(t)
+        stale += id(t) in hashes
         todo.append(t)
     if stale and progress is not None:
         progress(f"{stale} record(s) were made with another agent configuration (checkpoint or settings): "

@@ -20,6 +20,7 @@ from typing import Callable, Iterable
 
 from ..world.route import RouteSpec
 from ..world.town import net_name
+from ..world.simulation import world_signature
 from .episode import RECORD_VERSION, run_episode, setup_route
 from .progress import Progress
 from .records import read_records, record_name, software_versions, write_json_atomic
@@ -130,7 +131,7 @@ def error_record(task: Task, error: str) -> dict:
                "why": "route failed"} for i, e in enumerate(task.spec.events)]
     return {"version": RECORD_VERSION, "route_id": task.spec.id,
             "town": task.spec.town or net_name(task.spec.net_path), "agent": task.agent,
-            "agent_config_hash": None, "seed": task.seed, "repetition": task.repetition,
+            "agent_config_hash": None, "world": world_signature(), "seed": task.seed, "repetition": task.repetition,
             "density": task.spec.density if task.density is None else task.density,
             "weather": task.spec.weather, "daylight": task.spec.daylight, "route_length_m": None,
             "status": FAILED, "reason": error, "route_completion": 0.0, "infraction_score": 1.0,
@@ -144,7 +145,7 @@ def error_record(task: Task, error: str) -> dict:
 def finished(task: Task, config_hash: str | None = None) -> bool:
     """The task's record exists, is readable, is of this task (density,
     agent, seed and, when ``config_hash`` is given, the agent configuration:
-    checkpoint, controller settings) and did not fail: a resumed batch skips it."""
+    checkpoint, controller settings, and the world revision) and did not fail: a resumed batch skips it."""
     p = Path(task.record_path)
     if not p.is_file():
         return False
@@ -155,7 +156,8 @@ def finished(task: Task, config_hash: str | None = None) -> bool:
     want_density = task.spec.density if task.density is None else task.density
     return (rec.get("status") not in (None, FAILED) and rec.get("agent") == task.agent
             and rec.get("seed") == task.seed and rec.get("density") == want_density
-            and (config_hash is None or rec.get("agent_config_hash") == config_hash))
+            and (config_hash is None or (rec.get("agent_config_hash") == config_hash
+                                         and rec.get("world") == world_signature())))
 
 
 def agent_config_hashes(tasks: list[Task]) -> list[str]:
@@ -190,8 +192,8 @@ def to_run(tasks: list[Task], overwrite: bool = False, progress: Callable[[str],
         stale += id(t) in hashes
         todo.append(t)
     if stale and progress is not None:
-        progress(f"{stale} record(s) were made with another agent configuration (checkpoint or settings): "
-                 f"running them again")
+        progress(f"{stale} record(s) were made with another agent configuration (checkpoint or settings) "
+                 f"or an older world revision: running them again")
     return todo
 
 

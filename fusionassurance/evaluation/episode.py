@@ -22,7 +22,7 @@ from ..agents.registry import make_agent
 from ..control.command import Command
 from ..world.network import RoadNetwork
 from ..world.route import PlannedRoute, RouteSpec, plan_route
-from ..world.simulation import SumoError, World, WorldConfig
+from ..world.simulation import SumoError, World, WorldConfig, world_signature
 from ..world.town import TownInfo, load_town, town_for_net
 from .abilities import score_events
 from .metrics import comfort
@@ -231,7 +231,8 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
     rec = {
         "version": RECORD_VERSION,
         "route_id": spec.id, "town": setup.town.name, "agent": agent_name,
-        "agent_config_hash": config_hash(a_cfg), "agent_config": a_cfg, "seed": int(seed),
+        "agent_config_hash": config_hash(a_cfg), "agent_config": a_cfg, "world": world_signature(world.cfg),
+        "seed": int(seed),
         "density": density, "weather": spec.weather, "daylight": spec.daylight,
         "route_length_m": round(route.length_m, 3),
         **m,

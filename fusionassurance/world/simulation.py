@@ -22,6 +22,7 @@ from .events import EventRunner
 from .route import PlannedRoute, route_to_map
 from .town import TownInfo
 from .traffic import TrafficManager, counts_for
+from .yielding import EgoYield
 
 EGO_ID = "ego"
 STEP_S = 0.05
@@ -51,6 +52,22 @@ class WorldConfig:
     for one that has stood inside a junction this long, which dissolves
     background gridlocks but also lets them drive into a standing ego;
     -1 (default) never ignores a blocker"""
+    traffic_yields_to_ego: bool = True
+    """background vehicles and bicycles brake for the ego's box on their path
+    (world/yielding.py), also where SUMO's lane model does not see it: off its
+    lane, diagonal in a junction; False leaves them to SUMO alone"""
+
+
+#: the revision of what the world does on a route (SUMO options, background behaviour): bumped with every
+#: change that changes a run, so that a resumed batch runs again the records of an older world.
+#: 2: background vehicles brake for the ego's box on their path (yielding.py)
+WORLD_REVISION = 2
+
+
+def world_signature(config: WorldConfig = WorldConfig()) -> dict:
+    """What a record stores of the world that produced it."""
+    return {"revision": WORLD_REVISION, "traffic_yields_to_ego": bool(config.traffic_yields_to_ego),
+            "junction_blocker_s": float(config.junction_blocker_s)}
 
 
 def _load_sim(gui: bool):
@@ -86,6 +103,7 @@ class World:
         self.actors: list[Actor] = []
         self._person_dims: dict[str, tuple[float, float, float]] = {}
         self.traffic: TrafficManager | None = None
+        self.yielding = EgoYield(self.sim) if config.traffic_yields_to_ego else None
         self.events = EventRunner(list(route.events))
         self._started = False
 
@@ -199,6 +217,10 @@ class World:
         self._push_ego()
         self.events.update(self)
         x0, y0 = self.plant.box_centre()
+        if self.yielding is not None:
+            p = self.cfg.vehicle
+            self.yielding.update(self.actors, (x0, y0), float(self.plant.state.x[S.PHI]), p.length_m, p.width_m,
+                                 self.cfg.step_s, skip={a.sumo_id for a in self.events.actors})
         self.traffic.topup(self.t, np.array([x0, y0]))
         self._sumo_step()
 

@@ -15,6 +15,7 @@ import batch_test_agents
 from fusionassurance.errors import ConfigError
 from fusionassurance.evaluation import batch
 from fusionassurance.world.route import parse_route
+from fusionassurance.world.simulation import WORLD_REVISION, world_signature
 
 
 def _spec(route_id: str, **extra):
@@ -91,7 +92,8 @@ def test_resume_reruns_failed_missing_and_stale_records_only(tmp_path):
     for t, status in zip(tasks[:3], ["completed", "failed", "blocked"]):
         Path(t.record_path).parent.mkdir(parents=True, exist_ok=True)
         Path(t.record_path).write_text(json.dumps({"status": status, "agent": "expert", "seed": 4, "density": 0.0,
-                                                   "agent_config_hash": expert_hash}))
+                                                   "agent_config_hash": expert_hash,
+                                                   "world": world_signature()}))
     Path(tasks[2].record_path).write_text(Path(tasks[2].record_path).read_text().replace("0.0", "1.0"))  # other density
     assert [batch.finished(t) for t in tasks] == [True, False, False, False]
     assert [t.spec.id for t in batch.to_run(tasks)] == ["b", "c", "d"]
@@ -103,6 +105,12 @@ def test_resume_reruns_failed_missing_and_stale_records_only(tmp_path):
     assert batch.finished(tasks[0]) and not batch.finished(tasks[0], expert_hash)
     assert [t.spec.id for t in batch.to_run(tasks, progress=said.append)] == ["a", "b", "c", "d"]
     assert said and "another agent configuration" in said[0]
+    # ... and so does a record of an older world (another revision or traffic behaviour)
+    for world in ({**world_signature(), "revision": WORLD_REVISION - 1}, None):
+        Path(tasks[0].record_path).write_text(json.dumps({**rec, "world": world}))
+        assert batch.finished(tasks[0]) and not batch.finished(tasks[0], expert_hash)
+    Path(tasks[0].record_path).write_text(json.dumps(rec))
+    assert batch.finished(tasks[0], expert_hash)
     Path(tasks[0].record_path).write_text("{ half a reco")  # a torn file (not from our atomic writes) reruns
     assert not batch.finished(tasks[0])
 

@@ -168,3 +168,61 @@ def test_rear_ending_a_standing_car_is_one_collision_at_contact(town01_net, town
     assert c.actor_id == "blocker" and c.actor_class == "vehicle" and c.ego_at_fault
     assert abs(c.t - contact_t) <= 0.051  # within one step of the geometric contact
     assert c.ego_speed_mps > 4.0 and c.actor_speed_mps < 0.05
+
+
+def _oncoming_into_offlane_ego(town01_net, town01_info, plan_town01, yields: bool):
+    """The ego stands on sw_s 1.8 m left of its lane centre, turned 20 degrees
+    to the right: SUMO maps it (its front bumper) onto its own lane, but its rear corner reaches
+    into the oncoming lane. A car comes down the oncoming lane s_sw at 10 m/s.
+    Returns (closest approach [m] between the two boxes over 20 s, the car's
+    final speed [m/s], whether the boxes ever overlapped)."""
+    route = plan_town01(["sw_s", "s_c"], depart_pos_m=120.0)
+    with World(route, town01_net, town01_info, seed=0, density=0.0,
+               config=WorldConfig(traffic_yields_to_ego=yields)) as world:
+        world.start()
+        sim = world.sim
+        e = world.ego_state()
+        left = e.yaw + math.pi / 2.0
+        world.plant.reset(e.x + 1.8 * math.cos(left), e.y + 1.8 * math.sin(left), e.yaw - math.radians(20.0), 0.0)
+        world.step(Command(-6.0, 0.0))
+        assert sim.vehicle.getLaneID(EGO_ID).startswith("sw_s")  # SUMO still has it on its own lane
+        sim.route.add("oncoming_route", ["s_sw"])
+        sim.vehicle.add("oncoming", "oncoming_route", typeID="car", depart="now", departPos="20",
+                        departSpeed="10")
+        closest, overlapped, speed = math.inf, False, None
+        for _ in range(400):  # 20 s, the ego held standing
+            world.step(Command(-6.0, 0.0))
+            for a in world.actors:
+                if a.id != "oncoming":
+                    continue
+                overlapped |= _overlap(world, a)
+                e = world.ego_state()
+                mine = geometry.box_corners(e.cx, e.cy, e.yaw, e.length, e.width)
+                theirs = geometry.box_corners(a.x, a.y, a.yaw, a.length, a.width)
+                closest = min(closest, _box_gap(mine, theirs))
+                speed = a.speed
+    return closest, speed, overlapped
+
+
+def _box_gap(a, b) -> float:
+    """Smallest corner-to-edge distance between two quads (0 when they overlap)."""
+    if geometry.boxes_overlap(a, b):
+        return 0.0
+
+    def seg_dist(p, q0, q1):
+        d = q1 - q0
+        t = np.clip(np.dot(p - q0, d) / np.dot(d, d), 0.0, 1.0)
+        return float(np.linalg.norm(p - (q0 + t * d)))
+
+    return min(min(seg_dist(p, q[i], q[(i + 1) % 4]) for p in P for i in range(4)) for P, q in ((a, b), (b, a)))
+
+
+def test_traffic_brakes_for_an_ego_across_its_lane(town01_net, town01_info, plan_town01):
+    # SUMO alone does not see the ego's corner in the oncoming lane: the car drives into it
+    _, _, overlapped = _oncoming_into_offlane_ego(town01_net, town01_info, plan_town01, yields=False)
+    assert overlapped
+    # with the world's yielding drivers it stops short of it and waits
+    closest, speed, overlapped = _oncoming_into_offlane_ego(town01_net, town01_info, plan_town01, yields=True)
+    assert not overlapped
+    assert 0.3 < closest < 4.0, closest
+    assert speed is not None and speed < 0.05

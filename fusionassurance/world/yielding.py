@@ -1,0 +1,117 @@
+"""Background drivers brake for the ego's body.
+
+SUMO's drivers see another vehicle only through SUMO's lane model: a leader on
+their lane, or a foe registered on a conflicting junction link. The ego is
+placed with moveToXY wherever the plant puts it, so when it stands half off
+its lane, diagonally inside a junction or across a lane it does not occupy in
+SUMO's model, the traffic on that lane drives into it (``--collision.action
+warn`` keeps both going). In the traces of results/network 186 of 276 contacts
+were such: a background car or bike running into an ego that stood still.
+
+A real driver brakes for a car across its path. Each step, for every SUMO
+vehicle and bicycle near the ego, this projects the path it is about to sweep
+(an arc of its current curvature from its front bumper, over the distance it
+needs to stop plus a reaction time) and, when the ego's box lies on that path,
+caps the vehicle's speed at what lets it stop short of the ego
+(``vehicle.setSpeed``); once the path is clear, control goes back to SUMO's
+car-following (``setSpeed(-1)``). It is a brake only: a capped vehicle never
+goes faster than SUMO would drive it, and a vehicle the ego cuts in front of
+too late still hits it (it brakes at most at ``BRAKE_MPS2``). Scripted event
+actors are moved by moveToXY and are left alone. Pedestrians are not handled
+(a person's speed cannot be handed back to SUMO in the same way).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .geometry import wrap_angle
+from .observation import BICYCLE, VEHICLE, Actor
+
+#: the deceleration a yielding driver plans with [m/s^2] (SUMO's car decel is 4.5)
+BRAKE_MPS2 = 4.5
+#: reaction time added to the stopping distance [s]
+REACTION_S = 0.8
+#: gap left to the ego when stopped [m]
+STOP_GAP_M = 2.0
+#: lateral clearance beyond half the vehicle's width that counts as on its path [m]
+LATERAL_MARGIN_M = 0.4
+#: path samples per vehicle
+SAMPLES = 32
+#: the largest path curvature projected [1/m] (a 4 m radius)
+MAX_CURVATURE = 0.25
+
+
+class EgoYield:
+    """Caps SUMO vehicles' speed while the ego's box is on their path."""
+
+    def __init__(self, sim):
+        self.sim = sim
+        self._prev_yaw: dict[str, float] = {}
+        self.capped: dict[str, float] = {}
+        """vehicle id -> the speed cap set on the last step [m/s]"""
+
+    def update(self, actors: list[Actor], ego_xy: tuple[float, float], ego_yaw: float, ego_length: float,
+               ego_width: float, step_s: float, skip: set[str] = frozenset()) -> None:
+        movers = [a for a in actors if a.cls in (VEHICLE, BICYCLE) and a.id not in skip]
+        caps = self.caps(movers, ego_xy, ego_yaw, ego_length, ego_width, step_s)
+        veh = self.sim.vehicle
+        for vid, cap in caps.items():
+            veh.setSpeed(vid, cap)
+        for vid in [v for v in self.capped if v not in caps]:
+            try:
+                veh.setSpeed(vid, -1.0)  # back to SUMO's own driving
+            except self.sim.TraCIException:
+                pass  # it has left the simulation
+        self.capped = caps
+        present = {a.id for a in movers}
+        self._prev_yaw = {k: v for k, v in self._prev_yaw.items() if k in present}
+
+    def caps(self, movers: list[Actor], ego_xy: tuple[float, float], ego_yaw: float, ego_length: float,
+             ego_width: float, step_s: float) -> dict[str, float]:
+        """Speed caps [m/s] of the vehicles whose path the ego's box is on
+        (pure function of the actors, the ego box and the yaw history)."""
+        if not movers:
+            return {}
+        n = len(movers)
+        x = np.array([a.x for a in movers])
+        y = np.array([a.y for a in movers])
+        yaw = np.array([a.yaw for a in movers])
+        v = np.maximum(np.array([a.speed for a in movers]), 0.0)
+        length = np.array([a.length for a in movers])
+        width = np.array([a.width for a in movers])
+        prev = np.array([self._prev_yaw.get(a.id, a.yaw) for a in movers])
+        for a in movers:
+            self._prev_yaw[a.id] = a.yaw
+        rate = wrap_angle(yaw - prev) / step_s
+        k = np.clip(rate / np.maximum(v, 1.0), -MAX_CURVATURE, MAX_CURVATURE)
+        reach = v * REACTION_S + v * v / (2.0 * BRAKE_MPS2) + STOP_GAP_M + 1.0  # [m] ahead of the front bumper
+        # near enough to matter at all: the ego's far corner within reach of the front bumper
+        ex, ey = ego_xy
+        near = np.hypot(x - ex, y - ey) <= reach + length / 2.0 + math.hypot(ego_length, ego_width) / 2.0 + 1.0
+        if not near.any():
+            return {}
+        fx = x + np.cos(yaw) * length / 2.0
+        fy = y + np.sin(yaw) * length / 2.0
+        s = reach[:, None] * np.linspace(0.0, 1.0, SAMPLES)[None, :]  # (n, SAMPLES) arc length
+        ks = k[:, None] * s
+        small = np.abs(k[:, None]) < 1e-6
+        safe_k = np.where(small, 1.0, k[:, None])
+        px = fx[:, None] + np.where(small, s * np.cos(yaw)[:, None],
+                                    (np.sin(yaw[:, None] + ks) - np.sin(yaw)[:, None]) / safe_k)
+        py = fy[:, None] + np.where(small, s * np.sin(yaw)[:, None],
+                                    (np.cos(yaw)[:, None] - np.cos(yaw[:, None] + ks)) / safe_k)
+        # distance of each path point to the ego's box, in the ego's frame
+        c, sn = math.cos(ego_yaw), math.sin(ego_yaw)
+        lx = (px - ex) * c + (py - ey) * sn
+        ly = -(px - ex) * sn + (py - ey) * c
+        dx = np.maximum(np.abs(lx) - ego_length / 2.0, 0.0)
+        dy = np.maximum(np.abs(ly) - ego_width / 2.0, 0.0)
+        hit = (np.hypot(dx, dy) <= width[:, None] / 2.0 + LATERAL_MARGIN_M) & near[:, None]
+        out: dict[str, float] = {}
+        for i in np.flatnonzero(hit.any(axis=1)):
+            free = float(s[i, int(np.argmax(hit[i]))])  # path length to the first point on the ego
+            out[movers[i].id] = float(math.sqrt(2.0 * BRAKE_MPS2 * max(0.0, free - STOP_GAP_M)))
+        return out

@@ -8,6 +8,7 @@ import argparse
 import json
 import os
 import sys
+import time
 from pathlib import Path
 
 from fusionassurance.errors import ConfigError
@@ -73,20 +74,29 @@ def cmd_evaluate(args) -> int:
     out.mkdir(parents=True, exist_ok=True)
     cfg = batch.run_config(sys.argv[1:], tasks, workers, args.backend)
     write_json_atomic(out / "config.json", cfg)
-    with open(out / "runs.jsonl", "a") as fh:  # every invocation, for the audit trail
-        fh.write(json.dumps({k: cfg[k] for k in ("command", "versions", "backend", "workers")}) + "\n")
     print(f"evaluating {len(specs)} route(s) x {args.seeds} seed(s) with {', '.join(agents)} -> {out}", flush=True)
     run = dict(overwrite=args.overwrite, route_wall_s=args.route_wall_s)
+    # the audit trail: a line when a batch starts, one more when it ends (a killed batch leaves the first only)
+    started, t0 = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), time.monotonic()
+    _log_run(out, {"event": "start", **{k: cfg[k] for k in ("command", "versions", "backend", "workers")},
+                   "started_utc": started})
     if args.backend == "ray":
-        batch.run_ray(tasks, args.workers, address=args.address, **run)
+        ran = batch.run_ray(tasks, args.workers, address=args.address, **run)
     else:
-        batch.run_local(tasks, workers, **run)
+        ran = batch.run_local(tasks, workers, **run)
+    _log_run(out, {"event": "end", "command": cfg["command"], "started_utc": started,
+                   "wall_s": round(time.monotonic() - t0, 1), "tasks": len(tasks), "ran": len(ran)})
     summary = write_summary(out, title=f"{', '.join(agents)} ({out.name})")
     print(json.dumps({a: {k: g[k] for k in ("n", "route_completion", "infraction_score", "driving_score",
                                             "success_rate", "outcomes")}
                       for a, g in summary["agents"].items()}, indent=1))
     print(f"table: {out / 'summary.md'}")
     return 0 if batch.expected_complete(tasks) else 1
+
+
+def _log_run(out: Path, entry: dict) -> None:
+    with open(out / "runs.jsonl", "a") as fh:
+        fh.write(json.dumps(entry) + "\n")
 
 
 def _gui(task) -> int:

@@ -238,7 +238,10 @@ def test_resume_after_kill_loses_nothing(tmp_path, cli):
     after = {p.name: p.read_text() for p in (out / "records").glob("*.json")}
     assert len(after) == 4 and all(after[k] == v for k, v in done.items())
     assert not list((out / "records").glob("*.tmp"))
-    assert len((out / "runs.jsonl").read_text().splitlines()) == 2
+    # the audit trail: the killed batch's start, the resumed batch's start and end (with its wall time)
+    log = [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
+    assert [e["event"] for e in log] == ["start", "start", "end"]
+    assert log[2]["tasks"] == 4 and log[2]["ran"] == 4 - len(done) and log[2]["wall_s"] > 0
 
 
 def test_report_compares_runs(batch_dir, tmp_path, cli):

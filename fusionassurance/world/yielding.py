@@ -37,7 +37,7 @@ REACTION_S = 0.8
 #: gap left to the ego when stopped [m]
 STOP_GAP_M = 2.0
 #: lateral clearance beyond half the vehicle's width that counts as on its path [m]
-LATERAL_MARGIN_M = 0.4
+LATERAL_MARGIN_M = 0.3
 #: path samples per vehicle
 SAMPLES = 32
 #: the largest path curvature projected [1/m] (a 4 m radius)

@@ -59,7 +59,10 @@ class EgoYield:
         caps = self.caps(movers, ego_xy, ego_yaw, ego_length, ego_width, step_s)
         veh = self.sim.vehicle
         for vid, cap in caps.items():
-            veh.setSpeed(vid, cap)
+            try:
+                veh.setSpeed(vid, cap)
+            except self.sim.TraCIException:
+                pass  # it left the simulation on the last step
         for vid in [v for v in self.capped if v not in caps]:
             try:
                 veh.setSpeed(vid, -1.0)  # back to SUMO's own driving

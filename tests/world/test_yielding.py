@@ -1,0 +1,73 @@
+"""The background drivers' braking for the ego's body (world/yielding.py),
+as a pure function of the actors and the ego's box."""
+
+from __future__ import annotations
+
+import math
+
+from fusionassurance.world.observation import BICYCLE, PEDESTRIAN, VEHICLE, Actor
+from fusionassurance.world.yielding import BRAKE_MPS2, STOP_GAP_M, EgoYield
+
+EGO = dict(ego_xy=(0.0, 0.0), ego_yaw=math.pi / 2.0, ego_length=4.8, ego_width=2.0, step_s=0.05)
+
+
+def _car(x, y, yaw=0.0, v=10.0, cls=VEHICLE, aid="c"):
+    return Actor(aid, cls, x, y, yaw, 4.6, 1.8, 1.5, v)
+
+
+def test_a_car_heading_at_the_ego_is_capped_to_stop_short():
+    y = EgoYield(None)
+    far, near = y.caps([_car(-40.0, 0.0)], **EGO), EgoYield(None).caps([_car(-12.0, 0.0)], **EGO)
+    assert far == {}  # beyond its stopping distance: drives on
+    # 12 m away: its front bumper is 9.7 m from the ego's side, the path touches the ego's box at ~8.5 m
+    cap = near["c"]
+    free = 12.0 - 2.3 - 1.0 - (0.9 + 0.3)
+    assert abs(cap - math.sqrt(2 * BRAKE_MPS2 * (free - STOP_GAP_M))) < 0.6
+    assert cap < 10.0
+    assert EgoYield(None).caps([_car(-4.5, 0.0)], **EGO) == {"c": 0.0}  # within the stop gap: stand
+
+
+def test_a_car_passing_beside_or_away_is_left_alone():
+    assert EgoYield(None).caps([_car(-15.0, 3.6)], **EGO) == {}  # the next lane over
+    assert EgoYield(None).caps([_car(8.0, 0.0)], **EGO) == {}  # moving away, in front of the ego
+    assert EgoYield(None).caps([_car(-12.0, 0.0, yaw=math.pi)], **EGO) == {}  # heading away from it
+
+
+def test_a_turning_car_projects_its_arc():
+    # a car 6 m south-west of the ego heading east, turning left (north) on a 5 m radius: straight on, it
+    # passes 3.6 m south of the ego's box; on its arc it comes up into it
+    start = _car(-6.0, -6.0, yaw=0.0, v=6.0)
+    straight = EgoYield(None)
+    straight.caps([start], **EGO)
+    assert straight.caps([start], **EGO) == {}
+    turning = EgoYield(None)
+    turning.caps([start], **EGO)  # the yaw history: 0.2 rad/m at 6 m/s over one 0.05 s step
+    moved = _car(-6.0 + 0.3, -6.0, yaw=0.2 * 6.0 * 0.05, v=6.0)
+    assert turning.caps([moved], **EGO)["c"] < 6.0
+
+
+def test_bicycles_count_and_pedestrians_do_not():
+    bike = _car(-10.0, 0.0, v=5.0, cls=BICYCLE, aid="b")
+    walker = Actor("p", PEDESTRIAN, -2.0, 0.0, 0.0, 0.5, 0.6, 1.75, 1.3)
+
+    class Sim:  # records what the world would tell SUMO
+        class TraCIException(Exception):
+            pass
+
+        def __init__(self):
+            self.calls = []
+            sim = self
+
+            class vehicle:
+                @staticmethod
+                def setSpeed(vid, v):
+                    sim.calls.append((vid, v))
+
+            self.vehicle = vehicle
+
+    sim = Sim()
+    y = EgoYield(sim)
+    y.update([bike, walker], **EGO)
+    assert [c[0] for c in sim.calls] == ["b"] and set(y.capped) == {"b"}
+    y.update([walker], **EGO)  # the bike has gone past: handed back to SUMO
+    assert sim.calls[-1] == ("b", -1.0) and y.capped == {}

@@ -54,8 +54,9 @@ class WorldConfig:
     -1 (default) never ignores a blocker"""
     traffic_yields_to_ego: bool = True
     """background vehicles and bicycles brake for the ego's box on their path
-    (world/yielding.py), also where SUMO's lane model does not see it: off its
-    lane, diagonal in a junction; False leaves them to SUMO alone"""
+    and pedestrians stop before walking into it (world/yielding.py), also where
+    SUMO's lane model does not see it: off its lane, diagonal in a junction;
+    False leaves them to SUMO alone"""
 
 
 #: the revision of what the world does on a route (SUMO options, background behaviour): bumped with every
@@ -220,7 +221,7 @@ class World:
         if self.yielding is not None:
             p = self.cfg.vehicle
             self.yielding.update(self.actors, (x0, y0), float(self.plant.state.x[S.PHI]), p.length_m, p.width_m,
-                                 self.cfg.step_s, skip={a.sumo_id for a in self.events.actors})
+                                 self.cfg.step_s, skip={a.sumo_id for a in self.events.actors}, t=self.t)
         self.traffic.topup(self.t, np.array([x0, y0]))
         self._sumo_step()
 

@@ -16,9 +16,14 @@ caps the vehicle's speed at what lets it stop short of the ego
 (``vehicle.setSpeed``); once the path is clear, control goes back to SUMO's
 car-following (``setSpeed(-1)``). It is a brake only: a capped vehicle never
 goes faster than SUMO would drive it, and a vehicle the ego cuts in front of
-too late still hits it (it brakes at most at ``BRAKE_MPS2``). Scripted event
-actors are moved by moveToXY and are left alone. Pedestrians are not handled
-(a person's speed cannot be handed back to SUMO in the same way).
+too late still hits it (it brakes at most at ``BRAKE_MPS2``).
+
+Pedestrians do the same on foot: one about to walk into the ego's box
+(within a second of walking) stops (``person.setSpeed(0)``) and walks on at
+its own speed once the way is clear, or after ``WALKER_PATIENCE_S`` (then as
+SUMO walks it, through the ego if it still stands there: a person cannot step
+around a car in SUMO's pedestrian model). Scripted event actors are moved by
+moveToXY and are left alone.
 """
 
 from __future__ import annotations
@@ -28,7 +33,7 @@ import math
 import numpy as np
 
 from .geometry import wrap_angle
-from .observation import BICYCLE, VEHICLE, Actor
+from .observation import BICYCLE, PEDESTRIAN, VEHICLE, Actor
 
 #: the deceleration a yielding driver plans with [m/s^2] (SUMO's car decel is 4.5)
 BRAKE_MPS2 = 4.5
@@ -42,6 +47,13 @@ LATERAL_MARGIN_M = 0.3
 SAMPLES = 32
 #: the largest path curvature projected [1/m] (a 4 m radius)
 MAX_CURVATURE = 0.25
+#: a pedestrian looks this long ahead along its walk [s] (plus WALKER_GAP_M)
+WALKER_LOOKAHEAD_S = 1.0
+#: ... and stops this far from the ego's box [m]
+WALKER_GAP_M = 0.5
+#: the longest a pedestrian waits for the ego [s]; then it walks on as SUMO walks it, for WALKER_IGNORE_S
+WALKER_PATIENCE_S = 10.0
+WALKER_IGNORE_S = 20.0
 
 
 class EgoYield:
@@ -52,9 +64,15 @@ class EgoYield:
         self._prev_yaw: dict[str, float] = {}
         self.capped: dict[str, float] = {}
         """vehicle id -> the speed cap set on the last step [m/s]"""
+        self.held: dict[str, tuple[float, float]] = {}
+        """person id -> (its walking speed to give back [m/s], since when it waits [s])"""
+        self._ignore_until: dict[str, float] = {}
 
     def update(self, actors: list[Actor], ego_xy: tuple[float, float], ego_yaw: float, ego_length: float,
-               ego_width: float, step_s: float, skip: set[str] = frozenset()) -> None:
+               ego_width: float, step_s: float, skip: set[str] = frozenset(), t: float = 0.0) -> None:
+        walkers = [a for a in actors if a.cls == PEDESTRIAN and a.id not in skip]
+        if walkers or self.held:
+            self._hold_walkers(walkers, ego_xy, ego_yaw, ego_length, ego_width, t)
         movers = [a for a in actors if a.cls in (VEHICLE, BICYCLE) and a.id not in skip]
         caps = self.caps(movers, ego_xy, ego_yaw, ego_length, ego_width, step_s)
         veh = self.sim.vehicle
@@ -71,6 +89,48 @@ class EgoYield:
         self.capped = caps
         present = {a.id for a in movers}
         self._prev_yaw = {k: v for k, v in self._prev_yaw.items() if k in present}
+
+    def _hold_walkers(self, walkers: list[Actor], ego_xy, ego_yaw, ego_length, ego_width, t: float) -> None:
+        blocked = set(self.blocked_walkers(walkers, ego_xy, ego_yaw, ego_length, ego_width))
+        person = self.sim.person
+        for a in walkers:
+            if a.id in blocked and a.id not in self.held and self._ignore_until.get(a.id, -1.0) <= t:
+                try:
+                    self.held[a.id] = (person.getMaxSpeed(a.id), t)
+                    person.setSpeed(a.id, 0.0)
+                except self.sim.TraCIException:
+                    self.held.pop(a.id, None)
+        for pid, (speed, since) in list(self.held.items()):
+            patience_out = t - since >= WALKER_PATIENCE_S
+            if pid in blocked and not patience_out:
+                continue
+            if patience_out:
+                self._ignore_until[pid] = t + WALKER_IGNORE_S
+            del self.held[pid]
+            try:
+                person.setSpeed(pid, speed)  # its own walking speed again
+            except self.sim.TraCIException:
+                pass  # it has arrived
+        self._ignore_until = {k: v for k, v in self._ignore_until.items() if v > t}
+
+    @staticmethod
+    def blocked_walkers(walkers: list[Actor], ego_xy, ego_yaw, ego_length, ego_width) -> list[str]:
+        """The pedestrians about to walk into the ego's box (or standing held in front of it)."""
+        if not walkers:
+            return []
+        ex, ey = ego_xy
+        c, sn = math.cos(ego_yaw), math.sin(ego_yaw)
+        out = []
+        for a in walkers:
+            reach = a.length / 2.0 + WALKER_GAP_M + max(a.speed, 0.0) * WALKER_LOOKAHEAD_S
+            s = np.linspace(0.0, reach, 8)
+            px, py = a.x + s * math.cos(a.yaw), a.y + s * math.sin(a.yaw)
+            lx = (px - ex) * c + (py - ey) * sn
+            ly = -(px - ex) * sn + (py - ey) * c
+            d = np.hypot(np.maximum(np.abs(lx) - ego_length / 2.0, 0.0), np.maximum(np.abs(ly) - ego_width / 2.0, 0.0))
+            if (d <= a.width / 2.0).any():
+                out.append(a.id)
+        return out
 
     def caps(self, movers: list[Actor], ego_xy: tuple[float, float], ego_yaw: float, ego_length: float,
              ego_width: float, step_s: float) -> dict[str, float]:

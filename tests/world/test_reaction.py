@@ -1,5 +1,6 @@
-"""SUMO traffic reacts to the moveToXY ego: followers brake behind it and a
-junction foe on the minor (stop) approach waits for it."""
+"""SUMO traffic reacts to the moveToXY ego: followers brake behind it, a
+junction foe on the minor (stop) approach waits for it, and the world's
+yielding drivers and walkers stop for it where SUMO's lane model misses it."""
 
 from __future__ import annotations
 
@@ -226,3 +227,38 @@ def test_traffic_brakes_for_an_ego_across_its_lane(town01_net, town01_info, plan
     assert not overlapped
     assert 0.3 < closest < 4.0, closest
     assert speed is not None and speed < 0.05
+
+
+def _walker_into_ego_on_sidewalk(town01_net, town01_info, plan_town01, yields: bool, steps: int):
+    """The ego stands on the sidewalk of sw_s (3.3 m right of its lane centre); a person walks along that
+    sidewalk towards it. Returns, per step, (t, the person overlaps the ego, the person's speed)."""
+    route = plan_town01(["sw_s", "s_c"], depart_pos_m=120.0)
+    out = []
+    with World(route, town01_net, town01_info, seed=0, density=0.0,
+               config=WorldConfig(traffic_yields_to_ego=yields)) as world:
+        world.start()
+        sim = world.sim
+        e = world.ego_state()
+        right = e.yaw - math.pi / 2.0
+        world.plant.reset(e.x + 3.3 * math.cos(right), e.y + 3.3 * math.sin(right), e.yaw, 0.0)
+        world.step(Command(-6.0, 0.0))
+        sim.person.add("walker", "sw_s", 100.0)  # the ego's box spans about 120-125 m along sw_s
+        sim.person.appendWalkingStage("walker", ["sw_s"], 150.0)
+        for _ in range(steps):
+            world.step(Command(-6.0, 0.0))
+            for a in world.actors:
+                if a.id == "walker":
+                    out.append((world.t, _overlap(world, a), a.speed))
+    return out
+
+
+def test_a_pedestrian_stops_for_an_ego_on_the_sidewalk(town01_net, town01_info, plan_town01):
+    alone = _walker_into_ego_on_sidewalk(town01_net, town01_info, plan_town01, yields=False, steps=600)
+    assert any(o for _, o, _ in alone)  # SUMO walks it through the ego
+    held = _walker_into_ego_on_sidewalk(town01_net, town01_info, plan_town01, yields=True, steps=600)
+    first_contact = next(t for t, o, _ in held if o)
+    standing = [t for t, _, v in held if v < 0.01 and t > 1.0]
+    # it stops short of the ego and waits its patience out (10 s) before SUMO walks it on, through the ego
+    assert standing and standing[-1] - standing[0] >= 9.0
+    assert first_contact > standing[-1]
+    assert first_contact > next(t for t, o, _ in alone if o) + 9.0

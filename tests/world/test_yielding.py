@@ -46,28 +46,59 @@ def test_a_turning_car_projects_its_arc():
     assert turning.caps([moved], **EGO)["c"] < 6.0
 
 
-def test_bicycles_count_and_pedestrians_do_not():
+class _Sim:
+    """Records what the world would tell SUMO."""
+
+    class TraCIException(Exception):
+        pass
+
+    def __init__(self):
+        self.calls = []
+        sim = self
+
+        class vehicle:
+            @staticmethod
+            def setSpeed(vid, v):
+                sim.calls.append(("vehicle", vid, v))
+
+        class person:
+            @staticmethod
+            def getMaxSpeed(pid):
+                return 1.4
+
+            @staticmethod
+            def setSpeed(pid, v):
+                sim.calls.append(("person", pid, v))
+
+        self.vehicle, self.person = vehicle, person
+
+
+def test_bicycles_are_capped_and_handed_back():
     bike = _car(-10.0, 0.0, v=5.0, cls=BICYCLE, aid="b")
-    walker = Actor("p", PEDESTRIAN, -2.0, 0.0, 0.0, 0.5, 0.6, 1.75, 1.3)
-
-    class Sim:  # records what the world would tell SUMO
-        class TraCIException(Exception):
-            pass
-
-        def __init__(self):
-            self.calls = []
-            sim = self
-
-            class vehicle:
-                @staticmethod
-                def setSpeed(vid, v):
-                    sim.calls.append((vid, v))
-
-            self.vehicle = vehicle
-
-    sim = Sim()
+    sim = _Sim()
     y = EgoYield(sim)
-    y.update([bike, walker], **EGO)
-    assert [c[0] for c in sim.calls] == ["b"] and set(y.capped) == {"b"}
-    y.update([walker], **EGO)  # the bike has gone past: handed back to SUMO
-    assert sim.calls[-1] == ("b", -1.0) and y.capped == {}
+    y.update([bike], **EGO)
+    assert [c[:2] for c in sim.calls] == [("vehicle", "b")] and set(y.capped) == {"b"}
+    y.update([], **EGO)  # the bike has gone past: handed back to SUMO
+    assert sim.calls[-1] == ("vehicle", "b", -1.0) and y.capped == {}
+
+
+def test_a_pedestrian_waits_for_the_ego_then_walks_on():
+    walker = Actor("p", PEDESTRIAN, -2.0, 0.0, 0.0, 0.5, 0.6, 1.75, 1.3)  # 1 m from the ego's side, walking at it
+    beside = Actor("q", PEDESTRIAN, -2.0, 3.5, 0.0, 0.5, 0.6, 1.75, 1.3)  # passes north of the ego's box
+    assert EgoYield.blocked_walkers([walker, beside], **{k: v for k, v in EGO.items() if k != "step_s"}) == ["p"]
+    sim = _Sim()
+    y = EgoYield(sim)
+    y.update([walker, beside], **EGO, t=0.0)
+    assert sim.calls == [("person", "p", 0.0)] and set(y.held) == {"p"}
+    stopped = Actor("p", PEDESTRIAN, -2.0, 0.0, 0.0, 0.5, 0.6, 1.75, 0.0)
+    y.update([stopped], **EGO, t=5.0)
+    assert len(sim.calls) == 1  # still waiting
+    y.update([stopped], **EGO, t=10.0)  # out of patience: walks on at its own speed ...
+    assert sim.calls[-1] == ("person", "p", 1.4) and y.held == {}
+    y.update([walker], **EGO, t=12.0)  # ... and is not stopped again for a while
+    assert y.held == {}
+    y.update([walker], **EGO, t=31.0)
+    assert set(y.held) == {"p"}
+    y.update([], **EGO, t=32.0)  # gone out of sight: its speed is given back
+    assert sim.calls[-1] == ("person", "p", 1.4) and y.held == {}

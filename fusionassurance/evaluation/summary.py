@@ -98,8 +98,30 @@ def build_summary(records: list[dict]) -> dict:
             "towns": {town: group_summary(part[part["town"] == town]) for town in sorted(part["town"].dropna().unique())},
             "abilities": success_table(recs, "ability"),
             "event_types": success_table(recs, "type"),
+            "worlds": world_counts(recs),
         }
     return out
+
+
+def world_label(rec: dict) -> str:
+    """The world a record was made in, in words (records before the world
+    signature existed are revision 1: SUMO's drivers alone, no yielding)."""
+    w = rec.get("world")
+    if not w:
+        return "world revision 1 (SUMO's drivers only)"
+    label = f"world revision {w.get('revision')}"
+    if not w.get("traffic_yields_to_ego", False):
+        label += ", no yielding to the ego"
+    if w.get("junction_blocker_s", -1.0) != -1.0:
+        label += f", junction blocker {w['junction_blocker_s']} s"
+    return label
+
+
+def world_counts(records: list[dict]) -> dict[str, int]:
+    out: dict[str, int] = {}
+    for r in records:
+        out[world_label(r)] = out.get(world_label(r), 0) + 1
+    return dict(sorted(out.items()))
 
 
 # ------------------------------------------------------------- markdown
@@ -142,6 +164,12 @@ def summary_markdown(summary: dict, title: str) -> str:
     md = f"# {title}\n\nRC, IS, DS: plain means over route x seed (± spread of the per-seed means when there are " \
          f"several seeds); success: completed with no infraction.\n\n"
     md += markdown_table(["agent", *SCORE_HEADER[1:]], score_rows(agents)) + "\n"
+    worlds = {a: g.get("worlds", {}) for a, g in agents.items()}
+    md += "Made in: " + "; ".join(f"{a}: " + ", ".join(f"{w} ({n} records)" for w, n in ws.items())
+                                  for a, ws in worlds.items()) + ".\n\n"
+    if len({w for ws in worlds.values() for w in ws}) > 1:
+        md += ("**These records come from more than one world revision: their rows are not comparable** "
+               "(`evaluate --resume` reruns the older ones).\n\n")
     md += "## Infractions (count, per km)\n\n"
     md += markdown_table(["agent", "km", *INFRACTION_TYPES, "collisions the ego did not cause"],
                          [[a, g["completed_km"], *[f"{g['infractions'][k]} ({g['infractions_per_km'][k] or 0:.3f})"

@@ -152,3 +152,21 @@ def test_summary_counts_the_collisions_the_ego_did_not_cause():
     assert list(df["collisions_not_at_fault"]) == [2, 0]  # unknown fault (None) and a red light do not count
     e = build_summary(recs)["agents"]["expert"]
     assert e["collisions_not_at_fault"] == 2 and e["infractions"]["collision_vehicle"] == 3  # all still count
+
+
+def test_summary_says_which_world_made_the_records(tmp_path):
+    from fusionassurance.world.simulation import world_signature
+
+    recs = [_rec("expert", "a", 0, "completed", 100.0, 1.0, world=world_signature()),
+            _rec("expert", "b", 0, "completed", 100.0, 1.0, world=world_signature())]
+    for r in recs:
+        write_json_atomic(tmp_path / "records" / f"{r['route_id']}.json", r)
+    write_summary(tmp_path)
+    md = (tmp_path / "summary.md").read_text()
+    assert "expert: world revision 2 (2 records)" in md and "more than one world revision" not in md
+    older = {k: v for k, v in recs[1].items() if k != "world"}  # a record from before the signature
+    write_json_atomic(tmp_path / "records" / "b.json", older)
+    assert build_summary([recs[0], older])["agents"]["expert"]["worlds"] == {
+        "world revision 1 (SUMO's drivers only)": 1, "world revision 2": 1}
+    write_summary(tmp_path)
+    assert "more than one world revision" in (tmp_path / "summary.md").read_text()

@@ -61,7 +61,7 @@ class WorldConfig:
 
 #: the revision of what the world does on a route (SUMO options, background behaviour): bumped with every
 #: change that changes a run, so that a resumed batch runs again the records of an older world.
-#: 2: background vehicles brake for the ego's box on their path (yielding.py)
+#: 2: background vehicles brake for the ego's box on their path, pedestrians stop before it (yielding.py)
 WORLD_REVISION = 2
 
 

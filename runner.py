@@ -251,6 +251,10 @@ def cmd_paper(args) -> int:
     from fusionassurance.evaluation import batch
     from fusionassurance.evaluation.paper import paper_rows, run_paper
 
+    reuse = [Path(d) for d in args.reuse.split(",") if d] if args.reuse else []
+    for d in reuse:
+        if not (d / "records").is_dir():
+            raise ConfigError("--reuse", None, f"{d} is not a batch folder (it has no records/)")
     specs = _specs(args)
     rows = paper_rows(list(available()))
     agents = batch.agent_list(args.rows) if args.rows else rows["run"]
@@ -260,7 +264,7 @@ def cmd_paper(args) -> int:
     out = Path(args.out) if args.out else RESULTS_DIR / "paper"
     print(f"paper: {len(specs)} route(s) x {args.seeds} seed(s) x {len(agents)} rows ({', '.join(agents)}) -> {out}",
           flush=True)
-    run_paper(specs, agents, args.seeds, out, workers=args.workers, resume=not args.overwrite)
+    run_paper(specs, agents, args.seeds, out, workers=args.workers, resume=not args.overwrite, reuse=reuse)
     print((out / "paper.md").read_text())
     return 0
 
@@ -384,6 +388,9 @@ def parser() -> argparse.ArgumentParser:
                                                  "the network ablations, the oracle agents and the expert)")
     sp.add_argument("--workers", type=int, default=1)
     sp.add_argument("--out", default=None, help="folder (default results/paper): records, traces, paper.md/json")
+    sp.add_argument("--reuse", default=None,
+                    help="DIR[,DIR...]: batch folders (e.g. results/network,results/expert) whose records of the same "
+                         "agent configuration, seed and world revision are adopted instead of driven again")
     sp.add_argument("--overwrite", action="store_true", help="rerun finished routes (default: resume)")
     sp.set_defaults(func=cmd_paper)
 

@@ -271,3 +271,11 @@ def test_bench_sim_json(cli):
     assert res["real_time_factor"] > 0
     assert set(res["split_s"]) == {"sumo", "observation", "agent", "scoring", "setup_and_other"}
     assert sum(res["split_share"].values()) <= 1.0
+
+
+def test_paper_reuse_of_a_folder_without_records_is_one_error(cli, tmp_path):
+    proc = cli("paper", "--routes", "town01_01", "--seeds", "1", "--reuse", tmp_path / "nowhere",
+               "--out", tmp_path / "paper")
+    assert proc.returncode == 2
+    assert proc.stderr.strip() == f"error: --reuse: {tmp_path / 'nowhere'} is not a batch folder (it has no records/)"
+    assert not (tmp_path / "paper").exists()

@@ -197,6 +197,47 @@ def to_run(tasks: list[Task], overwrite: bool = False, progress: Callable[[str],
     return todo
 
 
+def adopt(tasks: list[Task], sources: Iterable[Path], progress: Callable[[str], None] | None = None) -> dict:
+    """Copy into the batch the finished records of other batch folders that
+    are exactly these tasks' records: same route, agent, seed, density, agent
+    configuration hash (checkpoint and settings) and world revision, as a
+    resume would accept them (``finished``). The copy is the file as it was
+    written, plus ``adopted_from`` (the folder it came from); its trace comes
+    along when the source has it. Tasks that already have a finished record
+    are left alone. Returns {source folder: records adopted}."""
+    import shutil
+
+    sources = [Path(s) for s in sources]
+    for s in sources:
+        if not (s / "records").is_dir():
+            raise FileNotFoundError(f"{s}: no records/ folder to adopt records from")
+    if not tasks or not sources:
+        return {}
+    hashes = dict(zip(map(id, tasks), agent_config_hashes(tasks)))
+    pending = [t for t in tasks if not finished(t, hashes[id(t)])]
+    adopted: dict[str, int] = {}
+    for t in pending:
+        name = Path(t.record_path).name
+        for src in sources:
+            cand = src / "records" / name
+            if not finished(replace(t, record_path=str(cand)), hashes[id(t)]):
+                continue
+            rec = json.loads(cand.read_text())
+            rec["adopted_from"] = str(src)
+            if t.trace_path:
+                trace = src / "traces" / Path(t.trace_path).name
+                if trace.is_file():
+                    Path(t.trace_path).parent.mkdir(parents=True, exist_ok=True)
+                    shutil.copyfile(trace, t.trace_path)
+            write_json_atomic(Path(t.record_path), rec)
+            adopted[str(src)] = adopted.get(str(src), 0) + 1
+            break
+    if progress is not None:
+        for src, n in adopted.items():
+            progress(f"adopted {n} finished record(s) of the same agent configuration and world from {src}")
+    return adopted
+
+
 def _line(task: Task, rec: dict, wall_s: float) -> str:
     n_inf = len(rec.get("infractions") or [])
     return (f"{task.label}: {rec.get('status')} RC {rec.get('route_completion', 0.0):.1f}% "

@@ -10,7 +10,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from .batch import plan_tasks, run_local
+from .batch import adopt, plan_tasks, run_local
 from .records import read_records, write_json_atomic
 from .summary import build_summary
 
@@ -80,9 +80,14 @@ def paper_rows(registered: list[str], check=_check) -> dict:
 
 
 def run_paper(specs: list, agents: list[str], seeds: int, out: Path, workers: int = 1, resume: bool = True,
-              progress=None) -> dict:
+              progress=None, reuse: list | tuple = ()) -> dict:
+    """``reuse``: other batch folders whose records of exactly these tasks
+    (same agent configuration, seed and world revision) are adopted instead of
+    driven again (``batch.adopt``); paper.md says how many came from where."""
     out = Path(out)
     tasks = plan_tasks(specs, agents, seeds, None, out, traces=True)
+    if resume and reuse:
+        adopt(tasks, reuse, progress=progress or print)
     run_local(tasks, workers, overwrite=not resume, progress=progress)
     return write_paper(out, agents, [s.id for s in specs], seeds)
 
@@ -133,12 +138,21 @@ def write_paper(out: Path, agents: list[str], route_ids: list[str], seeds: int) 
     for r in t3:
         r[1:4] = ["", "", ""]
     n_routes, n_runs = len(route_ids), len(records)
+    sources: dict[str, int] = {}
+    for r in records:
+        if r.get("adopted_from"):
+            sources[r["adopted_from"]] = sources.get(r["adopted_from"], 0) + 1
+    worlds = sorted({json.dumps(r.get("world"), sort_keys=True) for r in records})
     md = [f"# The paper's tables in this testbed", "",
           f"{n_routes} route(s) x {seeds} seed(s) (seed + 1000 k), the same traffic seeds for every row; "
           f"{n_runs} route runs. Ours: plain means over route x seed, ± the spread over seeds (std of the per-seed "
           "means). The paper's numbers are CARLA 0.9.10 on its 42 routes (shared/reference/scoring.md); ours are "
           "SUMO on this testbed's 42 routes (or the subset named here), so they compare in kind, not digit for digit.",
           "", f"Routes: {', '.join(route_ids)}", "",
+          "World: " + "; ".join(worlds) + (" (**mixed revisions**)" if len(worlds) > 1 else ""), "",
+          *([f"Driven for this folder: {n_runs - sum(sources.values())} route runs; adopted unchanged from other batch "
+             "folders (same agent configuration hash, seed and world revision, as `--resume` accepts them): "
+             + ", ".join(f"{n} from `{src}`" for src, n in sources.items()), ""] if sources else []),
           "## Table I: comparison with the state of the art", "", _md_table(t1), "",
           "## Table II: ablation of the network structure and the safety controller", "", _md_table(t2), "",
           "## Rows of this testbed beyond the paper's", "",
@@ -146,7 +160,7 @@ def write_paper(out: Path, agents: list[str], route_ids: list[str], seeds: int) 
           "output), and any registered network ablation not in the paper's tables.", "", _md_table(t3), ""]
     if rows["missing"]:
         md += ["## Rows not fielded", ""] + [f"- {k}: {v}" for k, v in rows["missing"].items()] + [""]
-    data = {"routes": route_ids, "seeds": seeds, "agents": agents, "missing": rows["missing"],
+    data = {"routes": route_ids, "seeds": seeds, "agents": agents, "missing": rows["missing"], "adopted": sources,
             "table_i": t1, "table_ii": t2, "testbed_rows": t3, "header": HEADER, "summary": summary}
     write_json_atomic(out / "paper.json", json.loads(json.dumps(data, default=str)))
     (out / "paper.md").write_text("\n".join(md))

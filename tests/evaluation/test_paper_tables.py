@@ -47,3 +47,29 @@ def test_paper_tables_on_one_short_route_two_seeds(tmp_path):
     seeds = {(json.loads(p.read_text())["agent"], json.loads(p.read_text())["seed"]) for p in recs}
     assert seeds == {(a, s) for a in ("expert", "oracle-mpc-pf") for s in (4, 1004)}
     assert json.loads((tmp_path / "paper.json").read_text())["seeds"] == 2
+
+
+def test_paper_adopts_identical_records_of_another_batch_and_says_so(tmp_path):
+    from fusionassurance.evaluation.batch import adopt, plan_tasks, run_local
+
+    spec = parse_route({"id": "paper_a", "town": "town01", "via_edges": ["sw_s"], "density": 0.5, "seed": 6,
+                        "arrival_margin_m": 150.0}, "paper_a.toml")
+    src = tmp_path / "network"
+    run_local(plan_tasks([spec], "expert", 1, None, src), workers=1, progress=lambda line: None)
+    made = json.loads(next((src / "records").glob("*.json")).read_text())
+    out = tmp_path / "paper"
+    data = run_paper([spec], ["expert"], 1, out, reuse=[src], progress=lambda line: None)
+    rec = json.loads(next((out / "records").glob("*.json")).read_text())
+    assert rec.pop("adopted_from") == str(src)
+    assert rec == made  # the record as it was written, not driven again
+    assert (out / "traces" / next((src / "traces").glob("*.parquet")).name).is_file()
+    assert data["adopted"] == {str(src): 1}
+    assert f"1 from `{src}`" in (out / "paper.md").read_text()
+
+    # a record of another world revision (or agent configuration) is not adopted
+    other = tmp_path / "other"
+    stale = dict(made, world={"revision": 1})
+    (other / "records").mkdir(parents=True)
+    (other / "records" / next((src / "records").glob("*.json")).name).write_text(json.dumps(stale))
+    assert adopt(plan_tasks([spec], "expert", 1, None, tmp_path / "fresh"), [other]) == {}
+    assert not (tmp_path / "fresh" / "records").exists()

@@ -10,7 +10,11 @@ InterFuser):
   planned speed (TransFuser/InterFuser convention);
 - ``bev``: a 20 x 20 x 7 BEV obstacle map, 1 m cells covering x in [-2, 18) m
   (2 m behind, 18 m ahead) and y in [-10, 10) m, channels ``BevChannel``;
-- ``p_red_light``, ``p_stop_sign``, ``p_junction`` (P(on road) = 1 - P(junction)).
+- ``p_red_light``, ``p_stop_sign``, ``p_junction`` (P(on road) = 1 - P(junction));
+- optionally ``path_m``: (10, 2) points of the path ahead, ego frame, ``PATH_SPACING_M``
+  = 2 m apart along it, whatever the speed (a network with a path head,
+  TransFuser++'s idea); a controller that has it follows its shape and takes
+  only the speed from the waypoints.
 
 Frames (one place for the transforms, ``map_to_ego`` / ``ego_to_map``):
 the ego frame has its origin at the ego's measured position (the centre of
@@ -31,6 +35,10 @@ WAYPOINT_COUNT = 10
 """number of predicted waypoints"""
 WAYPOINT_DT_S = 0.5
 """time between consecutive waypoints [s] (waypoint k at 0.5 (k + 1) s)"""
+PATH_COUNT = 10
+"""number of path points of a path head"""
+PATH_SPACING_M = 2.0
+"""arc length between consecutive path points [m] (point k at 2 (k + 1) m along the path)"""
 
 BEV_CELLS_X = 20
 """rows: cells along the ego's x (forward) axis"""
@@ -237,6 +245,26 @@ def waypoints_along_path(path_ego_m: np.ndarray, speeds_mps: Sequence[float] | f
     return np.stack([np.interp(s_wp, s, path[:, 0]), np.interp(s_wp, s, path[:, 1])], axis=1)
 
 
+def path_points(path_ego_m: np.ndarray, count: int = PATH_COUNT,
+                spacing_m: float = PATH_SPACING_M) -> tuple[np.ndarray, np.ndarray]:
+    """A driven path (ego frame, starting at or near the ego; repeated points,
+    where the ego stood, are fine) resampled at arc lengths spacing (k + 1):
+    (points (count, 2), valid (count,) bool). Points past the path's end
+    repeat its last point and are not valid (a label that is not known)."""
+    path = np.asarray(path_ego_m, dtype=np.float64).reshape(-1, 2)
+    path = path[np.isfinite(path).all(axis=1)]
+    if len(path) == 0:
+        return np.zeros((count, 2)), np.zeros(count, dtype=bool)
+    path = np.vstack([np.zeros((1, 2)), path]) if np.hypot(*path[0]) > 1e-6 else path
+    seg = np.hypot(*np.diff(path, axis=0).T)
+    keep = np.concatenate([[True], seg > 1e-6])  # np.interp needs strictly increasing arc lengths
+    path = path[keep]
+    s = np.concatenate([[0.0], np.cumsum(seg[seg > 1e-6])])
+    s_k = spacing_m * np.arange(1, count + 1)
+    pts = np.stack([np.interp(s_k, s, path[:, 0]), np.interp(s_k, s, path[:, 1])], axis=1)
+    return pts, s_k <= s[-1] + 1e-9
+
+
 # ---------------------------------------------------------------- the output
 @dataclass
 class PlannerOutput:
@@ -254,9 +282,14 @@ class PlannerOutput:
     """P(the ego is at / in a junction)"""
     waypoint_dt_s: float = WAYPOINT_DT_S
     """time between waypoints [s]"""
+    path_m: np.ndarray | None = None
+    """(10, 2) points of the path ahead, ego frame [m], ``PATH_SPACING_M`` apart along it
+    (a network with a path head); None: the path is the waypoints'"""
 
     def __post_init__(self) -> None:
         self.waypoints_m = np.asarray(self.waypoints_m, dtype=np.float64).reshape(-1, 2)
+        if self.path_m is not None:
+            self.path_m = np.asarray(self.path_m, dtype=np.float64).reshape(-1, 2)
         self.bev = np.asarray(self.bev, dtype=np.float32)
         if self.bev.shape != (BEV_CELLS_X, BEV_CELLS_Y, BEV_CHANNELS):
             raise ValueError(f"bev must be {(BEV_CELLS_X, BEV_CELLS_Y, BEV_CHANNELS)}, got {self.bev.shape}")

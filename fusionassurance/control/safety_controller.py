@@ -301,14 +301,17 @@ class MpcController(Controller):
                        and abs(o.y - lane) < 0.5 * pf.pass_lane_offset_m + 0.5 * o.width for o in obstacles_ego)
             if not busy:
                 standing_front = hit[0]
-        # 3. reference trajectory: spline through the waypoints (eq. (5)'s x_ref,k)
-        path = np.vstack([np.zeros((1, 2)), waypoints_map])
-        spline = PathSpline(path)
+        # 3. reference trajectory: spline through the waypoints (eq. (5)'s x_ref,k); with a
+        #    path head, through its path points, at the waypoints' speeds
+        wp_spline = PathSpline(np.vstack([np.zeros((1, 2)), waypoints_map]))
+        spline = wp_spline
+        if plan.path_m is not None and np.isfinite(plan.path_m).all() and len(plan.path_m):
+            spline = PathSpline(np.vstack([np.zeros((1, 2)), ego_to_map(plan.path_m, pose) - origin]))
         t_k = np.arange(n + 1) * h_dt
         planned = plan.planned_speeds_mps()
         idx = np.minimum((t_k / plan.waypoint_dt_s).astype(int), len(planned) - 1)
         v_plan = np.minimum(planned[idx], cfg.reference.target_speed_mps)
-        if spline.length_m < cfg.reference.min_path_length_m:
+        if wp_spline.length_m < cfg.reference.min_path_length_m:
             v_plan[:] = 0.0
         if red or stop_brake:
             v_plan[:] = 0.0

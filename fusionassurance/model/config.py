@@ -67,6 +67,11 @@ class ModelConfig:
     """feed the measured ego speed to the ego token and the waypoint GRU; false: the
     network sees only the sensors and the goal point (TransFuser's choice; a cure for
     the inertia problem, where a network that stands predicts that it keeps standing)"""
+    path_head: bool = False
+    """also predict the path ahead: 10 points 2 m apart along it (TransFuser++'s checkpoints), from the
+    waypoint queries through a second GRU; its shape does not depend on how fast the ego goes, which the
+    time-spaced waypoints of a network without the speed input can only guess (the MPC then follows the
+    path and takes only the speed from the waypoints)"""
     image_height_px: int = 120
     image_width_px: int = 160
     cameras: int = 3
@@ -90,6 +95,8 @@ class TrainConfig:
     """weight of the BEV map losses (focal + regression on positives)"""
     traffic_weight: float = 0.5
     """weight of the light / stop / junction BCE losses"""
+    path_weight: float = 1.0
+    """weight of the path L1 loss (a model with ``path_head``; labelled points only)"""
     focal_gamma: float = 2.0
     focal_alpha: float = 0.75
     """focal loss weight of positive cells (objects are rare in the 400 cells)"""

@@ -32,7 +32,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from ..planner_output import (BEV_CELL_M, BEV_CELLS_X, BEV_CELLS_Y, BEV_X_MIN_M, BEV_Y_MIN_M, WAYPOINT_COUNT,
+from ..planner_output import (BEV_CELL_M, BEV_CELLS_X, BEV_CELLS_Y, BEV_X_MIN_M, BEV_Y_MIN_M, PATH_COUNT, WAYPOINT_COUNT,
                               BevChannel, PlannerOutput)
 from .config import ModelConfig
 
@@ -344,6 +344,9 @@ class PlannerNet(nn.Module):
         self.traffic_head = nn.Sequential(nn.Linear(d, d), nn.ReLU(), nn.Linear(d, 2))  # red light, stop sign
         self.junction_head = nn.Linear(d, 1)
         self.waypoints = WaypointGru(d, cfg.gru_hidden)
+        # the path head reads the same decoded waypoint queries (no extra decoder cost): one point per query
+        assert PATH_COUNT == WAYPOINT_COUNT
+        self.path = WaypointGru(d, cfg.gru_hidden) if cfg.path_head else None
         # the BEV queries read the lidar grid at the map's cells (grid_sample coordinates)
         g = LidarGrid(cfg)
         bx, by = bev_cell_centres()
@@ -402,7 +405,9 @@ class PlannerNet(nn.Module):
         bev_raw = (self.bev_head(bev).view(n, self.bev_rows, self.bev_cols, blk, blk, BEV_RAW)
                    .permute(0, 1, 3, 2, 4, 5).reshape(n, BEV_CELLS_X, BEV_CELLS_Y, BEV_RAW))
         tl = self.traffic_head(traffic)
+        extra = {} if self.path is None else {"path": self.path(wq, batch["target_point"].float())}
         return {
+            **extra,
             "waypoints": self.waypoints(wq, batch["target_point"].float(), speed),
             "bev_logit": bev_raw[..., RawBev.LOGIT],
             "bev_reg": bev_regression(bev_raw),
@@ -446,8 +451,10 @@ def decode_outputs(pred: dict[str, torch.Tensor]) -> list[PlannerOutput]:
     red = torch.sigmoid(pred["red_light_logit"]).float().cpu().numpy()
     stop = torch.sigmoid(pred["stop_sign_logit"]).float().cpu().numpy()
     junc = torch.sigmoid(pred["junction_logit"]).float().cpu().numpy()
+    path = pred["path"].float().cpu().numpy() if "path" in pred else None
     return [PlannerOutput(waypoints_m=wp[i], bev=bev[i], p_red_light=float(red[i]), p_stop_sign=float(stop[i]),
-                          p_junction=float(junc[i])) for i in range(len(wp))]
+                          p_junction=float(junc[i]), path_m=None if path is None else path[i])
+            for i in range(len(wp))]
 
 
 # ------------------------------------------------------------------ batching

@@ -29,7 +29,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
-from ..planner_output import BEV_CHANNELS, BevChannel, WAYPOINT_COUNT
+from ..planner_output import BEV_CHANNELS, BevChannel, PATH_SPACING_M, Pose2D, WAYPOINT_COUNT, ego_to_map, map_to_ego, path_points
 from .collect import FRAME_ARRAYS, read_index
 from .config import ModelConfig, TrainConfig, load_config, model_config, to_dict, train_config
 from .network import PlannerNet, make_batch
@@ -57,11 +57,26 @@ class Shard:
         self.lidar = np.load(folder / "lidar.npy", mmap_mode="r")
         self.offsets = np.load(folder / "lidar_offsets.npy")
         self.frames = len(self.cameras)
+        # the path the expert drove (map frame): every frame's position, then the last frame's waypoints
+        pose = np.asarray(self.arrays["pose"], np.float64)
+        if self.frames:
+            last = Pose2D(*pose[-1])
+            self.driven = np.vstack([pose[:, :2], ego_to_map(np.asarray(self.arrays["waypoints_m"][-1]), last)])
+        else:
+            self.driven = np.zeros((0, 2))
+
+    def path_label(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """Frame k's path label (``planner_output.path_points`` of the path driven after it, ego frame):
+        (points (10, 2), valid (10,)); points past the end of the recording are not valid."""
+        pose = Pose2D(*np.asarray(self.arrays["pose"][k], np.float64))
+        return path_points(map_to_ego(self.driven[k + 1:], pose))
 
     def sample(self, k: int) -> dict:
         s = {key: np.array(a[k]) for key, a in self.arrays.items()}
         s["cameras"] = np.array(self.cameras[k])
         s["lidar"] = np.array(self.lidar[self.offsets[k]:self.offsets[k + 1]], np.float32)
+        path, valid = self.path_label(k)
+        s["path_m"], s["path_valid"] = path.astype(np.float32), valid
         return s
 
 
@@ -108,8 +123,9 @@ class Collate:
 
     def __call__(self, samples: list[dict]) -> tuple[dict, dict]:
         batch = make_batch(samples, self.max_points, self.rng)
-        targets = {k: torch.from_numpy(np.stack([np.asarray(s[k]) for s in samples]))
-                   for k in ("waypoints_m", "bev_objects", "red_light", "stop_sign", "junction", "light_state")}
+        keys = ["waypoints_m", "bev_objects", "red_light", "stop_sign", "junction", "light_state"]
+        keys += [k for k in ("path_m", "path_valid") if all(k in s for s in samples)]
+        targets = {k: torch.from_numpy(np.stack([np.asarray(s[k]) for s in samples])) for k in keys}
         return batch, targets
 
 
@@ -150,8 +166,15 @@ def losses(pred: dict, tgt: dict, cfg: TrainConfig) -> dict[str, torch.Tensor]:
     junc = F.binary_cross_entropy_with_logits(pred["junction_logit"], tgt["junction"].float())
     total = (cfg.waypoint_weight * wp + cfg.bev_weight * (bev_cls + bev_reg)
              + cfg.traffic_weight * (red + stop + junc))
-    return {"total": total, "waypoint_l1": wp, "bev_focal": bev_cls, "bev_reg_l1": bev_reg, "red_light_bce": red,
-            "stop_sign_bce": stop, "junction_bce": junc}
+    out = {"waypoint_l1": wp, "bev_focal": bev_cls, "bev_reg_l1": bev_reg, "red_light_bce": red,
+           "stop_sign_bce": stop, "junction_bce": junc}
+    if "path" in pred and "path_m" in tgt:
+        valid = tgt["path_valid"].bool()
+        path = (F.l1_loss(pred["path"][valid], tgt["path_m"].float()[valid]) if valid.any()
+                else pred["path"].sum() * 0.0)
+        total = total + cfg.path_weight * path
+        out["path_l1"] = path
+    return {"total": total, **out}
 
 
 # ------------------------------------------------------------------ metrics
@@ -164,6 +187,8 @@ class Metrics:
         self.l2 = np.zeros(WAYPOINT_COUNT)
         self.tp = self.fp = self.fn = 0
         self.correct = {"red_light": 0, "stop_sign": 0, "junction": 0}
+        self.path_err = np.zeros(WAYPOINT_COUNT)
+        self.path_n = np.zeros(WAYPOINT_COUNT)
         self.loss_sum: dict[str, float] = {}
         self.batches = 0
 
@@ -172,6 +197,11 @@ class Metrics:
         self.n += b
         err = torch.linalg.norm(pred["waypoints"].float().cpu() - tgt["waypoints_m"].float(), dim=-1)
         self.l2 += err.sum(0).numpy()
+        if "path" in pred and "path_m" in tgt:  # path points: L2 over the labelled ones
+            valid = tgt["path_valid"].bool()
+            perr = torch.linalg.norm(pred["path"].float().cpu() - tgt["path_m"].float(), dim=-1)
+            self.path_err += (perr * valid).sum(0).numpy()
+            self.path_n += valid.sum(0).numpy()
         # BEV detection: a predicted object cell is a hit when a labelled object lies within one cell of it
         prob = torch.sigmoid(pred["bev_logit"].float().cpu())
         det = prob > self.threshold
@@ -194,6 +224,11 @@ class Metrics:
         l2 = self.l2 / n
         out: dict[str, Any] = {f"wp_l2_{0.5 * (k + 1):.1f}s": float(l2[k]) for k in range(WAYPOINT_COUNT)}
         out["wp_l2_mean"] = float(l2.mean())
+        if self.path_n.any():
+            pe = self.path_err / np.maximum(self.path_n, 1)
+            for k in (0, 4, 9):
+                out[f"path_l2_{PATH_SPACING_M * (k + 1):.0f}m"] = float(pe[k])
+            out["path_l2_mean"] = float(self.path_err.sum() / self.path_n.sum())
         out["bev_precision"] = self.tp / (self.tp + self.fp) if self.tp + self.fp else float("nan")
         out["bev_recall"] = self.tp / (self.tp + self.fn) if self.tp + self.fn else float("nan")
         for k, c in self.correct.items():
@@ -359,7 +394,8 @@ def train(config: str | Path | dict | None, data_dir: str | Path, out_dir: str |
             save_checkpoint(out / "best.pt", model, tcfg, epoch, row)
         say(f"epoch {epoch}/{tcfg.epochs}: train loss {row['train_total']:.3f}"
             + (f", val loss {row['val_loss_total']:.3f}, wp L2 mean {row['val_wp_l2_mean']:.2f} m, "
-               f"BEV P/R {row['val_bev_precision']:.2f}/{row['val_bev_recall']:.2f}, "
+               + (f"path L2 mean {row['val_path_l2_mean']:.2f} m, " if "val_path_l2_mean" in row else "")
+               + f"BEV P/R {row['val_bev_precision']:.2f}/{row['val_bev_recall']:.2f}, "
                f"light acc {row['val_red_light_accuracy']:.2f}, junction acc {row['val_junction_accuracy']:.2f}"
                if val_loader is not None else "") + f" ({row['epoch_s']} s)")
         if tcfg.time_limit_s and time.perf_counter() - t0 > tcfg.time_limit_s:
@@ -380,7 +416,9 @@ def write_log_table(run_dir: str | Path) -> Path:
     cols = [("epoch", "epoch", "{:d}"), ("epoch_s", "time [s]", "{:.0f}"), ("train_total", "train loss", "{:.3f}"),
             ("val_loss_total", "val loss", "{:.3f}"), ("val_wp_l2_0.5s", "wp L2 0.5 s [m]", "{:.2f}"),
             ("val_wp_l2_1.0s", "1 s", "{:.2f}"), ("val_wp_l2_2.0s", "2 s", "{:.2f}"), ("val_wp_l2_5.0s", "5 s", "{:.2f}"),
-            ("val_wp_l2_mean", "mean", "{:.2f}"), ("val_bev_precision", "BEV precision", "{:.2f}"),
+            ("val_wp_l2_mean", "mean", "{:.2f}"), ("val_path_l2_2m", "path L2 2 m [m]", "{:.2f}"),
+            ("val_path_l2_10m", "10 m", "{:.2f}"), ("val_path_l2_20m", "20 m", "{:.2f}"),
+            ("val_bev_precision", "BEV precision", "{:.2f}"),
             ("val_bev_recall", "BEV recall", "{:.2f}"), ("val_red_light_accuracy", "red light acc", "{:.3f}"),
             ("val_stop_sign_accuracy", "stop sign acc", "{:.3f}"), ("val_junction_accuracy", "junction acc", "{:.3f}")]
     cols = [c for c in cols if rows and c[0] in rows[0]]

@@ -245,3 +245,24 @@ def test_pavement_pedestrian_does_not_slow_the_ego_but_a_crossing_one_is_avoided
                              actors=[ScriptedActor(22.0, -6.0, math.pi / 2, 0.5, 0.6, 1.2, "pedestrian")])
     r = run_closed_loop(MpcController(cfg), crossing, 8.0)
     assert not r.collided and r.min_gap_m > 1.0 and r.states[:, 3].min() < 5.0
+
+
+@pytest.mark.parametrize("preset", ["mpc", "mpc_pf"])
+def test_a_path_head_gives_the_shape_and_the_waypoints_the_speed(preset):
+    from fusionassurance.planner_output import PlannerOutput, waypoints_along_path
+
+    # waypoints straight ahead at 5 m/s; the path points bend left on a 15 m radius
+    s = 2.0 * np.arange(1, 11)
+    bend = np.stack([15.0 * np.sin(s / 15.0), 15.0 * (1.0 - np.cos(s / 15.0))], 1)
+    straight = waypoints_along_path(np.array([[0.0, 0.0], [40.0, 0.0]]), 5.0)
+    ego = EgoMeasurement(0.0, 0.0, 0.0, 5.0)
+    plain = make_controller(preset).step(PlannerOutput(straight), ego)
+    with_path = make_controller(preset).step(PlannerOutput(straight, path_m=bend), ego)
+    assert abs(plain.steer) < 0.01
+    assert with_path.steer > 0.05  # the shape comes from the path
+    assert abs(with_path.accel - plain.accel) < 0.5  # the speed from the waypoints
+    # standing waypoints stop the ego whatever the path says
+    standing = make_controller(preset)
+    for _ in range(5):
+        cmd = standing.step(PlannerOutput(np.zeros((10, 2)), path_m=bend), ego)
+    assert cmd.accel < -1.0

@@ -61,3 +61,24 @@ def test_waypoints_spacing_encodes_speed():
     assert wp[0, 0] == pytest.approx(3.0) and wp[-1, 0] == pytest.approx(30.0)
     with pytest.raises(ValueError):
         PlannerOutput(wp, bev=np.zeros((10, 10, 7)))
+
+
+def test_path_points_are_spaced_along_the_path_not_in_time():
+    from fusionassurance.planner_output import PATH_COUNT, path_points
+
+    # a path with a long stand (repeated points) and a left turn; points every 2 m along it
+    straight = np.stack([np.linspace(0.0, 10.0, 11), np.zeros(11)], 1)
+    stand = np.repeat(straight[-1:], 30, axis=0)
+    a = np.linspace(0.0, np.pi / 2, 40)
+    turn = np.stack([10.0 + 10.0 * np.sin(a), 10.0 * (1.0 - np.cos(a))], 1)
+    pts, valid = path_points(np.vstack([straight[1:], stand, turn]))
+    assert pts.shape == (PATH_COUNT, 2) and valid.all()  # 10 + 15.7 m long: 20 m are covered
+    np.testing.assert_allclose(pts[:5], np.stack([2.0 * np.arange(1, 6), np.zeros(5)], 1), atol=1e-9)
+    r = np.hypot(pts[5:, 0] - 10.0, pts[5:, 1] - 10.0)
+    np.testing.assert_allclose(r, 10.0, atol=0.01)  # on the arc (chords of 0.4 m)
+    seg = np.hypot(*np.diff(pts, axis=0).T)
+    assert np.all(seg <= 2.0 + 1e-9) and np.all(seg > 1.95)
+    short, ok = path_points(np.array([[5.0, 0.0]]))
+    assert ok.tolist() == [True, True] + [False] * 8  # a 5 m path labels the points at 2 and 4 m only
+    np.testing.assert_allclose(short[2:], [[5.0, 0.0]] * 8)
+    assert not path_points(np.zeros((0, 2)))[1].any()

@@ -119,3 +119,29 @@ def test_default_model_is_cpu_sized():
 
     n = parameter_count(PlannerNet(load_config()[0]))
     assert 2e5 < n < 5e6
+
+
+def test_path_head_outputs_and_loss(tiny_cfg, synthetic_batch):
+    """path_head = true: 10 path points per sample, in the PlannerOutput and in
+    the loss (labelled points only); false: neither."""
+    import dataclasses
+
+    from fusionassurance.model.config import TrainConfig
+    from fusionassurance.model.train import losses
+
+    batch, tgt = synthetic_batch(3)
+    assert "path_m" not in tgt  # synthetic frames carry no path label
+    off = PlannerNet(tiny_cfg).eval()
+    on = PlannerNet(dataclasses.replace(tiny_cfg, path_head=True)).eval()
+    with torch.no_grad():
+        a, b = off(batch), on(batch)
+    assert "path" not in a and b["path"].shape == (3, 10, 2)
+    assert decode_outputs(a)[0].path_m is None
+    np.testing.assert_allclose(decode_outputs(b)[1].path_m, b["path"][1].numpy(), atol=1e-6)
+    tgt = dict(tgt, path_m=torch.zeros(3, 10, 2), path_valid=torch.zeros(3, 10, dtype=torch.bool))
+    tgt["path_valid"][0, :4] = True
+    loss = losses(b, tgt, TrainConfig())
+    want = (b["path"][0, :4]).abs().mean()
+    assert torch.allclose(loss["path_l1"], want)
+    assert torch.allclose(loss["total"], losses(b, {k: v for k, v in tgt.items() if not k.startswith("path")},
+                                                TrainConfig())["total"] + want)

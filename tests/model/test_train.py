@@ -129,3 +129,40 @@ def test_focal_loss_weighs_each_object_cell_the_same_however_many_empty_cells_su
     assert large == pytest.approx(small, rel=0.05)
     empty = focal_loss(torch.full((2, 400), -6.0), torch.zeros((2, 400)), 2.0, 0.75)
     assert float(empty) < 1e-3  # no objects: the sum over cells divided by one
+
+
+def test_path_labels_follow_the_path_the_expert_drove(tiny_dataset):
+    from fusionassurance.model.collect import read_index
+    from fusionassurance.model.train import Shard
+    from fusionassurance.planner_output import Pose2D, ego_to_map
+
+    name = read_index(tiny_dataset)["shards"][0]["name"]
+    sh = Shard(tiny_dataset / name)
+    for k in range(sh.frames):
+        s = sh.sample(k)
+        path, valid = s["path_m"], s["path_valid"]
+        assert path.shape == (10, 2) and valid.dtype == bool
+        # every labelled point lies on the driven polyline (map frame), 2 m further along than the one before
+        pts = ego_to_map(path[valid].astype(np.float64), Pose2D(*s["pose"]))
+        seg_a, seg_b = sh.driven[:-1], sh.driven[1:]
+        for p in pts:
+            d = seg_b - seg_a
+            t = np.clip(np.einsum("ij,ij->i", p - seg_a, d) / np.maximum(np.einsum("ij,ij->i", d, d), 1e-12), 0, 1)
+            assert np.min(np.hypot(*(seg_a + t[:, None] * d - p).T)) < 1e-3
+        assert np.all(np.hypot(*np.diff(np.vstack([[0.0, 0.0], path[valid]]), axis=0).T) <= 2.0 + 1e-4)
+    # a frame's valid points reach as far as the recording goes (the last frame: its 5 s of waypoints)
+    last = sh.sample(sh.frames - 1)
+    reach = np.sum(np.hypot(*np.diff(np.vstack([[0.0, 0.0], last["waypoints_m"]]), axis=0).T))
+    assert int(last["path_valid"].sum()) == min(10, int(reach // 2.0 + 1e-6))
+
+
+def test_short_training_run_with_the_path_head(tiny_dataset, tmp_path, tiny_model_dict):
+    out = tmp_path / "run"
+    train({"model": {**tiny_model_dict, "path_head": True},
+           "train": {"epochs": 1, "batch_size": 4, "val_fraction": 0.5, "num_threads": 1, "device": "cpu"}},
+          tiny_dataset, out, progress=False)
+    row = json.loads((out / "log.jsonl").read_text().splitlines()[-1])
+    assert row["val_path_l2_mean"] >= 0.0 and math.isfinite(row["train_path_l1"])
+    model, meta = load_checkpoint(out / "best.pt")
+    assert meta["model_config"]["path_head"] is True and model.path is not None
+    assert "path L2 2 m" in (out / "log.md").read_text()

@@ -131,3 +131,18 @@ def aim_angle_normalised(waypoints_m: np.ndarray) -> float:
     positive to the left (ego frame)."""
     aim = 0.5 * (waypoints_m[0] + waypoints_m[1])
     return float(np.arctan2(aim[1], aim[0]) / (np.pi / 2))
+
+
+def aim_angle(plan: PlannerOutput, min_reach_m: float = 2.0) -> float:
+    """``aim_angle_normalised`` of the plan's waypoints; with a path head's
+    ``path_m``, of the point on that path as far along it as the waypoints'
+    aim point is from the ego (at least ``min_reach_m``): the path gives the
+    direction, the waypoints how far ahead to look (as before)."""
+    wp = plan.waypoints_m
+    if plan.path_m is None or not np.isfinite(plan.path_m).all() or len(plan.path_m) == 0:
+        return aim_angle_normalised(wp)
+    reach = max(min_reach_m, float(np.hypot(*(0.5 * (wp[0] + wp[1])))))
+    path = np.vstack([np.zeros((1, 2)), np.asarray(plan.path_m, dtype=np.float64)])
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
+    aim = np.array([np.interp(reach, s, path[:, 0]), np.interp(reach, s, path[:, 1])])
+    return float(np.arctan2(aim[1], aim[0]) / (np.pi / 2))

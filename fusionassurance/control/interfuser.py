@@ -17,7 +17,7 @@ import math
 import numpy as np
 
 from ..planner_output import Obstacle, PlannerOutput
-from .base import CONTROL_DT_S, Controller, Creeper, EgoMeasurement, WindowPid, aim_angle_normalised, \
+from .base import CONTROL_DT_S, Controller, Creeper, EgoMeasurement, WindowPid, aim_angle, \
     normalised_to_command
 from .command import Command
 from .config import InterfuserConfig
@@ -124,7 +124,7 @@ class InterfuserController(Controller):
             self.stop_retriggers_left -= 1
             self.in_stop_sign_effect = True
         # 2. steering: PID on the angle to the mean of waypoints 0 and 1
-        angle = aim_angle_normalised(plan.waypoints_m) if v >= 0.01 else 0.0
+        angle = aim_angle(plan) if v >= 0.01 else 0.0
         steer = float(np.clip(self.turn.step(angle), -1.0, 1.0))
         # 3. safe distances of the swept ego box against the predicted objects
         d = self.safe_distances(plan)

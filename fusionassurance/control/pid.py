@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..planner_output import PlannerOutput
-from .base import CONTROL_DT_S, Controller, Creeper, EgoMeasurement, WindowPid, aim_angle_normalised, \
+from .base import CONTROL_DT_S, Controller, Creeper, EgoMeasurement, WindowPid, aim_angle, \
     normalised_to_command
 from .command import Command
 from .config import PidConfig
@@ -48,7 +48,7 @@ class PidController(Controller):
         c, v = self.cfg, ego.speed
         wp = plan.waypoints_m
         # 1. lateral: PID on the angle to the aim point
-        steer = float(np.clip(self.turn.step(aim_angle_normalised(wp) if v > 0.01 else 0.0), -1.0, 1.0))
+        steer = float(np.clip(self.turn.step(aim_angle(plan) if v > 0.01 else 0.0), -1.0, 1.0))
         # 2. desired speed from the waypoint spacing
         i, j = c.speed_from_waypoints
         v_des = min(float(np.linalg.norm(wp[j] - wp[i])) / plan.waypoint_dt_s, c.max_speed_mps)

@@ -266,3 +266,21 @@ def test_a_path_head_gives_the_shape_and_the_waypoints_the_speed(preset):
     for _ in range(5):
         cmd = standing.step(PlannerOutput(np.zeros((10, 2)), path_m=bend), ego)
     assert cmd.accel < -1.0
+
+
+@pytest.mark.parametrize("preset", ["pid", "interfuser"])
+def test_the_aim_point_controllers_steer_along_a_path_head(preset):
+    from fusionassurance.control.base import aim_angle, aim_angle_normalised
+    from fusionassurance.planner_output import PlannerOutput, waypoints_along_path
+
+    s = 2.0 * np.arange(1, 11)
+    bend = np.stack([15.0 * np.sin(s / 15.0), 15.0 * (1.0 - np.cos(s / 15.0))], 1)
+    straight = waypoints_along_path(np.array([[0.0, 0.0], [40.0, 0.0]]), 5.0)
+    plan = PlannerOutput(straight, path_m=bend)
+    assert aim_angle(PlannerOutput(straight)) == aim_angle_normalised(straight) == 0.0
+    # the point 3.75 m along the bend (the waypoints' aim is 3.75 m ahead; 2 m chords), over 90 degrees
+    a = 3.75 / 15.0
+    assert aim_angle(plan) == pytest.approx(np.arctan2(1.0 - np.cos(a), np.sin(a)) / (np.pi / 2), abs=4e-3)
+    ego = EgoMeasurement(0.0, 0.0, 0.0, 5.0)
+    assert make_controller(preset).step(plan, ego).steer > 0.01 > abs(make_controller(preset).step(
+        PlannerOutput(straight), ego).steer)

@@ -21,7 +21,7 @@ from typing import Callable, Iterable
 from ..world.route import RouteSpec
 from ..world.town import net_name
 from ..world.simulation import world_signature
-from .episode import RECORD_VERSION, run_episode, setup_route
+from .episode import RECORD_VERSION, resume_key, run_episode, setup_route
 from .progress import Progress
 from .records import read_records, record_name, software_versions, write_json_atomic
 from .scoring import FAILED, counts_by_type
@@ -145,7 +145,8 @@ def error_record(task: Task, error: str) -> dict:
 def finished(task: Task, config_hash: str | None = None) -> bool:
     """The task's record exists, is readable, is of this task (density,
     agent, seed and, when ``config_hash`` is given, the agent configuration:
-    checkpoint, controller settings, and the world revision) and did not fail: a resumed batch skips it."""
+    checkpoint content, controller settings (``episode.resume_key``, which
+    ``agent_config_hashes`` gives), and the world revision) and did not fail: a resumed batch skips it."""
     p = Path(task.record_path)
     if not p.is_file():
         return False
@@ -154,24 +155,25 @@ def finished(task: Task, config_hash: str | None = None) -> bool:
     except (OSError, ValueError):
         return False
     want_density = task.spec.density if task.density is None else task.density
+    key = resume_key(rec["agent_config"]) if isinstance(rec.get("agent_config"), dict) else rec.get("agent_config_hash")
     return (rec.get("status") not in (None, FAILED) and rec.get("agent") == task.agent
             and rec.get("seed") == task.seed and rec.get("density") == want_density
-            and (config_hash is None or (rec.get("agent_config_hash") == config_hash
-                                         and rec.get("world") == world_signature())))
+            and (config_hash is None or (key == config_hash and rec.get("world") == world_signature())))
 
 
 def agent_config_hashes(tasks: list[Task]) -> list[str]:
-    """The agent_config_hash each task's record would carry: one agent is
-    built per (agent, keyword arguments)."""
+    """The resume key (``episode.resume_key``: the agent configuration's hash
+    without the checkpoint's path) of each task's agent: one agent is built per
+    (agent, keyword arguments)."""
     from ..agents.registry import make_agent
-    from .episode import agent_config, config_hash
+    from .episode import agent_config
 
     by_agent: dict[str, str] = {}
     out = []
     for t in tasks:
         key = json.dumps([t.agent, t.agent_kwargs or {}], sort_keys=True, default=str)
         if key not in by_agent:
-            by_agent[key] = config_hash(agent_config(make_agent(t.agent, **(t.agent_kwargs or {})), t.agent_kwargs))
+            by_agent[key] = resume_key(agent_config(make_agent(t.agent, **(t.agent_kwargs or {})), t.agent_kwargs))
         out.append(by_agent[key])
     return out
 

@@ -110,6 +110,21 @@ def config_hash(cfg: dict) -> str:
     return hashlib.sha256(json.dumps(cfg, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
+def resume_key(cfg: dict) -> str:
+    """What a resumed batch compares to keep a record: the hash of the agent
+    configuration without where its checkpoint file lies (its path, absolute,
+    differs between clones; its content hash ``checkpoint_sha256`` stays), so a
+    fresh clone in any folder, or a candidate checkpoint copied to the shipped
+    path, keeps the records of the same weights and settings."""
+    from .records import json_safe
+
+    cfg = json_safe(json.loads(json.dumps(cfg, default=str)))  # as a record stores it (inf -> 'inf')
+    for part in ("config", "kwargs"):
+        if isinstance(cfg.get(part), dict):
+            cfg[part].pop("checkpoint", None)
+    return config_hash(cfg)
+
+
 def _scalar(v):
     if isinstance(v, (bool, np.bool_)):
         return float(v)

@@ -161,3 +161,17 @@ def test_ray_backend_runs_the_batch_with_crash_isolation(local_ray, tmp_path):
     assert [r["route_id"] for r in batch.run_ray(tasks, workers=2, progress=again.append)] == ["crash"]
     assert again[0] == "1 record(s) finished already; running 1"
     assert Path(tasks[0].record_path).read_text() == before
+
+
+def test_resume_key_ignores_where_the_checkpoint_lies_but_not_what_it_holds():
+    from fusionassurance.evaluation.episode import config_hash, resume_key
+
+    cfg = {"class": "x.NetworkAgent", "kwargs": {"checkpoint": "/a/clone/planner.pt"},
+           "config": {"checkpoint": "/a/clone/planner.pt", "checkpoint_sha256": "5322d9c4a9359881", "w": 1.0}}
+    moved = json.loads(json.dumps(cfg).replace("/a/clone/", "/elsewhere/"))
+    assert config_hash(cfg) != config_hash(moved) and resume_key(cfg) == resume_key(moved)
+    other = json.loads(json.dumps(cfg).replace("5322d9c4a9359881", "0000000000000000"))
+    assert resume_key(other) != resume_key(cfg)  # other weights
+    assert resume_key({**cfg, "config": {**cfg["config"], "w": 2.0}}) != resume_key(cfg)  # other settings
+    assert resume_key({"class": "x.Expert", "kwargs": {}, "config": {}}) == config_hash(
+        {"class": "x.Expert", "kwargs": {}, "config": {}})

@@ -58,6 +58,7 @@ def cmd_evaluate(args) -> int:
     from fusionassurance.evaluation.records import write_json_atomic
     from fusionassurance.evaluation.summary import write_summary
 
+    reuse = _reuse_dirs(args.reuse)
     specs = _specs(args)
     agents = batch.agent_list(args.agent)
     batch.validate(specs, agents, args.checkpoint)  # bad input stops here, before any simulation
@@ -80,6 +81,8 @@ def cmd_evaluate(args) -> int:
     started, t0 = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), time.monotonic()
     _log_run(out, {"event": "start", **{k: cfg[k] for k in ("command", "versions", "backend", "workers")},
                    "started_utc": started})
+    if reuse and not args.overwrite:
+        batch.adopt(tasks, reuse, progress=print)
     if args.backend == "ray":
         ran = batch.run_ray(tasks, args.workers, address=args.address, **run)
     else:
@@ -92,6 +95,15 @@ def cmd_evaluate(args) -> int:
                       for a, g in summary["agents"].items()}, indent=1))
     print(f"table: {out / 'summary.md'}")
     return 0 if batch.expected_complete(tasks) else 1
+
+
+def _reuse_dirs(value: str | None) -> list[Path]:
+    """``--reuse DIR[,DIR...]``: batch folders to adopt finished records from (``batch.adopt``)."""
+    dirs = [Path(d) for d in value.split(",") if d] if value else []
+    for d in dirs:
+        if not (d / "records").is_dir():
+            raise ConfigError("--reuse", None, f"{d} is not a batch folder (it has no records/)")
+    return dirs
 
 
 def _log_run(out: Path, entry: dict) -> None:
@@ -251,10 +263,7 @@ def cmd_paper(args) -> int:
     from fusionassurance.evaluation import batch
     from fusionassurance.evaluation.paper import paper_rows, run_paper
 
-    reuse = [Path(d) for d in args.reuse.split(",") if d] if args.reuse else []
-    for d in reuse:
-        if not (d / "records").is_dir():
-            raise ConfigError("--reuse", None, f"{d} is not a batch folder (it has no records/)")
+    reuse = _reuse_dirs(args.reuse)
     specs = _specs(args)
     rows = paper_rows(list(available()))
     agents = batch.agent_list(args.rows) if args.rows else rows["run"]
@@ -301,6 +310,9 @@ def parser() -> argparse.ArgumentParser:
     sp.add_argument("--out", default=None, help="batch directory (default results/AGENT[_AGENT...])")
     sp.add_argument("--workers", type=int, default=None,
                     help="simulations at once (default: the CPU count; with --backend ray: the cluster's CPUs)")
+    sp.add_argument("--reuse", default=None,
+                    help="DIR[,DIR...]: adopt the finished records of other batch folders made by the same agent "
+                         "configuration (checkpoint content, settings), seed, density and world instead of driving them")
     sp.add_argument("--resume", action="store_true",
                     help="continue a batch in DIR: finished records are kept, failed or missing ones rerun")
     sp.add_argument("--overwrite", action="store_true", help="rerun every route, replacing existing records")

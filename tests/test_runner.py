@@ -135,6 +135,23 @@ def test_evaluate_writes_summaries(batch_dir):
     assert f"town01_01 expert seed 1: {rec['status']}" in proc.stdout
 
 
+def test_evaluate_reuse_adopts_the_same_agents_records_instead_of_driving(batch_dir, cli, tmp_path):
+    src, _ = batch_dir
+    out = tmp_path / "again"
+    proc = cli("evaluate", "--agent", "expert", "--routes", "town01_01", "--out", out, "--density", "0.5",
+               "--workers", "1", "--reuse", src)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert f"adopted 1 finished record(s) of the same agent configuration and world from {src}" in proc.stdout
+    assert "record(s) finished already; running 0" in proc.stdout  # nothing was driven
+    name = "town01_01__expert__s1.json"
+    rec = json.loads((out / "records" / name).read_text())
+    assert rec.pop("adopted_from") == str(src) and rec == json.loads((src / "records" / name).read_text())
+    # another density is another task: nothing to adopt, so it is driven
+    other = cli("evaluate", "--agent", "expert", "--routes", "town01_01", "--out", tmp_path / "d0", "--density", "0",
+                "--workers", "1", "--reuse", src, "--no-traces", timeout=300)
+    assert other.returncode == 0 and "adopted" not in other.stdout
+
+
 def test_evaluate_resumes_only_when_asked(batch_dir, cli):
     out, _ = batch_dir
     rec_path = next((out / "records").glob("*.json"))

@@ -8,6 +8,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import traci.constants as tc
 
 from ..control.command import Command
 from ..control.vehicle_model import StateIndex as S
@@ -169,12 +170,12 @@ class World:
         return self.observe()
 
     def _subscribe(self) -> None:
-        s = self.sim
-        vvars = [s.VAR_POSITION, s.VAR_ANGLE, s.VAR_SPEED, s.VAR_LENGTH, s.VAR_WIDTH, s.VAR_HEIGHT,
-                 s.VAR_VEHICLECLASS, s.VAR_TYPE, s.VAR_LANE_ID]
-        s.vehicle.subscribeContext(EGO_ID, s.CMD_GET_VEHICLE_VARIABLE, self.cfg.sense_radius_m, vvars)
-        pvars = [s.VAR_POSITION, s.VAR_ANGLE, s.VAR_SPEED, s.VAR_LENGTH, s.VAR_WIDTH, s.VAR_HEIGHT, s.VAR_TYPE]
-        s.vehicle.subscribeContext(EGO_ID, s.CMD_GET_PERSON_VARIABLE, self.cfg.sense_radius_m, pvars)
+        s, c = self.sim, tc  # traci keeps its constants in traci.constants (libsumo at its top level too)
+        vvars = [c.VAR_POSITION, c.VAR_ANGLE, c.VAR_SPEED, c.VAR_LENGTH, c.VAR_WIDTH, c.VAR_HEIGHT,
+                 c.VAR_VEHICLECLASS, c.VAR_TYPE, c.VAR_LANE_ID]
+        s.vehicle.subscribeContext(EGO_ID, c.CMD_GET_VEHICLE_VARIABLE, self.cfg.sense_radius_m, vvars)
+        pvars = [c.VAR_POSITION, c.VAR_ANGLE, c.VAR_SPEED, c.VAR_LENGTH, c.VAR_WIDTH, c.VAR_HEIGHT, c.VAR_TYPE]
+        s.vehicle.subscribeContext(EGO_ID, c.CMD_GET_PERSON_VARIABLE, self.cfg.sense_radius_m, pvars)
 
     def close(self) -> None:
         if self._started:
@@ -257,13 +258,13 @@ class World:
             if aid == EGO_ID or aid in scripted_ids:
                 continue
             r = res[aid]
-            if s.VAR_POSITION not in r:
+            if tc.VAR_POSITION not in r:
                 continue  # announced but not yet on the network
-            (px, py) = r[s.VAR_POSITION]
-            if s.VAR_VEHICLECLASS in r:
-                length, width, height = r[s.VAR_LENGTH], r[s.VAR_WIDTH], r[s.VAR_HEIGHT]
-                cls = BICYCLE if r[s.VAR_VEHICLECLASS] == "bicycle" else VEHICLE
-                lane = r.get(s.VAR_LANE_ID, "")
+            (px, py) = r[tc.VAR_POSITION]
+            if tc.VAR_VEHICLECLASS in r:
+                length, width, height = r[tc.VAR_LENGTH], r[tc.VAR_WIDTH], r[tc.VAR_HEIGHT]
+                cls = BICYCLE if r[tc.VAR_VEHICLECLASS] == "bicycle" else VEHICLE
+                lane = r.get(tc.VAR_LANE_ID, "")
             else:  # a person: its size does not change, ask once
                 dims = self._person_dims.get(aid)
                 if dims is None:
@@ -271,8 +272,8 @@ class World:
                                                      s.person.getHeight(aid))
                 length, width, height = dims
                 cls, lane = PEDESTRIAN, ""
-            cx, cy, yaw = coupling.sumo_vehicle_to_centre(px, py, r[s.VAR_ANGLE], length)
-            out.append(Actor(aid, cls, cx, cy, yaw, length, width, height, r[s.VAR_SPEED], r[s.VAR_TYPE], lane))
+            cx, cy, yaw = coupling.sumo_vehicle_to_centre(px, py, r[tc.VAR_ANGLE], length)
+            out.append(Actor(aid, cls, cx, cy, yaw, length, width, height, r[tc.VAR_SPEED], r[tc.VAR_TYPE], lane))
         ex, ey = self.plant.box_centre()
         r2 = self.cfg.sense_radius_m ** 2
         out.extend(a for a in scripted if (a.x - ex) ** 2 + (a.y - ey) ** 2 <= r2)

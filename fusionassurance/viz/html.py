@@ -144,7 +144,8 @@ def replays_section(run_dir: Path, records: list[dict], page_dir: Path, max_fram
         stem = p.stem  # traces/ and replays/ are named like the record
         trace = run_dir / "traces" / f"{stem}.parquet"
         gif = run_dir / "replays" / f"{stem}.gif"
-        if trace.is_file() and (rebuild or not gif.is_file()):
+        # a replay older than its trace (the route was driven again) is drawn again
+        if trace.is_file() and (rebuild or not gif.is_file() or gif.stat().st_mtime < trace.stat().st_mtime):
             town = r.get("town")
             if town not in nets:
                 nets[town] = _network_for(r)

@@ -68,3 +68,22 @@ def test_html_report_of_a_case_folder_shows_its_replays(run_dir):
     assert len(re.findall(r'class="replay-gif"', dom)) == 1 and "MPC+PF" in dom
     loaded = int(re.search(r'data-images-loaded="(\d+)"', dom).group(1))
     assert loaded == int(re.search(r'data-images="(\d+)"', dom).group(1)) >= 3
+
+
+def test_a_replay_is_drawn_again_when_its_route_was_driven_again(run_dir):
+    import time
+
+    from fusionassurance.viz.html import replays_section
+
+    out, _ = run_dir
+    stem = sorted((out / "records").glob("*.json"))[0].stem
+    replays_section(out, [], out)
+    gif, trace = out / "replays" / f"{stem}.gif", out / "traces" / f"{stem}.parquet"
+    t = time.time()
+    os.utime(trace, (t - 100, t - 100))
+    os.utime(gif, (t - 50, t - 50))
+    replays_section(out, [], out)
+    assert gif.stat().st_mtime == pytest.approx(t - 50)  # newer than its trace: kept
+    os.utime(trace, (t - 10, t - 10))  # the route was driven again
+    replays_section(out, [], out)
+    assert gif.stat().st_mtime >= t - 1  # drawn anew

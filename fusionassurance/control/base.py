@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..planner_output import PlannerOutput, Pose2D
+from ..planner_output import PlannerOutput, Pose2D, path_points
 from .command import Command
 from .config import CreepConfig, NormalisedCommandMap, PidGains
 from .vehicle_model import VehicleParams
@@ -142,7 +142,5 @@ def aim_angle(plan: PlannerOutput, min_reach_m: float = 2.0) -> float:
     if plan.path_m is None or not np.isfinite(plan.path_m).all() or len(plan.path_m) == 0:
         return aim_angle_normalised(wp)
     reach = max(min_reach_m, float(np.hypot(*(0.5 * (wp[0] + wp[1])))))
-    path = np.vstack([np.zeros((1, 2)), np.asarray(plan.path_m, dtype=np.float64)])
-    s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(path, axis=0).T))])
-    aim = np.array([np.interp(reach, s, path[:, 0]), np.interp(reach, s, path[:, 1])])
+    aim = path_points(plan.path_m, count=1, spacing_m=reach)[0][0]  # the point `reach` along the path
     return float(np.arctan2(aim[1], aim[0]) / (np.pi / 2))

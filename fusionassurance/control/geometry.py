@@ -27,43 +27,63 @@ def boxes_overlap(a: np.ndarray, b: np.ndarray) -> bool:
     return True
 
 
-def _clip(subject: list[np.ndarray], a: np.ndarray, b: np.ndarray) -> list[np.ndarray]:
-    """Sutherland-Hodgman: keep the part of ``subject`` left of edge a->b."""
-    def inside(p: np.ndarray) -> bool:
-        return (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]) >= 0.0
-
-    out: list[np.ndarray] = []
-    for i, cur in enumerate(subject):
-        prev = subject[i - 1]
-        cin, pin = inside(cur), inside(prev)
-        if cin != pin:
-            d1, d2 = cur - prev, b - a
-            den = d1[0] * d2[1] - d1[1] * d2[0]
-            if abs(den) > 1e-12:
-                t = ((a[0] - prev[0]) * d2[1] - (a[1] - prev[1]) * d2[0]) / den
-                out.append(prev + t * d1)
-        if cin:
-            out.append(cur)
-    return out
-
-
-def polygon_area(poly: np.ndarray | list) -> float:
-    p = np.asarray(poly)
-    if len(p) < 3:
+def convex_overlap_area(a, b) -> float:
+    """Area [m^2] of the intersection of two convex counter-clockwise
+    polygons given as sequences of (x, y): Sutherland-Hodgman on plain floats
+    (a tenth of the cost of the numpy version on quads), no overlap test first."""
+    poly = [(float(x), float(y)) for x, y in a]
+    clip = [(float(x), float(y)) for x, y in b]
+    n = len(clip)
+    for i in range(n):
+        ax, ay = clip[i]
+        bx, by = clip[(i + 1) % n]
+        ex, ey = bx - ax, by - ay
+        out = []
+        px, py = poly[-1]
+        pin = ex * (py - ay) - ey * (px - ax) >= 0.0
+        for cx, cy in poly:
+            cin = ex * (cy - ay) - ey * (cx - ax) >= 0.0
+            if cin != pin:
+                dx, dy = cx - px, cy - py
+                den = dx * ey - dy * ex
+                if abs(den) > 1e-12:
+                    t = ((ax - px) * ey - (ay - py) * ex) / den
+                    out.append((px + t * dx, py + t * dy))
+            if cin:
+                out.append((cx, cy))
+            px, py, pin = cx, cy, cin
+        poly = out
+        if not poly:
+            return 0.0
+    if len(poly) < 3:
         return 0.0
-    return 0.5 * abs(float(np.dot(p[:, 0], np.roll(p[:, 1], -1)) - np.dot(p[:, 1], np.roll(p[:, 0], -1))))
+    twice = 0.0
+    qx, qy = poly[-1]
+    for x, y in poly:
+        twice += qx * y - qy * x
+        qx, qy = x, y
+    return 0.5 * abs(twice)
+
+
+def quads_overlap(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``boxes_overlap`` for many pairs at once: (P, 4, 2) and (P, 4, 2)
+    corners -> (P,) bool (separating-axis test on every edge normal)."""
+    a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
+    ok = np.ones(len(a), dtype=bool)
+    for poly in (a, b):
+        edges = np.roll(poly, -1, axis=1) - poly
+        axes = np.stack([-edges[..., 1], edges[..., 0]], axis=-1)  # (P, 4 axes, 2)
+        pa = np.einsum("pcd,pad->pac", a, axes)  # (P, 4 axes, 4 corners)
+        pb = np.einsum("pcd,pad->pac", b, axes)
+        ok &= ~((pa.max(-1) < pb.min(-1)) | (pb.max(-1) < pa.min(-1))).any(-1)
+    return ok
 
 
 def overlap_area(a: np.ndarray, b: np.ndarray) -> float:
     """Area [m^2] of the intersection of two convex counter-clockwise quads."""
     if not boxes_overlap(a, b):
         return 0.0
-    poly = [p for p in a]
-    for i in range(len(b)):
-        poly = _clip(poly, b[i], b[(i + 1) % len(b)])
-        if not poly:
-            return 0.0
-    return polygon_area(poly)
+    return convex_overlap_area(a, b)
 
 
 def box_gap(a: np.ndarray, b: np.ndarray) -> float:

@@ -21,7 +21,7 @@ from .base import CONTROL_DT_S, Controller, Creeper, EgoMeasurement, WindowPid, 
     normalised_to_command
 from .command import Command
 from .config import InterfuserConfig
-from .geometry import box_corners, overlap_area
+from .geometry import box_corners, convex_overlap_area, quads_overlap
 from .vehicle_model import VehicleParams
 
 
@@ -41,30 +41,50 @@ def sweep_points(waypoints_m: np.ndarray, step_m: float) -> np.ndarray:
     return np.array(out)
 
 
+def sweep_boxes(points: np.ndarray, half_extent_m: tuple[float, float]) -> np.ndarray:
+    """(N-2, 4, 2) corners of the swept ego box at each sweep position but
+    the last two, each facing the mean of the next two positions."""
+    hl, hw = half_extent_m
+    loc = points[:-2]
+    ori = 0.5 * (points[1:-1] + points[2:]) - loc
+    yaw = np.arctan2(ori[:, 1], ori[:, 0])
+    c, s = np.cos(yaw)[:, None], np.sin(yaw)[:, None]
+    lx, ly = np.array([hl, -hl, -hl, hl]), np.array([hw, hw, -hw, -hw])
+    return np.stack([loc[:, :1] + c * lx - s * ly, loc[:, 1:] + s * lx + c * ly], axis=-1)
+
+
 def max_safe_distance(points: np.ndarray, objects: list[Obstacle], half_extent_m: tuple[float, float],
                       ratio_threshold: float) -> float:
     """Distance from the ego to the farthest sweep position reached before
-    the swept box overlaps the objects by ``ratio_threshold`` of its area."""
+    the swept box overlaps the objects by ``ratio_threshold`` of its area.
+    The near test (bounding circles) and the separating-axis test run on all
+    positions x objects at once; overlap areas only for the pairs that touch,
+    position by position up to the first that is blocked."""
     if not objects:
         return float(np.linalg.norm(points[-3])) if len(points) >= 3 else 0.0
+    m = len(points) - 2
+    if m <= 0:
+        return 0.0
     hl, hw = half_extent_m
     box_area = 4.0 * hl * hw
     box_r = math.hypot(hl, hw)
+    loc = points[:m]
     obj_xy = np.array([[o.x, o.y] for o in objects])
     obj_r = np.array([0.5 * math.hypot(o.length, o.width) for o in objects])
-    obj_boxes = [box_corners(o.x, o.y, o.yaw, o.length, o.width) for o in objects]
-    safe = 0.0
-    for i in range(len(points) - 2):
-        loc = points[i]
-        ori = 0.5 * (points[i + 1] + points[i + 2]) - loc
-        near = np.nonzero(np.hypot(*(obj_xy - loc).T) < obj_r + box_r)[0]
-        if len(near):
-            ego_box = box_corners(loc[0], loc[1], math.atan2(ori[1], ori[0]), 2 * hl, 2 * hw)
-            overlap = sum(overlap_area(ego_box, obj_boxes[k]) for k in near)
+    obj_boxes = np.array([box_corners(o.x, o.y, o.yaw, o.length, o.width) for o in objects])
+    near = np.hypot(obj_xy[None, :, 0] - loc[:, None, 0], obj_xy[None, :, 1] - loc[:, None, 1]) < obj_r + box_r
+    ii, kk = np.nonzero(near)  # by position, then object
+    stop = m
+    if len(ii):
+        ego_boxes = sweep_boxes(points, half_extent_m)
+        touch = quads_overlap(ego_boxes[ii], obj_boxes[kk])
+        ii, kk = ii[touch], kk[touch]
+        for i in np.unique(ii):
+            overlap = sum(convex_overlap_area(ego_boxes[i], obj_boxes[k]) for k in kk[ii == i])
             if overlap / box_area >= ratio_threshold:
+                stop = int(i)
                 break
-        safe = max(safe, float(np.linalg.norm(loc)))
-    return safe
+    return float(np.linalg.norm(loc[:stop], axis=1).max()) if stop > 0 else 0.0
 
 
 class InterfuserController(Controller):

@@ -261,19 +261,24 @@ def cmd_stress(args) -> int:
 def cmd_paper(args) -> int:
     from fusionassurance.agents.registry import available
     from fusionassurance.evaluation import batch
-    from fusionassurance.evaluation.paper import paper_rows, run_paper
+    from fusionassurance.evaluation.paper import paper_rows, run_paper, write_paper
 
     reuse = _reuse_dirs(args.reuse)
     specs = _specs(args)
     rows = paper_rows(list(available()))
-    agents = batch.agent_list(args.rows) if args.rows else rows["run"]
-    batch.validate(specs, agents)
+    drive = batch.agent_list(args.rows) if args.rows else rows["run"]
+    agents = rows["run"] + [a for a in drive if a not in rows["run"]]
     for method, why in rows["missing"].items():
         print(f"row missing: {method}: {why}")
     out = Path(args.out) if args.out else RESULTS_DIR / "paper"
-    print(f"paper: {len(specs)} route(s) x {args.seeds} seed(s) x {len(agents)} rows ({', '.join(agents)}) -> {out}",
-          flush=True)
-    run_paper(specs, agents, args.seeds, out, workers=args.workers, resume=not args.overwrite, reuse=reuse)
+    if args.tables_only:
+        write_paper(out, agents, specs, args.seeds)
+    else:
+        batch.validate(specs, drive)
+        print(f"paper: {len(specs)} route(s) x {args.seeds} seed(s) x {len(drive)} rows ({', '.join(drive)}) -> {out}",
+              flush=True)
+        run_paper(specs, agents, args.seeds, out, workers=args.workers, resume=not args.overwrite, reuse=reuse,
+                  drive=drive)
     print((out / "paper.md").read_text())
     return 0
 
@@ -396,8 +401,11 @@ def parser() -> argparse.ArgumentParser:
     sp = sub.add_parser("paper", help="the paper's Tables I and II: every row the testbed fields, on the same seeds")
     route_args(sp)
     sp.add_argument("--seeds", type=int, default=3, help="repetitions per route (seed + 1000 k)")
-    sp.add_argument("--rows", default=None, help="only these agents (default: every registered row of the tables, "
-                                                 "the network ablations, the oracle agents and the expert)")
+    sp.add_argument("--rows", default=None, help="drive only these agents now (default: every registered row of the "
+                                                 "tables, the network ablations, the oracle agents and the expert); "
+                                                 "the tables show every row with the runs it has")
+    sp.add_argument("--tables-only", action="store_true",
+                    help="drive nothing: write paper.md/json from the records the folder has (rows marked partial)")
     sp.add_argument("--workers", type=int, default=1)
     sp.add_argument("--out", default=None, help="folder (default results/paper): records, traces, paper.md/json")
     sp.add_argument("--reuse", default=None,

@@ -10,7 +10,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
-from .batch import adopt, plan_tasks, run_local
+from .batch import adopt, plan_tasks, run_local, seeds_for
 from .records import read_records, write_json_atomic
 from .summary import build_summary
 
@@ -80,16 +80,21 @@ def paper_rows(registered: list[str], check=_check) -> dict:
 
 
 def run_paper(specs: list, agents: list[str], seeds: int, out: Path, workers: int = 1, resume: bool = True,
-              progress=None, reuse: list | tuple = ()) -> dict:
+              progress=None, reuse: list | tuple = (), drive: list[str] | None = None) -> dict:
     """``reuse``: other batch folders whose records of exactly these tasks
     (same agent configuration, seed and world revision) are adopted instead of
-    driven again (``batch.adopt``); paper.md says how many came from where."""
+    driven again (``batch.adopt``); paper.md says how many came from where.
+    ``drive``: the rows to drive in this call (default: all of ``agents``);
+    the tables always show every row of ``agents`` with the runs it has.
+    Tasks run seed by seed (every row's first seed before any second one), so
+    a run stopped half way leaves whole seeds to tabulate."""
     out = Path(out)
-    tasks = plan_tasks(specs, agents, seeds, None, out, traces=True)
+    tasks = plan_tasks(specs, agents if drive is None else drive, seeds, None, out, traces=True)
+    tasks.sort(key=lambda t: t.repetition)  # stable: row and route order within a seed
     if resume and reuse:
         adopt(tasks, reuse, progress=progress or print)
     run_local(tasks, workers, overwrite=not resume, progress=progress)
-    return write_paper(out, agents, [s.id for s in specs], seeds)
+    return write_paper(out, agents, specs, seeds)
 
 
 def _measured(groups: dict, agent: str | None) -> dict | None:
@@ -101,19 +106,25 @@ def _pm(mean, std, digits) -> str:
     return f"{mean:.{digits}f} ± {std:.{digits}f}"
 
 
-def _row(entry: dict, g: dict | None, missing: dict) -> list[str]:
+def _row(entry: dict, g: dict | None, missing: dict, expected: int) -> list[str]:
     paper = [f"{entry['rc']:.3f}", f"{entry['is']:.3f}", f"{entry['ds']:.3f}"]
     if g is None:
         why = missing.get(entry["method"], "not run in this batch")
-        return [entry["method"], *paper, f"— ({why})", "", "", "", ""]
+        return [entry["method"], *paper, f"— ({why})", "", "", "", "", f"0/{expected}"]
     outcomes = ", ".join(f"{k} {g['outcomes'].get(k, 0)}" for k in OUTCOMES if g["outcomes"].get(k, 0))
     coll = ", ".join(f"{k.split('_')[1]} {g['infractions'].get(k, 0)}" for k in COLLISIONS if g["infractions"].get(k, 0))
-    return [entry["method"], *paper, _pm(g["route_completion"], g["route_completion_std"], 2),
-            _pm(g["infraction_score"], g["infraction_score_std"], 3), _pm(g["driving_score"], g["driving_score_std"], 2),
-            outcomes, coll or "none"]
+    if g.get("repetitions", 1) >= 2:
+        scores = [_pm(g["route_completion"], g["route_completion_std"], 2),
+                  _pm(g["infraction_score"], g["infraction_score_std"], 3),
+                  _pm(g["driving_score"], g["driving_score_std"], 2)]
+    else:  # no spread over seeds to show with one seed
+        scores = [f"{g['route_completion']:.2f}", f"{g['infraction_score']:.3f}", f"{g['driving_score']:.2f}"]
+    runs = f"{g['n']}/{expected}" + ("" if g["n"] >= expected else " (partial)")
+    return [entry["method"], *paper, *scores, outcomes, coll or "none", runs]
 
 
-HEADER = ["method", "paper RC", "paper IS", "paper DS", "RC (ours)", "IS (ours)", "DS (ours)", "outcomes", "collisions"]
+HEADER = ["method", "paper RC", "paper IS", "paper DS", "RC (ours)", "IS (ours)", "DS (ours)", "outcomes", "collisions",
+          "runs"]
 
 
 def _md_table(rows: list[list[str]]) -> str:
@@ -122,19 +133,27 @@ def _md_table(rows: list[list[str]]) -> str:
     return "\n".join(out)
 
 
-def write_paper(out: Path, agents: list[str], route_ids: list[str], seeds: int) -> dict:
+def write_paper(out: Path, agents: list[str], specs: list, seeds: int) -> dict:
+    """paper.md / paper.json from the records in ``out`` of the planned runs
+    (``agents`` x ``specs`` x ``seeds``), however many of them exist: each row
+    says how many of its runs it has (``runs``), and a row with fewer is
+    marked partial."""
     from ..agents.registry import available
 
     out = Path(out)
-    records = [r for r in read_records(out) if r.get("agent") in agents and r.get("route_id") in route_ids]
+    route_ids = [s.id for s in specs]
+    planned = {(s.id, seed) for s in specs for seed in seeds_for(s, seeds)}
+    expected = len(planned)
+    records = [r for r in read_records(out)
+               if r.get("agent") in agents and (r.get("route_id"), r.get("seed")) in planned]
     summary = build_summary(records)
     groups = summary["agents"]
     rows = paper_rows(list(available()), check=lambda name: None if name in agents else _check(name))
-    t1 = [_row(e, _measured(groups, e["agent"]), rows["missing"]) for e in TABLE_I]
-    t2 = [_row(e, _measured(groups, e["agent"]), rows["missing"]) for e in TABLE_II]
+    t1 = [_row(e, _measured(groups, e["agent"]), rows["missing"], expected) for e in TABLE_I]
+    t2 = [_row(e, _measured(groups, e["agent"]), rows["missing"], expected) for e in TABLE_II]
     extra_agents = [a for a in agents if a not in {e["agent"] for e in TABLE_I + TABLE_II}]
-    t3 = [_row({"method": a, "rc": float("nan"), "is": float("nan"), "ds": float("nan")}, _measured(groups, a), {})
-          for a in extra_agents]
+    t3 = [_row({"method": a, "rc": float("nan"), "is": float("nan"), "ds": float("nan")}, _measured(groups, a), {},
+               expected) for a in extra_agents]
     for r in t3:
         r[1:4] = ["", "", ""]
     n_routes, n_runs = len(route_ids), len(records)
@@ -143,16 +162,20 @@ def write_paper(out: Path, agents: list[str], route_ids: list[str], seeds: int) 
         if r.get("adopted_from"):
             sources[r["adopted_from"]] = sources.get(r["adopted_from"], 0) + 1
     worlds = sorted({json.dumps(r.get("world"), sort_keys=True) for r in records})
+    partial = [a for a in agents if (groups.get(a) or {}).get("n", 0) < expected]  # rows run here, short of runs
     md = [f"# The paper's tables in this testbed", "",
           f"{n_routes} route(s) x {seeds} seed(s) (seed + 1000 k), the same traffic seeds for every row; "
           f"{n_runs} route runs. Ours: plain means over route x seed, ± the spread over seeds (std of the per-seed "
-          "means). The paper's numbers are CARLA 0.9.10 on its 42 routes (shared/reference/scoring.md); ours are "
+          "means; a row with one seed shows no spread). The paper's numbers are CARLA 0.9.10 on its 42 routes (shared/reference/scoring.md); ours are "
           "SUMO on this testbed's 42 routes (or the subset named here), so they compare in kind, not digit for digit.",
           "", f"Routes: {', '.join(route_ids)}", "",
           "World: " + "; ".join(worlds) + (" (**mixed revisions**)" if len(worlds) > 1 else ""), "",
           *([f"Driven for this folder: {n_runs - sum(sources.values())} route runs; adopted unchanged from other batch "
              "folders (same agent configuration hash, seed and world revision, as `--resume` accepts them): "
              + ", ".join(f"{n} from `{src}`" for src, n in sources.items()), ""] if sources else []),
+          *([f"**Partial.** {expected} runs are planned per row; {len(partial)} row(s) have fewer so far "
+             f"({', '.join(partial)}): their means are over the runs they have (column `runs`); the same command "
+             "resumes the rest, seed by seed.", ""] if partial else []),
           "## Table I: comparison with the state of the art", "", _md_table(t1), "",
           "## Table II: ablation of the network structure and the safety controller", "", _md_table(t2), "",
           "## Rows of this testbed beyond the paper's", "",
@@ -161,6 +184,7 @@ def write_paper(out: Path, agents: list[str], route_ids: list[str], seeds: int) 
     if rows["missing"]:
         md += ["## Rows not fielded", ""] + [f"- {k}: {v}" for k, v in rows["missing"].items()] + [""]
     data = {"routes": route_ids, "seeds": seeds, "agents": agents, "missing": rows["missing"], "adopted": sources,
+            "runs_per_row": expected, "partial_rows": partial, "complete": not partial,
             "table_i": t1, "table_ii": t2, "testbed_rows": t3, "header": HEADER, "summary": summary}
     write_json_atomic(out / "paper.json", json.loads(json.dumps(data, default=str)))
     (out / "paper.md").write_text("\n".join(md))

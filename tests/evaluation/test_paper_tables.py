@@ -73,3 +73,31 @@ def test_paper_adopts_identical_records_of_another_batch_and_says_so(tmp_path):
     (other / "records" / next((src / "records").glob("*.json")).name).write_text(json.dumps(stale))
     assert adopt(plan_tasks([spec], "expert", 1, None, tmp_path / "fresh"), [other]) == {}
     assert not (tmp_path / "fresh" / "records").exists()
+
+
+def test_paper_drives_seed_by_seed_and_marks_partial_rows(tmp_path, monkeypatch):
+    from fusionassurance.evaluation import paper
+
+    specs = [parse_route({"id": f"paper_{k}", "town": "town01", "via_edges": ["sw_s"], "density": 0.5, "seed": k,
+                          "arrival_margin_m": 150.0}, f"paper_{k}.toml") for k in (1, 2)]
+    order = []
+    monkeypatch.setattr(paper, "run_local", lambda tasks, *a, **k: order.extend(
+        (t.repetition, t.agent, t.spec.id) for t in tasks))
+    paper.run_paper(specs, ["expert", "oracle-mpc-pf"], 2, tmp_path / "order")
+    assert [o[0] for o in order] == [0] * 4 + [1] * 4  # every row's first seed before any second one
+    assert order[:4] == [(0, "expert", "paper_1"), (0, "expert", "paper_2"), (0, "oracle-mpc-pf", "paper_1"),
+                         (0, "oracle-mpc-pf", "paper_2")]
+    monkeypatch.undo()
+
+    # drive one row of two: the other is shown with no runs, and the tables say partial
+    data = run_paper(specs[:1], ["expert", "oracle-mpc-pf"], 2, tmp_path, drive=["expert"])
+    rows = {r[0]: r for r in data["testbed_rows"]}
+    assert rows["expert"][-1] == "2/2" and "±" in rows["expert"][6]
+    assert rows["oracle-mpc-pf"][-1] == "0/2" and rows["oracle-mpc-pf"][4].startswith("—")
+    assert data["partial_rows"] == ["oracle-mpc-pf"] and not data["complete"]
+    assert "**Partial.** 2 runs are planned per row; 1 row(s) have fewer" in (tmp_path / "paper.md").read_text()
+    # the tables of one seed take the first seed's records only: no spread, nothing partial for the expert
+    one = paper.write_paper(tmp_path, ["expert"], specs[:1], 1)
+    (expert,) = one["testbed_rows"]
+    assert expert[-1] == "1/1" and "±" not in expert[6] and one["complete"]
+    assert one["summary"]["agents"]["expert"]["n"] == 1

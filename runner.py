@@ -261,7 +261,7 @@ def cmd_stress(args) -> int:
 def cmd_paper(args) -> int:
     from fusionassurance.agents.registry import available
     from fusionassurance.evaluation import batch
-    from fusionassurance.evaluation.paper import paper_rows, run_paper, write_paper
+    from fusionassurance.evaluation.paper import paper_rows, run_paper
 
     reuse = _reuse_dirs(args.reuse)
     specs = _specs(args)
@@ -271,14 +271,12 @@ def cmd_paper(args) -> int:
     for method, why in rows["missing"].items():
         print(f"row missing: {method}: {why}")
     out = Path(args.out) if args.out else RESULTS_DIR / "paper"
-    if args.tables_only:
-        write_paper(out, agents, specs, args.seeds)
-    else:
+    if not args.tables_only:
         batch.validate(specs, drive)
         print(f"paper: {len(specs)} route(s) x {args.seeds} seed(s) x {len(drive)} rows ({', '.join(drive)}) -> {out}",
               flush=True)
-        run_paper(specs, agents, args.seeds, out, workers=args.workers, resume=not args.overwrite, reuse=reuse,
-                  drive=drive)
+    run_paper(specs, agents, args.seeds, out, workers=args.workers, resume=not args.overwrite, reuse=reuse,
+              drive=drive, tables_only=args.tables_only)
     print((out / "paper.md").read_text())
     return 0
 
@@ -405,7 +403,8 @@ def parser() -> argparse.ArgumentParser:
                                                  "tables, the network ablations, the oracle agents and the expert); "
                                                  "the tables show every row with the runs it has")
     sp.add_argument("--tables-only", action="store_true",
-                    help="drive nothing: write paper.md/json from the records the folder has (rows marked partial)")
+                    help="drive nothing: adopt (with --reuse), then write paper.md/json from the records the folder has "
+                         "(rows short of runs marked partial)")
     sp.add_argument("--workers", type=int, default=1)
     sp.add_argument("--out", default=None, help="folder (default results/paper): records, traces, paper.md/json")
     sp.add_argument("--reuse", default=None,

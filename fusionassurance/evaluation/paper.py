@@ -8,6 +8,7 @@ registered, and the rows that cannot run say why."""
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 from .batch import adopt, plan_tasks, run_local, seeds_for
@@ -36,6 +37,82 @@ TESTBED_ROWS = ("expert", "oracle-pid", "oracle-interfuser", "oracle-mpc", "orac
 """rows of this testbed beyond the paper's: the privileged expert and each controller on oracle perception"""
 OUTCOMES = ("completed", "blocked", "deadlock", "timeout", "deviated", "failed")
 COLLISIONS = ("collision_vehicle", "collision_pedestrian", "collision_static")
+
+
+# The paper's claims about its tables (section IV-C and IV-D), each as a
+# comparison of two rows on one metric: "a is better than b".
+CLAIMS = (
+    {"claim": "FusionAssurance (MPC+PF) scores a higher DS than InterFuser's controller on the same network",
+     "a": "fusionassurance", "b": "interfuser", "metric": "driving_score", "paper": (90.683, 81.084)},
+    {"claim": "FusionAssurance completes more of its routes than InterFuser", "a": "fusionassurance",
+     "b": "interfuser", "metric": "route_completion", "paper": (99.966, 93.827)},
+    {"claim": "FusionAssurance has fewer infractions than InterFuser (higher IS)", "a": "fusionassurance",
+     "b": "interfuser", "metric": "infraction_score", "paper": (0.907, 0.865)},
+    {"claim": "PointPillars beats the lidar histogram (PID)", "a": "pointpillars-pid", "b": "histogram-pid",
+     "metric": "driving_score", "paper": (81.435, 81.084)},
+    {"claim": "PointPillars beats the lidar histogram (MPC+PF)", "a": "fusionassurance", "b": "histogram-mpc-pf",
+     "metric": "driving_score", "paper": (90.683, 83.184)},
+    {"claim": "MPC beats PID in DS (PointPillars)", "a": "pointpillars-mpc", "b": "pointpillars-pid",
+     "metric": "driving_score", "paper": (82.576, 81.435)},
+    {"claim": "MPC beats PID in route completion (PointPillars)", "a": "pointpillars-mpc", "b": "pointpillars-pid",
+     "metric": "route_completion", "paper": (97.839, 96.970)},
+    {"claim": "MPC+PF beats PID (histogram)", "a": "histogram-mpc-pf", "b": "histogram-pid",
+     "metric": "driving_score", "paper": (83.184, 81.084)},
+    {"claim": "MPC+PF beats PID (PointPillars)", "a": "fusionassurance", "b": "pointpillars-pid",
+     "metric": "driving_score", "paper": (90.683, 81.435)},
+    {"claim": "MPC+PF beats MPC (PointPillars)", "a": "fusionassurance", "b": "pointpillars-mpc",
+     "metric": "driving_score", "paper": (90.683, 82.576)},
+)
+
+
+def check_claims(records: list[dict], claims=CLAIMS) -> list[dict]:
+    """Each claim on the runs both of its rows have (the same route and
+    traffic seed): the paired mean difference a - b with a 95 % interval
+    (normal approximation), and how many runs a wins, loses and ties. The
+    verdict: 'holds' when the interval lies above 0, 'reversed' below 0,
+    'not shown' when it contains 0, 'not measured' without shared runs."""
+    by = {}
+    for r in records:
+        by[(r.get("agent"), r.get("route_id"), r.get("seed"))] = r
+    out = []
+    for c in claims:
+        keys = sorted(k[1:] for k in by if k[0] == c["a"] and (c["b"], *k[1:]) in by)
+        d = [float(by[(c["a"], *k)][c["metric"]]) - float(by[(c["b"], *k)][c["metric"]]) for k in keys]
+        a = [float(by[(c["a"], *k)][c["metric"]]) for k in keys]
+        b = [float(by[(c["b"], *k)][c["metric"]]) for k in keys]
+        row = {**{k: c[k] for k in ("claim", "a", "b", "metric")}, "paper_a": c["paper"][0], "paper_b": c["paper"][1],
+               "runs": len(d)}
+        if not d:
+            out.append({**row, "verdict": "not measured"})
+            continue
+        n, mean = len(d), sum(d) / len(d)
+        sd = math.sqrt(sum((x - mean) ** 2 for x in d) / (n - 1)) if n > 1 else math.inf
+        half = 1.96 * sd / math.sqrt(n)
+        verdict = "holds" if mean - half > 0 else "reversed" if mean + half < 0 else "not shown"
+        out.append({**row, "mean_a": sum(a) / n, "mean_b": sum(b) / n, "diff": mean, "ci95": [mean - half, mean + half],
+                    "wins": sum(x > 0 for x in d), "losses": sum(x < 0 for x in d), "ties": sum(x == 0 for x in d),
+                    "verdict": verdict})
+    return out
+
+
+def _claims_md(claims: list[dict]) -> list[str]:
+    head = ["claim", "rows (a vs b)", "paper a / b", "ours a / b", "a - b (95 % interval)", "runs: a better / worse / tie",
+            "verdict"]
+    lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
+    for c in claims:
+        digits = 3 if c["metric"] == "infraction_score" else 2
+        paper = f"{c['paper_a']:.{digits}f} / {c['paper_b']:.{digits}f}"
+        if c["verdict"] == "not measured":
+            cells = [paper, "—", "—", "—"]
+        else:
+            lo, hi = c["ci95"]
+            ci = f"{c['diff']:+.{digits}f} ({lo:+.{digits}f} to {hi:+.{digits}f})" if math.isfinite(lo) else \
+                f"{c['diff']:+.{digits}f} (one run)"
+            cells = [paper, f"{c['mean_a']:.{digits}f} / {c['mean_b']:.{digits}f}", ci,
+                     f"{c['wins']} / {c['losses']} / {c['ties']} of {c['runs']}"]
+        lines.append("| " + " | ".join([c["claim"], f"`{c['a']}` vs `{c['b']}` ({c['metric']})", *cells,
+                                        f"**{c['verdict']}**"]) + " |")
+    return lines
 
 
 def _check(name: str) -> None:
@@ -80,20 +157,22 @@ def paper_rows(registered: list[str], check=_check) -> dict:
 
 
 def run_paper(specs: list, agents: list[str], seeds: int, out: Path, workers: int = 1, resume: bool = True,
-              progress=None, reuse: list | tuple = (), drive: list[str] | None = None) -> dict:
+              progress=None, reuse: list | tuple = (), drive: list[str] | None = None, tables_only: bool = False) -> dict:
     """``reuse``: other batch folders whose records of exactly these tasks
     (same agent configuration, seed and world revision) are adopted instead of
     driven again (``batch.adopt``); paper.md says how many came from where.
     ``drive``: the rows to drive in this call (default: all of ``agents``);
     the tables always show every row of ``agents`` with the runs it has.
     Tasks run seed by seed (every row's first seed before any second one), so
-    a run stopped half way leaves whole seeds to tabulate."""
+    a run stopped half way leaves whole seeds to tabulate. ``tables_only``:
+    adopt (with ``reuse``) but drive nothing, then write the tables."""
     out = Path(out)
     tasks = plan_tasks(specs, agents if drive is None else drive, seeds, None, out, traces=True)
     tasks.sort(key=lambda t: t.repetition)  # stable: row and route order within a seed
     if resume and reuse:
         adopt(tasks, reuse, progress=progress or print)
-    run_local(tasks, workers, overwrite=not resume, progress=progress)
+    if not tables_only:
+        run_local(tasks, workers, overwrite=not resume, progress=progress)
     return write_paper(out, agents, specs, seeds)
 
 
@@ -181,10 +260,16 @@ def write_paper(out: Path, agents: list[str], specs: list, seeds: int) -> dict:
           "## Rows of this testbed beyond the paper's", "",
           "The privileged expert and each controller on oracle perception (ground truth turned into the planner's "
           "output), and any registered network ablation not in the paper's tables.", "", _md_table(t3), ""]
+    claims = check_claims(records)
+    md += ["## The paper's claims, checked", "",
+           "Each claim compares two rows on the runs both have (same route, same traffic seed): the paired mean "
+           "difference with a 95 % interval (normal approximation over the runs). **holds**: the interval lies "
+           "above 0; **reversed**: below 0; **not shown**: it contains 0; **not measured**: a row has no runs yet.",
+           "", *_claims_md(claims), ""]
     if rows["missing"]:
         md += ["## Rows not fielded", ""] + [f"- {k}: {v}" for k, v in rows["missing"].items()] + [""]
     data = {"routes": route_ids, "seeds": seeds, "agents": agents, "missing": rows["missing"], "adopted": sources,
-            "runs_per_row": expected, "partial_rows": partial, "complete": not partial,
+            "runs_per_row": expected, "partial_rows": partial, "complete": not partial, "claims": claims,
             "table_i": t1, "table_ii": t2, "testbed_rows": t3, "header": HEADER, "summary": summary}
     write_json_atomic(out / "paper.json", json.loads(json.dumps(data, default=str)))
     (out / "paper.md").write_text("\n".join(md))

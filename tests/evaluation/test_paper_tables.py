@@ -101,3 +101,27 @@ def test_paper_drives_seed_by_seed_and_marks_partial_rows(tmp_path, monkeypatch)
     (expert,) = one["testbed_rows"]
     assert expert[-1] == "1/1" and "±" not in expert[6] and one["complete"]
     assert one["summary"]["agents"]["expert"]["n"] == 1
+
+
+def test_claims_are_paired_on_shared_runs_and_judged_by_their_interval():
+    from fusionassurance.evaluation.paper import check_claims
+
+    claim = {"claim": "a beats b", "a": "a", "b": "b", "metric": "driving_score", "paper": (90.0, 80.0)}
+
+    def recs(agent, scores, seeds=None):
+        return [{"agent": agent, "route_id": f"r{k}", "seed": (seeds or [1] * len(scores))[k], "driving_score": s}
+                for k, s in enumerate(scores)]
+
+    better = recs("a", [60, 70, 80, 90]) + recs("b", [50, 61, 69, 82])
+    (c,) = check_claims(better, [claim])
+    assert c["verdict"] == "holds" and c["runs"] == 4 and (c["wins"], c["losses"], c["ties"]) == (4, 0, 0)
+    assert c["diff"] == 9.5 and c["ci95"][0] > 0
+    (c,) = check_claims(recs("a", [50, 61, 69, 82]) + recs("b", [60, 70, 80, 90]), [claim])
+    assert c["verdict"] == "reversed"
+    (c,) = check_claims(recs("a", [60, 50, 80, 70]) + recs("b", [50, 60, 70, 80]), [claim])
+    assert c["verdict"] == "not shown" and (c["wins"], c["losses"]) == (2, 2)
+    # only the runs both rows have count: b's extra route and a's other seed are left out
+    (c,) = check_claims(recs("a", [60, 70]) + recs("a", [0], seeds=[1001]) + recs("b", [50, 60, 10]), [claim])
+    assert c["runs"] == 2 and c["mean_a"] == 65 and c["mean_b"] == 55
+    (c,) = check_claims(recs("a", [60]), [claim])
+    assert c["verdict"] == "not measured"

@@ -64,6 +64,16 @@ CLAIMS = (
      "metric": "driving_score", "paper": (90.683, 82.576)},
 )
 
+# The controller claims once more on oracle perception (the ground truth as the
+# planner's output), where the network's errors do not mask the controllers.
+ORACLE_CLAIMS = tuple(
+    {"claim": f"on oracle perception: {what}", "a": a, "b": b, "metric": "driving_score", "paper": paper}
+    for what, a, b, paper in (
+        ("MPC+PF beats InterFuser's controller", "oracle-mpc-pf", "oracle-interfuser", (90.683, 81.084)),
+        ("MPC beats PID", "oracle-mpc", "oracle-pid", (82.576, 81.435)),
+        ("MPC+PF beats PID", "oracle-mpc-pf", "oracle-pid", (90.683, 81.435)),
+        ("MPC+PF beats MPC", "oracle-mpc-pf", "oracle-mpc", (90.683, 82.576))))
+
 
 def check_claims(records: list[dict], claims=CLAIMS) -> list[dict]:
     """Each claim on the runs both of its rows have (the same route and
@@ -188,8 +198,9 @@ def _pm(mean, std, digits) -> str:
 def _row(entry: dict, g: dict | None, missing: dict, expected: int) -> list[str]:
     paper = [f"{entry['rc']:.3f}", f"{entry['is']:.3f}", f"{entry['ds']:.3f}"]
     if g is None:
-        why = missing.get(entry["method"], "not run in this batch")
-        return [entry["method"], *paper, f"— ({why})", "", "", "", "", f"0/{expected}"]
+        why = missing.get(entry["method"])
+        return [entry["method"], *paper, f"— ({why or 'not run in this batch'})", "", "", "", "",
+                "" if why else f"0/{expected}"]
     outcomes = ", ".join(f"{k} {g['outcomes'].get(k, 0)}" for k in OUTCOMES if g["outcomes"].get(k, 0))
     coll = ", ".join(f"{k.split('_')[1]} {g['infractions'].get(k, 0)}" for k in COLLISIONS if g["infractions"].get(k, 0))
     if g.get("repetitions", 1) >= 2:
@@ -261,15 +272,19 @@ def write_paper(out: Path, agents: list[str], specs: list, seeds: int) -> dict:
           "The privileged expert and each controller on oracle perception (ground truth turned into the planner's "
           "output), and any registered network ablation not in the paper's tables.", "", _md_table(t3), ""]
     claims = check_claims(records)
+    oracle_claims = check_claims(records, ORACLE_CLAIMS)
     md += ["## The paper's claims, checked", "",
            "Each claim compares two rows on the runs both have (same route, same traffic seed): the paired mean "
            "difference with a 95 % interval (normal approximation over the runs). **holds**: the interval lies "
            "above 0; **reversed**: below 0; **not shown**: it contains 0; **not measured**: a row has no runs yet.",
-           "", *_claims_md(claims), ""]
+           "", *_claims_md(claims), "",
+           "The controller claims again with oracle perception in place of the network (the paper's numbers are "
+           "those of the corresponding network rows):", "", *_claims_md(oracle_claims), ""]
     if rows["missing"]:
         md += ["## Rows not fielded", ""] + [f"- {k}: {v}" for k, v in rows["missing"].items()] + [""]
     data = {"routes": route_ids, "seeds": seeds, "agents": agents, "missing": rows["missing"], "adopted": sources,
             "runs_per_row": expected, "partial_rows": partial, "complete": not partial, "claims": claims,
+            "oracle_claims": oracle_claims,
             "table_i": t1, "table_ii": t2, "testbed_rows": t3, "header": HEADER, "summary": summary}
     write_json_atomic(out / "paper.json", json.loads(json.dumps(data, default=str)))
     (out / "paper.md").write_text("\n".join(md))

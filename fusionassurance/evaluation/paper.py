@@ -223,6 +223,27 @@ def _md_table(rows: list[list[str]]) -> str:
     return "\n".join(out)
 
 
+def paper_bars(rows: list[list[str]], groups: dict) -> str:
+    """SVG: the paper's DS and RC beside ours for each row of Tables I and II
+    that this testbed fields (each method once)."""
+    from ..viz.figures import bar_chart
+
+    by_method = {e["method"]: e for e in TABLE_I + TABLE_II}
+    cats, series = [], {"paper DS": [], "ours DS": [], "paper RC": [], "ours RC": []}
+    for r in rows:
+        e = by_method[r[0]]
+        g = _measured(groups, e["agent"])
+        if g is None or r[0] in cats:
+            continue
+        cats.append(r[0])
+        series["paper DS"].append(e["ds"])
+        series["ours DS"].append(g["driving_score"])
+        series["paper RC"].append(e["rc"])
+        series["ours RC"].append(g["route_completion"])
+    errors = {"ours DS": [(_measured(groups, by_method[c]["agent"]) or {}).get("driving_score_std", 0.0) for c in cats]}
+    return bar_chart("The paper's tables: CARLA (paper) and this testbed (ours)", cats, series, errors)
+
+
 def write_paper(out: Path, agents: list[str], specs: list, seeds: int) -> dict:
     """paper.md / paper.json from the records in ``out`` of the planned runs
     (``agents`` x ``specs`` x ``seeds``), however many of them exist: each row
@@ -286,6 +307,11 @@ def write_paper(out: Path, agents: list[str], specs: list, seeds: int) -> dict:
             "runs_per_row": expected, "partial_rows": partial, "complete": not partial, "claims": claims,
             "oracle_claims": oracle_claims,
             "table_i": t1, "table_ii": t2, "testbed_rows": t3, "header": HEADER, "summary": summary}
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "paper.svg").write_text(paper_bars(t1 + t2, groups))
+    md[md.index("## Table I: comparison with the state of the art"):
+       md.index("## Table I: comparison with the state of the art")] = [
+        "![DS and RC of each row, the paper's and ours](paper.svg)", ""]
     write_json_atomic(out / "paper.json", json.loads(json.dumps(data, default=str)))
     (out / "paper.md").write_text("\n".join(md))
     return data

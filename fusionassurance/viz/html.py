@@ -94,6 +94,33 @@ def outcome_bars(records: list[dict]) -> str:
         "\n".join(rows)
 
 
+def paper_section(run_dir: Path, page_dir: Path) -> str:
+    """The paper's tables and claims of a ``runner.py paper`` folder (paper.json), with its figure."""
+    f = Path(run_dir) / "paper.json"
+    if not f.is_file():
+        return ""
+    d = json.loads(f.read_text())
+    html = ["<h2>The paper's tables</h2>",
+            f"<p class='note'>{len(d['routes'])} route(s) x {d['seeds']} seed(s); {d.get('runs_per_row', '?')} runs "
+            f"planned per row{'; partial rows: ' + ', '.join(d['partial_rows']) if d.get('partial_rows') else ''}.</p>"]
+    if (Path(run_dir) / "paper.svg").is_file():
+        html.append(f'<figure><img src="{escape(_rel(Path(run_dir) / "paper.svg", page_dir))}" alt="paper.svg">'
+                    "<figcaption>DS and RC: the paper's (CARLA) and ours</figcaption></figure>")
+    for title, key in (("Table I: comparison with the state of the art", "table_i"),
+                       ("Table II: ablation", "table_ii"), ("Rows of this testbed beyond the paper's", "testbed_rows")):
+        html += [f"<h3>{escape(title)}</h3>", _table(d["header"], d[key], "paper")]
+    for title, key in (("The paper's claims, checked", "claims"), ("The controller claims on oracle perception",
+                                                                   "oracle_claims")):
+        rows = [[c["claim"], f"{c['a']} vs {c['b']} ({c['metric']})", f"{c['paper_a']:.3f} / {c['paper_b']:.3f}",
+                 "-" if "diff" not in c else f"{c['mean_a']:.3f} / {c['mean_b']:.3f}",
+                 "-" if "diff" not in c else f"{c['diff']:+.3f} [{c['ci95'][0]:+.3f}, {c['ci95'][1]:+.3f}]",
+                 c["runs"], c["verdict"]] for c in d.get(key, [])]
+        if rows:
+            html += [f"<h3>{escape(title)}</h3>", _table(["claim", "rows", "paper a / b", "ours a / b",
+                                                          "a - b [95 %]", "runs", "verdict"], rows, "claims")]
+    return "\n".join(html)
+
+
 def _case_dirs(run_dir: Path, cases: list[Path] | None) -> list[Path]:
     found = []
     for d in ([run_dir] + sorted(run_dir.glob("case*/")) + list(cases or [])):
@@ -179,6 +206,7 @@ def write_html(run_dir: Path, out: Path | None = None, cases: list[Path] | None 
         summary = write_summary(run_dir)
         parts.append(summary_section(summary))
         parts.append(outcome_bars(records))
+    parts.append(paper_section(run_dir, page.parent))
     parts.append(cases_section(_case_dirs(run_dir, cases), page.parent))
     if records and replays:
         parts.append(replays_section(run_dir, records, page.parent, max_frames=max_frames))

@@ -125,3 +125,14 @@ def test_claims_are_paired_on_shared_runs_and_judged_by_their_interval():
     assert c["runs"] == 2 and c["mean_a"] == 65 and c["mean_b"] == 55
     (c,) = check_claims(recs("a", [60]), [claim])
     assert c["verdict"] == "not measured"
+
+
+def test_paper_figure_draws_the_fielded_rows_beside_the_papers():
+    from fusionassurance.evaluation.paper import TABLE_II, paper_bars
+
+    group = {"n": 3, "driving_score": 42.0, "driving_score_std": 4.0, "route_completion": 77.0}
+    rows = [[e["method"]] for e in TABLE_II]
+    svg = paper_bars(rows, {"fusionassurance": group})
+    assert svg.startswith("<svg") and svg.count("<rect") == 4 + 4  # 4 bars for the one fielded row + 4 legend keys
+    assert "ours DS FusionAssur(pointpillar) MPC+PF: 42.00" in svg and "paper DS FusionAssur(pointpillar) MPC+PF: 90.68" in svg
+    assert "histogram" not in svg  # rows without runs are not drawn

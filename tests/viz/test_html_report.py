@@ -87,3 +87,21 @@ def test_a_replay_is_drawn_again_when_its_route_was_driven_again(run_dir):
     os.utime(trace, (t - 10, t - 10))  # the route was driven again
     replays_section(out, [], out)
     assert gif.stat().st_mtime >= t - 1  # drawn anew
+
+
+def test_html_report_of_a_paper_folder_shows_its_tables_claims_and_figure(run_dir, tmp_path):
+    from fusionassurance.evaluation.paper import write_paper
+
+    out, _ = run_dir
+    paper = tmp_path / "paper"
+    shutil.copytree(out / "records", paper / "records")
+    specs = [parse_route({"id": f"html_{k}", "town": "town01", "via_edges": ["sw_s"], "density": 0.5, "seed": k,
+                          "arrival_margin_m": 150.0}, f"html_{k}.toml") for k in (1, 2)]
+    write_paper(paper, ["expert"], specs, 1)
+    dom = _dom(write_html(paper, replays=False))
+    assert "<h2>The paper's tables</h2>" in dom and "Table I: comparison with the state of the art" in dom
+    assert re.search(r'<table class="paper">.*?<td>expert</td>', dom, re.S), "the testbed rows with the expert"
+    assert re.search(r'<table class="claims">.*?not measured', dom, re.S), "the claims, unmeasured without their rows"
+    assert 'src="paper.svg"' in dom
+    n = int(re.search(r'data-images="(\d+)"', dom).group(1))
+    assert n >= 1 and int(re.search(r'data-images-loaded="(\d+)"', dom).group(1)) == n, "paper.svg decodes"

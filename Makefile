@@ -2,12 +2,13 @@
 #   make evaluate   set up .venv and run the main job (the fusionassurance agent on the 42 benchmark routes)
 #   make expert     the privileged expert on the same routes (the reference row)
 #   make test       set up .venv and run the test suite
+#   make paper      the paper's tables: every row, 3 seeds, resumable (results/paper; many hours on 2 cores)
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: setup evaluate expert test nets clean
+.PHONY: setup evaluate expert paper test nets clean
 
 setup: $(STAMP)
 
@@ -22,6 +23,9 @@ evaluate: $(STAMP)
 
 expert: $(STAMP)
 	$(PY) runner.py evaluate --agent expert --routes all --out results/expert --resume
+
+paper: $(STAMP)
+	$(PY) runner.py paper --seeds 3 --reuse results/network,results/expert,results/oracle --workers 2
 
 test: $(STAMP)
 	$(PY) -m pytest -q

@@ -32,7 +32,7 @@ def run_benchmark(densities=(1.0, 3.0), frames: int = 50, route_id: str = "town0
     out = {"route": spec.id, "frames": frames, "warmup_s": warmup_s, "python": platform.python_version(),
            "densities": {}}
     for density in densities:
-        suite = SensorSuite(config, seed=seed)
+        suite = SensorSuite(config, seed=seed, measure_cpu=True)
         rows: list[dict] = []
         cpu_rows: list[dict] = []
         actors, points = [], []

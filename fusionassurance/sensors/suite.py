@@ -42,31 +42,40 @@ class SensorFrame:
     timings_ms: dict[str, float] = field(default_factory=dict)
     """wall time of each sensor for this frame [ms]"""
     cpu_ms: dict[str, float] = field(default_factory=dict)
-    """CPU time of this thread for each sensor [ms] (excludes time the OS gave to other processes)"""
+    """CPU time of this thread for each sensor [ms] (excludes time the OS gave to other processes); only
+    from a suite made with ``measure_cpu=True``, else empty"""
 
 
 class _Clock:
-    """Wall and thread-CPU laps [ms]."""
+    """Wall and (with ``cpu``) thread-CPU laps [ms]. The thread-CPU clock is
+    a system call that costs about 0.3 ms inside a running episode on these
+    machines (about 7 % of a network agent's wall time at 9 laps a frame), so
+    it is read only when asked for (the sensor benchmark)."""
 
-    def __init__(self) -> None:
+    def __init__(self, cpu: bool = False) -> None:
         self.wall: dict[str, float] = {}
         self.cpu: dict[str, float] = {}
-        self._w, self._c = time.perf_counter(), time.thread_time()
+        self._cpu_time = time.thread_time if cpu else None
+        self._w, self._c = time.perf_counter(), self._cpu_time() if cpu else 0.0
         self._w0, self._c0 = self._w, self._c
 
     def lap(self, name: str, add: bool = False) -> None:
-        w, c = time.perf_counter(), time.thread_time()
+        w = time.perf_counter()
         self.wall[name] = (self.wall.get(name, 0.0) if add else 0.0) + (w - self._w) * 1e3
-        self.cpu[name] = (self.cpu.get(name, 0.0) if add else 0.0) + (c - self._c) * 1e3
-        self._w, self._c = w, c
+        self._w = w
+        if self._cpu_time is not None:
+            c = self._cpu_time()
+            self.cpu[name] = (self.cpu.get(name, 0.0) if add else 0.0) + (c - self._c) * 1e3
+            self._c = c
 
     def total(self, name: str, prefix: str) -> None:
         """``name`` = the sum of the laps starting with ``prefix``; with no prefix, everything so far."""
         if not prefix:
             self.wall[name] = (time.perf_counter() - self._w0) * 1e3
-            self.cpu[name] = (time.thread_time() - self._c0) * 1e3
+            if self._cpu_time is not None:
+                self.cpu[name] = (self._cpu_time() - self._c0) * 1e3
             return
-        for d in (self.wall, self.cpu):
+        for d in (self.wall, self.cpu) if self._cpu_time is not None else (self.wall,):
             d[name] = sum(v for k, v in d.items() if k.startswith(prefix) and k != name)
 
 
@@ -76,8 +85,10 @@ class SensorSuite:
     The static scene of a network is built on first use and cached. Noise is
     drawn from the suite's generator (seeded) unless ``rng`` is passed."""
 
-    def __init__(self, config: SensorConfig | None = None, seed: int = 0):
+    def __init__(self, config: SensorConfig | None = None, seed: int = 0, measure_cpu: bool = False):
         self.config = config or SensorConfig()
+        self.measure_cpu = measure_cpu
+        """also fill ``SensorFrame.cpu_ms`` (thread-CPU time per sensor; costs a system call per lap)"""
         if self.config.opencv_threads > 0:
             import cv2
 
@@ -140,7 +151,7 @@ class SensorSuite:
             rng = self.rng
         elif not isinstance(rng, np.random.Generator):
             rng = np.random.default_rng(rng)
-        clock = _Clock()
+        clock = _Clock(cpu=self.measure_cpu)
         scene = scene or self.scene(obs)
         e = obs.ego
         reach = max(cfg.draw_range_m, cfg.lidar.range_m, 40.0)

@@ -19,7 +19,12 @@ def test_frame_layout(suite, town01_net):
     assert frame.lidar.dtype == np.float32 and frame.lidar.shape[1] == 4
     assert frame.bev.shape == (BEV_LAYERS, 144, 112)
     assert {"lidar", "camera_front", "camera_left", "camera_right", "bev", "total"} <= set(frame.timings_ms)
-    assert frame.cpu_ms["total"] > 0
+    assert frame.cpu_ms == {}  # the thread-CPU clock is read only when asked for
+    obs = make_obs(ego, [actor_at(ego, 10.0, 0.0)], network=town01_net, t=3.4)
+    plain, timed = SensorSuite(seed=5).render(obs), SensorSuite(seed=5, measure_cpu=True).render(obs)
+    assert set(timed.cpu_ms) == set(timed.timings_ms) and timed.cpu_ms["total"] > 0
+    assert all(np.array_equal(timed.cameras[k], plain.cameras[k]) for k in plain.cameras)  # timing changes nothing
+    assert np.array_equal(timed.lidar, plain.lidar)
     labels = suite.labels(make_obs(ego, [actor_at(ego, 10.0, 0.0)], network=town01_net))
     assert labels["bev_objects"].shape == (20, 20, 7)
 

@@ -99,7 +99,8 @@ def check_claims(records: list[dict], claims=CLAIMS) -> list[dict]:
         sd = math.sqrt(sum((x - mean) ** 2 for x in d) / (n - 1)) if n > 1 else math.inf
         half = 1.96 * sd / math.sqrt(n)
         verdict = "holds" if mean - half > 0 else "reversed" if mean + half < 0 else "not shown"
-        out.append({**row, "mean_a": sum(a) / n, "mean_b": sum(b) / n, "diff": mean, "ci95": [mean - half, mean + half],
+        out.append({**row, "mean_a": sum(a) / n, "mean_b": sum(b) / n, "diff": mean,
+                    "ci95": [mean - half, mean + half] if n > 1 else None,  # no interval from one run
                     "wins": sum(x > 0 for x in d), "losses": sum(x < 0 for x in d), "ties": sum(x == 0 for x in d),
                     "verdict": verdict})
     return out
@@ -115,9 +116,8 @@ def _claims_md(claims: list[dict]) -> list[str]:
         if c["verdict"] == "not measured":
             cells = [paper, "—", "—", "—"]
         else:
-            lo, hi = c["ci95"]
-            ci = f"{c['diff']:+.{digits}f} ({lo:+.{digits}f} to {hi:+.{digits}f})" if math.isfinite(lo) else \
-                f"{c['diff']:+.{digits}f} (one run)"
+            ci = f"{c['diff']:+.{digits}f} " + ("(one run)" if c["ci95"] is None else
+                                                 "({:+.{d}f} to {:+.{d}f})".format(*c["ci95"], d=digits))
             cells = [paper, f"{c['mean_a']:.{digits}f} / {c['mean_b']:.{digits}f}", ci,
                      f"{c['wins']} / {c['losses']} / {c['ties']} of {c['runs']}"]
         lines.append("| " + " | ".join([c["claim"], f"`{c['a']}` vs `{c['b']}` ({c['metric']})", *cells,

@@ -113,7 +113,8 @@ def paper_section(run_dir: Path, page_dir: Path) -> str:
                                                                    "oracle_claims")):
         rows = [[c["claim"], f"{c['a']} vs {c['b']} ({c['metric']})", f"{c['paper_a']:.3f} / {c['paper_b']:.3f}",
                  "-" if "diff" not in c else f"{c['mean_a']:.3f} / {c['mean_b']:.3f}",
-                 "-" if "diff" not in c else f"{c['diff']:+.3f} [{c['ci95'][0]:+.3f}, {c['ci95'][1]:+.3f}]",
+                 "-" if "diff" not in c else f"{c['diff']:+.3f} " + (
+                     "(one run)" if c["ci95"] is None else "[{:+.3f}, {:+.3f}]".format(*c["ci95"])),
                  c["runs"], c["verdict"]] for c in d.get(key, [])]
         if rows:
             html += [f"<h3>{escape(title)}</h3>", _table(["claim", "rows", "paper a / b", "ours a / b",

@@ -125,6 +125,12 @@ def test_claims_are_paired_on_shared_runs_and_judged_by_their_interval():
     assert c["runs"] == 2 and c["mean_a"] == 65 and c["mean_b"] == 55
     (c,) = check_claims(recs("a", [60]), [claim])
     assert c["verdict"] == "not measured"
+    # one shared run: a difference but no interval (and so nothing shown), written as such
+    (c,) = check_claims(recs("a", [60]) + recs("b", [40]), [claim])
+    assert c["diff"] == 20 and c["ci95"] is None and c["verdict"] == "not shown"
+    from fusionassurance.evaluation.paper import _claims_md
+
+    assert "+20.00 (one run)" in _claims_md([c])[-1] and "**not shown**" in _claims_md([c])[-1]
 
 
 def test_paper_figure_draws_the_fielded_rows_beside_the_papers():

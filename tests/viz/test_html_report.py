@@ -3,6 +3,7 @@ Chromium with its tables, outcome bars, case figures and GIF replays."""
 
 from __future__ import annotations
 
+import json
 import os
 import re
 import shutil
@@ -97,8 +98,13 @@ def test_html_report_of_a_paper_folder_shows_its_tables_claims_and_figure(run_di
     shutil.copytree(out / "records", paper / "records")
     specs = [parse_route({"id": f"html_{k}", "town": "town01", "via_edges": ["sw_s"], "density": 0.5, "seed": k,
                           "arrival_margin_m": 150.0}, f"html_{k}.toml") for k in (1, 2)]
-    write_paper(paper, ["expert"], specs, 1)
+    for rec in (out / "records").glob("*__expert__*.json"):  # the same runs as two oracle rows of a claim
+        for agent in ("oracle-mpc", "oracle-pid"):
+            r = json.loads(rec.read_text())
+            (paper / "records" / rec.name.replace("__expert__", f"__{agent}__")).write_text(json.dumps({**r, "agent": agent}))
+    write_paper(paper, ["expert", "oracle-mpc", "oracle-pid"], specs[:1], 1)  # one route: one shared run
     dom = _dom(write_html(paper, replays=False))
+    assert re.search(r'<table class="claims">.*?MPC beats PID.*?\(one run\)', dom, re.S), "a one-run claim, no interval"
     assert "<h2>The paper's tables</h2>" in dom and "Table I: comparison with the state of the art" in dom
     assert re.search(r'<table class="paper">.*?<td>expert</td>', dom, re.S), "the testbed rows with the expert"
     assert re.search(r'<table class="claims">.*?not measured', dom, re.S), "the claims, unmeasured without their rows"

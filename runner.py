@@ -262,6 +262,7 @@ def cmd_paper(args) -> int:
     from fusionassurance.agents.registry import available
     from fusionassurance.evaluation import batch
     from fusionassurance.evaluation.paper import paper_rows, run_paper
+    from fusionassurance.evaluation.records import software_versions
 
     reuse = _reuse_dirs(args.reuse)
     specs = _specs(args)
@@ -275,8 +276,15 @@ def cmd_paper(args) -> int:
         batch.validate(specs, drive)
         print(f"paper: {len(specs)} route(s) x {args.seeds} seed(s) x {len(drive)} rows ({', '.join(drive)}) -> {out}",
               flush=True)
+    out.mkdir(parents=True, exist_ok=True)
+    started, t0 = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), time.monotonic()
+    command = ["runner.py", *sys.argv[1:]]
+    _log_run(out, {"event": "start", "command": command, "versions": software_versions(), "backend": "local",
+                   "workers": args.workers, "started_utc": started})
     run_paper(specs, agents, args.seeds, out, workers=args.workers, resume=not args.overwrite, reuse=reuse,
               drive=drive, tables_only=args.tables_only)
+    _log_run(out, {"event": "end", "command": command, "started_utc": started,
+                   "wall_s": round(time.monotonic() - t0, 1)})
     print((out / "paper.md").read_text())
     return 0
 

@@ -296,3 +296,17 @@ def test_paper_reuse_of_a_folder_without_records_is_one_error(cli, tmp_path):
     assert proc.returncode == 2
     assert proc.stderr.strip() == f"error: --reuse: {tmp_path / 'nowhere'} is not a batch folder (it has no records/)"
     assert not (tmp_path / "paper").exists()
+
+
+def test_paper_leaves_its_command_in_the_folders_audit_trail_and_the_report_names_it(cli, tmp_path):
+    out = tmp_path / "paper"
+    proc = cli("paper", "--routes", "town01_01", "--seeds", "1", "--tables-only", "--out", out)
+    assert proc.returncode == 0, proc.stderr
+    start, end = (json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines())
+    assert start["event"] == "start" and end["event"] == "end" and start["command"] == end["command"]
+    assert start["command"][:2] == ["runner.py", "paper"] and "--tables-only" in start["command"]
+    assert start["versions"]["python"] and end["wall_s"] >= 0
+    proc = cli("report", out, "--html", "--no-replays")
+    assert proc.returncode == 0, proc.stderr
+    page = (out / "report.html").read_text()
+    assert "made by: <code>runner.py paper --routes town01_01 --seeds 1 --tables-only --out " in page

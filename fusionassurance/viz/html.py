@@ -122,6 +122,25 @@ def paper_section(run_dir: Path, page_dir: Path) -> str:
     return "\n".join(html)
 
 
+def _commands(run_dir: Path) -> list[str]:
+    """The commands that wrote the folder: each distinct one its audit trail
+    (``runs.jsonl``) says was started, in order; else ``config.json``'s."""
+    out: list[str] = []
+    log = run_dir / "runs.jsonl"
+    for line in (log.read_text().splitlines() if log.is_file() else []):
+        try:
+            entry = json.loads(line)
+        except ValueError:
+            continue
+        cmd = " ".join(entry.get("command") or [])
+        if entry.get("event") == "start" and cmd and cmd not in out:
+            out.append(cmd)
+    cfg = run_dir / "config.json"
+    if not out and cfg.is_file():
+        out.append(" ".join(json.loads(cfg.read_text()).get("command", [])))
+    return out
+
+
 def _case_dirs(run_dir: Path, cases: list[Path] | None) -> list[Path]:
     found = []
     for d in ([run_dir] + sorted(run_dir.glob("case*/")) + list(cases or [])):
@@ -198,10 +217,9 @@ def write_html(run_dir: Path, out: Path | None = None, cases: list[Path] | None 
     page.parent.mkdir(parents=True, exist_ok=True)
     parts = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{escape(title or run_dir.name)}</title>"
              f"<style>{CSS}</style></head><body>", f"<h1>{escape(title or f'Run: {run_dir}')}</h1>"]
-    cfg = run_dir / "config.json"
-    if cfg.is_file():
-        cmd = " ".join(json.loads(cfg.read_text()).get("command", []))
-        parts.append(f"<p class='note'>command: <code>{escape(cmd)}</code></p>")
+    commands = _commands(run_dir)
+    if commands:
+        parts.append("<p class='note'>made by: " + "; ".join(f"<code>{escape(c)}</code>" for c in commands) + "</p>")
     records = read_records(run_dir) if (run_dir / "records").is_dir() else []
     if records and not (run_dir / "case.json").is_file():
         summary = write_summary(run_dir)

@@ -3,8 +3,9 @@
 #   does not keep: they are written by runner.py paper into <folder>/traces/)
 # Standing: speed below 0.1 m/s. "For nothing": the planner's red-light and stop-sign probabilities are below 0.5
 # and its BEV holds no object, yet the speed its waypoints imply (planned_speed_mps, 2nd waypoint gap / 0.5 s)
-# is below 0.4 m/s: a controller that takes its speed from the waypoints (PID) or from the distance it may
-# drive along them (InterFuser) then stays where it is; the MPC follows the path at its own reference speed.
+# is below 0.4 m/s: PID (the waypoints' spacing), InterFuser's controller (the distance it may drive along them)
+# and the MPC (their speeds, safety_controller's v_plan) all take their speed from the waypoints and stay put.
+# A row's traces may be fewer than its records (records adopted without their traces).
 import glob, sys, collections, pyarrow.parquet as pq
 
 folder = sys.argv[1] if len(sys.argv) > 1 else 'results/paper'

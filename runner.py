@@ -193,6 +193,25 @@ def cmd_render(args) -> int:
     return 0
 
 
+def cmd_reproduce(args) -> int:
+    import tempfile
+
+    from fusionassurance.evaluation.reproduce import reproduce
+
+    out = Path(args.out) if args.out else Path(tempfile.mkdtemp(prefix="reproduce-"))
+    names = [n for n in (args.records or "").split(",") if n] or None
+    agents = [a for a in (args.agents or "").split(",") if a] or None
+    res = reproduce(Path(args.dir), out, names, args.per_agent, agents, args.workers)
+    for r in res["records"]:
+        verdict = ("reproduces" if r["reproduces"] else "STALE: today's code drives otherwise" if r["comparable"]
+                   else "differs (made under another " + ", ".join(k for k, v in r["same"].items() if not v) + ")")
+        print(f"{r['record']:<48} {verdict}  recorded {r['recorded']['status']} DS {r['recorded']['driving_score']}"
+              f" / rerun {r['rerun']['status']} DS {r['rerun']['driving_score']}")
+    print(json.dumps({k: res[k] for k in ("checked", "reproduced", "stale", "not_comparable")}, indent=1))
+    print(f"details: {out / 'reproduce.json'}")
+    return 0 if res["reproduced"] == res["checked"] else 1
+
+
 def cmd_summarize(args) -> int:
     from fusionassurance.evaluation.summary import write_summary
 
@@ -420,6 +439,15 @@ def parser() -> argparse.ArgumentParser:
                          "agent configuration, seed and world revision are adopted instead of driven again")
     sp.add_argument("--overwrite", action="store_true", help="rerun finished routes (default: resume)")
     sp.set_defaults(func=cmd_paper)
+
+    sp = sub.add_parser("reproduce", help="drive chosen records of a batch folder again and compare trace hashes")
+    sp.add_argument("dir")
+    sp.add_argument("--records", default=None, help="record names (comma-separated; default: --per-agent)")
+    sp.add_argument("--per-agent", type=int, default=1, help="without --records: the N quickest records per agent")
+    sp.add_argument("--agents", default=None, help="without --records: only these agents (comma-separated)")
+    sp.add_argument("--out", default=None, help="folder for the reruns and reproduce.json (default: a temporary one)")
+    sp.add_argument("--workers", type=int, default=1)
+    sp.set_defaults(func=cmd_reproduce)
 
     sp = sub.add_parser("summarize", help="rewrite the summary tables of a batch directory")
     sp.add_argument("dir")

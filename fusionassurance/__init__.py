@@ -10,3 +10,7 @@ end-to-end driving planners. Each sub-package is one role:
 """
 
 __version__ = "0.1.0"
+
+from . import numerics as _numerics
+
+_numerics.pin()  # before numpy or torch loads: the same kernels on every machine (numerics.py)

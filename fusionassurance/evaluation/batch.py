@@ -18,6 +18,7 @@ from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Callable, Iterable
 
+from .. import numerics
 from ..world.route import RouteSpec
 from ..world.town import net_name
 from ..world.simulation import world_signature
@@ -138,6 +139,7 @@ def error_record(task: Task, error: str) -> dict:
             "driving_score": 0.0, "infractions": [], "infraction_counts": counts_by_type([]),
             "outside_lanes_pct": 0.0, "blocked_by": [], "metrics": {}, "events": events,
             "sim_time_s": None, "steps": None, "wall_time_s": None, "versions": software_versions(),
+            "numerics": numerics.fingerprint(),
             "error": error}
 
 
@@ -146,7 +148,9 @@ def finished(task: Task, config_hash: str | None = None) -> bool:
     """The task's record exists, is readable, is of this task (density,
     agent, seed and, when ``config_hash`` is given, the agent configuration:
     checkpoint content, controller settings (``episode.resume_key``, which
-    ``agent_config_hashes`` gives), and the world revision) and did not fail: a resumed batch skips it."""
+    ``agent_config_hashes`` gives), the world revision and the numerics
+    fingerprint: the kernels it ran on, ``numerics.signature``) and did not
+    fail: a resumed batch skips it."""
     p = Path(task.record_path)
     if not p.is_file():
         return False
@@ -158,7 +162,15 @@ def finished(task: Task, config_hash: str | None = None) -> bool:
     key = resume_key(rec["agent_config"]) if isinstance(rec.get("agent_config"), dict) else rec.get("agent_config_hash")
     return (rec.get("status") not in (None, FAILED) and rec.get("agent") == task.agent
             and rec.get("seed") == task.seed and rec.get("density") == want_density
-            and (config_hash is None or (key == config_hash and rec.get("world") == world_signature())))
+            and (config_hash is None or (key == config_hash and rec.get("world") == world_signature()
+                                         and _numerics_of(rec) == numerics.signature())))
+
+
+def _numerics_of(rec: dict) -> str | None:
+    """The numerics signature a record was made under (None: a record from
+    before records carried one, of unknown kernels)."""
+    n = rec.get("numerics")
+    return n.get("signature") if isinstance(n, dict) else None
 
 
 def agent_config_hashes(tasks: list[Task]) -> list[str]:
@@ -194,8 +206,8 @@ def to_run(tasks: list[Task], overwrite: bool = False, progress: Callable[[str],
         stale += id(t) in hashes
         todo.append(t)
     if stale and progress is not None:
-        progress(f"{stale} record(s) were made with another agent configuration (checkpoint or settings) "
-                 f"or an older world revision: running them again")
+        progress(f"{stale} record(s) were made with another agent configuration (checkpoint or settings), "
+                 f"an older world revision or other numerical kernels (numerics fingerprint): running them again")
     return todo
 
 
@@ -344,7 +356,10 @@ def run_ray(tasks: list[Task], workers: int | None = None, address: str | None =
     if len(todo) < len(tasks):
         rep.message(f"{len(tasks) - len(todo)} record(s) finished already; running {len(todo)}")
     limit = workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
-    remote = ray.remote(num_cpus=1, max_calls=1, max_retries=0)(_ray_task)
+    # the kernel caps (numerics.pin) reach a worker before it imports numpy: as its process environment
+    remote = ray.remote(num_cpus=1, max_calls=1, max_retries=0,
+                        runtime_env={"env_vars": {k: os.environ[k] for k in numerics.PINNED_VARS if k in os.environ}})(
+        _ray_task)
     queue = list(todo)
     inflight: dict = {}
     out = []

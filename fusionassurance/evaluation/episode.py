@@ -27,6 +27,7 @@ from ..world.town import TownInfo, load_town, town_for_net
 from .abilities import score_events
 from .metrics import comfort
 from .monitor import FAILED, MonitorConfig, RouteMonitor
+from .. import numerics
 from .records import software_versions
 
 TRACE_COLUMNS = ("t", "x", "y", "yaw", "vx", "vy", "omega", "accel", "steer", "cmd_accel", "cmd_steer",
@@ -258,6 +259,7 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
         "trace_sha256": trace_digest(trace),
         "agent_reasons": dict(sorted(debug_reasons.items())),
         "versions": software_versions(),
+        "numerics": numerics.fingerprint(),
         "error": error,
     }
     if monitor.outcome == FAILED and not error:

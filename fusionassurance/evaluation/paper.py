@@ -13,7 +13,7 @@ from pathlib import Path
 
 from .batch import adopt, plan_tasks, run_local, seeds_for
 from .records import read_records, write_json_atomic
-from .summary import build_summary
+from .summary import build_summary, numerics_counts
 
 # The paper's numbers (CARLA 0.9.10, 42 routes), Tables I and II, as copied in
 # shared/reference/scoring.md. agent: the registry name that fields the row
@@ -273,6 +273,7 @@ def write_paper(out: Path, agents: list[str], specs: list, seeds: int) -> dict:
         if r.get("adopted_from"):
             sources[r["adopted_from"]] = sources.get(r["adopted_from"], 0) + 1
     worlds = sorted({json.dumps(r.get("world"), sort_keys=True) for r in records})
+    kernels = set(numerics_counts(records))
     partial = [a for a in agents if (groups.get(a) or {}).get("n", 0) < expected]  # rows run here, short of runs
     md = [f"# The paper's tables in this testbed", "",
           f"{n_routes} route(s) x {seeds} seed(s) (seed + 1000 k), the same traffic seeds for every row; "
@@ -281,6 +282,11 @@ def write_paper(out: Path, agents: list[str], specs: list, seeds: int) -> dict:
           "SUMO on this testbed's 42 routes (or the subset named here), so they compare in kind, not digit for digit.",
           "", f"Routes: {', '.join(route_ids)}", "",
           "World: " + "; ".join(worlds) + (" (**mixed revisions**)" if len(worlds) > 1 else ""), "",
+          "Numerics (the kernels the records were made under, `numerics.fingerprint`): "
+          + "; ".join(f"{a}: " + ", ".join(f"{k} ({n})" for k, n in numerics_counts(
+              [r for r in records if r.get("agent") == a]).items()) for a in agents
+                      if any(r.get("agent") == a for r in records))
+          + (" (**mixed: the same seed need not give the same drive across them**)" if len(kernels) > 1 else ""), "",
           *([f"Driven for this folder: {n_runs - sum(sources.values())} route runs; adopted unchanged from other batch "
              "folders (same agent configuration hash, seed and world revision, as `--resume` accepts them): "
              + ", ".join(f"{n} from `{src}`" for src, n in sources.items()), ""] if sources else []),

@@ -51,7 +51,7 @@ _PACKAGES = ("fusionassurance-sumo", "eclipse-sumo", "libsumo", "numpy", "scipy"
 def software_versions() -> dict:
     """Versions of what produced a record: Python, the packages that shape a
     run, and the git commit of the tree (with '-dirty' when it has local
-    changes). Computed once per process."""
+    changes outside results/). Computed once per process."""
     global _VERSIONS
     if _VERSIONS is None:
         import importlib.metadata as md
@@ -69,8 +69,9 @@ def software_versions() -> dict:
         try:
             commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=REPO_ROOT, capture_output=True, text=True,
                                     timeout=10).stdout.strip()
-            dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=REPO_ROOT,
-                                   capture_output=True, text=True, timeout=10).stdout.strip()
+            # results/ is what batches write: a batch writing into a committed results folder is not a code change
+            dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".", ":!results"],
+                                   cwd=REPO_ROOT, capture_output=True, text=True, timeout=10).stdout.strip()
             out["git_commit"] = commit + ("-dirty" if commit and dirty else "")
         except (OSError, subprocess.SubprocessError):
             out["git_commit"] = ""

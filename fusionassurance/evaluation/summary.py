@@ -99,6 +99,7 @@ def build_summary(records: list[dict]) -> dict:
             "abilities": success_table(recs, "ability"),
             "event_types": success_table(recs, "type"),
             "worlds": world_counts(recs),
+            "numerics": numerics_counts(recs),
         }
     return out
 
@@ -121,6 +122,22 @@ def world_counts(records: list[dict]) -> dict[str, int]:
     out: dict[str, int] = {}
     for r in records:
         out[world_label(r)] = out.get(world_label(r), 0) + 1
+    return dict(sorted(out.items()))
+
+
+def numerics_label(rec: dict) -> str:
+    """The numerical kernels a record was made under (``numerics.fingerprint``),
+    in words; records before fingerprints are of unknown kernels."""
+    n = rec.get("numerics")
+    if not isinstance(n, dict):
+        return "unknown kernels (before numerics fingerprints)"
+    return f"kernels {n.get('signature')} (numpy {'+'.join(n.get('numpy_simd') or []) or '?'})"
+
+
+def numerics_counts(records: list[dict]) -> dict[str, int]:
+    out: dict[str, int] = {}
+    for r in records:
+        out[numerics_label(r)] = out.get(numerics_label(r), 0) + 1
     return dict(sorted(out.items()))
 
 
@@ -170,6 +187,13 @@ def summary_markdown(summary: dict, title: str) -> str:
     if len({w for ws in worlds.values() for w in ws}) > 1:
         md += ("**These records come from more than one world revision: their rows are not comparable** "
                "(`evaluate --resume` reruns the older ones).\n\n")
+    kernels = {a: g.get("numerics", {}) for a, g in agents.items()}
+    md += "Numerics: " + "; ".join(f"{a}: " + ", ".join(f"{k} ({n} records)" for k, n in ks.items())
+                                   for a, ks in kernels.items()) + ".\n\n"
+    if len({k for ks in kernels.values() for k in ks}) > 1:
+        md += ("**These records were made under more than one set of numerical kernels (or unknown ones): the same "
+               "seed need not give the same drive across them** (`evaluate --resume` reruns those not of this "
+               "machine's; `runner.py reproduce DIR` checks).\n\n")
     md += "## Infractions (count, per km)\n\n"
     md += markdown_table(["agent", "km", *INFRACTION_TYPES, "collisions the ego did not cause"],
                          [[a, g["completed_km"], *[f"{g['infractions'][k]} ({g['infractions_per_km'][k] or 0:.3f})"

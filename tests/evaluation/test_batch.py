@@ -12,6 +12,7 @@ from pathlib import Path
 import pytest
 
 import batch_test_agents
+from fusionassurance import numerics
 from fusionassurance.errors import ConfigError
 from fusionassurance.evaluation import batch
 from fusionassurance.world.route import parse_route
@@ -93,7 +94,8 @@ def test_resume_reruns_failed_missing_and_stale_records_only(tmp_path):
         Path(t.record_path).parent.mkdir(parents=True, exist_ok=True)
         Path(t.record_path).write_text(json.dumps({"status": status, "agent": "expert", "seed": 4, "density": 0.0,
                                                    "agent_config_hash": expert_hash,
-                                                   "world": world_signature()}))
+                                                   "world": world_signature(),
+                                                   "numerics": numerics.fingerprint()}))
     Path(tasks[2].record_path).write_text(Path(tasks[2].record_path).read_text().replace("0.0", "1.0"))  # other density
     assert [batch.finished(t) for t in tasks] == [True, False, False, False]
     assert [t.spec.id for t in batch.to_run(tasks)] == ["b", "c", "d"]
@@ -108,6 +110,10 @@ def test_resume_reruns_failed_missing_and_stale_records_only(tmp_path):
     # ... and so does a record of an older world (another revision or traffic behaviour)
     for world in ({**world_signature(), "revision": WORLD_REVISION - 1}, None):
         Path(tasks[0].record_path).write_text(json.dumps({**rec, "world": world}))
+        assert batch.finished(tasks[0]) and not batch.finished(tasks[0], expert_hash)
+    # ... and so does a record made under other numerical kernels, or one that does not say which
+    for numbers in ({**rec["numerics"], "signature": "another machine"}, None):
+        Path(tasks[0].record_path).write_text(json.dumps({**rec, "numerics": numbers}))
         assert batch.finished(tasks[0]) and not batch.finished(tasks[0], expert_hash)
     Path(tasks[0].record_path).write_text(json.dumps(rec))
     assert batch.finished(tasks[0], expert_hash)

@@ -170,3 +170,22 @@ def test_summary_says_which_world_made_the_records(tmp_path):
         "world revision 1 (SUMO's drivers only)": 1, "world revision 2": 1}
     write_summary(tmp_path)
     assert "more than one world revision" in (tmp_path / "summary.md").read_text()
+
+
+def test_summary_says_which_kernels_made_the_records(tmp_path):
+    from fusionassurance import numerics
+    from fusionassurance.world.simulation import world_signature
+
+    here = numerics.fingerprint()
+    recs = [_rec("expert", r, 0, "completed", 100.0, 1.0, world=world_signature(), numerics=here) for r in "ab"]
+    for r in recs:
+        write_json_atomic(tmp_path / "records" / f"{r['route_id']}.json", r)
+    write_summary(tmp_path)
+    md = (tmp_path / "summary.md").read_text()
+    assert f"expert: kernels {here['signature']}" in md and "(2 records)" in md
+    assert "more than one set of numerical kernels" not in md
+    write_json_atomic(tmp_path / "records" / "b.json", {**recs[1], "numerics": None})  # a record from before
+    write_summary(tmp_path)
+    md = (tmp_path / "summary.md").read_text()
+    assert "unknown kernels (before numerics fingerprints) (1 records)" in md
+    assert "more than one set of numerical kernels" in md

@@ -19,10 +19,10 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 evaluate: $(STAMP)
-	$(PY) runner.py evaluate --agent fusionassurance --routes all --out results/network --workers 2 --resume
+	$(PY) runner.py evaluate --agent fusionassurance --routes all --out results/network --workers 2 --resume --reuse results/paper
 
 expert: $(STAMP)
-	$(PY) runner.py evaluate --agent expert --routes all --out results/expert --resume
+	$(PY) runner.py evaluate --agent expert --routes all --out results/expert --resume --reuse results/paper
 
 paper: $(STAMP)
 	$(PY) runner.py paper --seeds 3 --reuse results/network,results/expert,results/oracle --workers 2

@@ -5,6 +5,7 @@ arguments and calls one function of the package."""
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import sys
@@ -77,18 +78,14 @@ def cmd_evaluate(args) -> int:
     write_json_atomic(out / "config.json", cfg)
     print(f"evaluating {len(specs)} route(s) x {args.seeds} seed(s) with {', '.join(agents)} -> {out}", flush=True)
     run = dict(overwrite=args.overwrite, route_wall_s=args.route_wall_s)
-    # the audit trail: a line when a batch starts, one more when it ends (a killed batch leaves the first only)
-    started, t0 = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), time.monotonic()
-    _log_run(out, {"event": "start", **{k: cfg[k] for k in ("command", "versions", "backend", "workers")},
-                   "started_utc": started})
-    if reuse and not args.overwrite:
-        batch.adopt(tasks, reuse, progress=print)
-    if args.backend == "ray":
-        ran = batch.run_ray(tasks, args.workers, address=args.address, **run)
-    else:
-        ran = batch.run_local(tasks, workers, **run)
-    _log_run(out, {"event": "end", "command": cfg["command"], "started_utc": started,
-                   "wall_s": round(time.monotonic() - t0, 1), "tasks": len(tasks), "ran": len(ran)})
+    with _audit(out, cfg["command"], cfg["backend"], cfg["workers"]) as end:
+        if reuse and not args.overwrite:
+            batch.adopt(tasks, reuse, progress=print)
+        if args.backend == "ray":
+            ran = batch.run_ray(tasks, args.workers, address=args.address, **run)
+        else:
+            ran = batch.run_local(tasks, workers, **run)
+        end.update(tasks=len(tasks), ran=len(ran))
     summary = write_summary(out, title=f"{', '.join(agents)} ({out.name})")
     print(json.dumps({a: {k: g[k] for k in ("n", "route_completion", "infraction_score", "driving_score",
                                             "success_rate", "outcomes")}
@@ -109,6 +106,23 @@ def _reuse_dirs(value: str | None) -> list[Path]:
 def _log_run(out: Path, entry: dict) -> None:
     with open(out / "runs.jsonl", "a") as fh:
         fh.write(json.dumps(entry) + "\n")
+
+
+@contextlib.contextmanager
+def _audit(out: Path, command: list[str], backend: str, workers):
+    """The audit trail of a folder (``runs.jsonl``): a line when a command
+    that writes it starts, one more when it ends (a killed one leaves the
+    first only). The body may add fields to the end line."""
+    from fusionassurance import numerics
+    from fusionassurance.evaluation.records import software_versions
+
+    started, t0 = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), time.monotonic()
+    _log_run(out, {"event": "start", "command": command, "versions": software_versions(), "backend": backend,
+                   "workers": workers, "numerics": numerics.fingerprint(), "started_utc": started})
+    end: dict = {}
+    yield end
+    _log_run(out, {"event": "end", "command": command, "started_utc": started,
+                   "wall_s": round(time.monotonic() - t0, 1), **end})
 
 
 def _gui(task) -> int:
@@ -201,7 +215,7 @@ def cmd_reproduce(args) -> int:
     out = Path(args.out) if args.out else Path(tempfile.mkdtemp(prefix="reproduce-"))
     names = [n for n in (args.records or "").split(",") if n] or None
     agents = [a for a in (args.agents or "").split(",") if a] or None
-    res = reproduce(Path(args.dir), out, names, args.per_agent, agents, args.workers)
+    res = reproduce(Path(args.dir), out, names, args.per_agent, agents, args.workers, scenarios=Path(args.scenarios))
     for r in res["records"]:
         verdict = ("reproduces" if r["reproduces"] else "STALE: today's code drives otherwise" if r["comparable"]
                    else "differs (made under another " + ", ".join(k for k, v in r["same"].items() if not v) + ")")
@@ -281,7 +295,6 @@ def cmd_paper(args) -> int:
     from fusionassurance.agents.registry import available
     from fusionassurance.evaluation import batch
     from fusionassurance.evaluation.paper import paper_rows, run_paper
-    from fusionassurance.evaluation.records import software_versions
 
     reuse = _reuse_dirs(args.reuse)
     specs = _specs(args)
@@ -296,14 +309,9 @@ def cmd_paper(args) -> int:
         print(f"paper: {len(specs)} route(s) x {args.seeds} seed(s) x {len(drive)} rows ({', '.join(drive)}) -> {out}",
               flush=True)
     out.mkdir(parents=True, exist_ok=True)
-    started, t0 = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), time.monotonic()
-    command = ["runner.py", *sys.argv[1:]]
-    _log_run(out, {"event": "start", "command": command, "versions": software_versions(), "backend": "local",
-                   "workers": args.workers, "started_utc": started})
-    run_paper(specs, agents, args.seeds, out, workers=args.workers, resume=not args.overwrite, reuse=reuse,
-              drive=drive, tables_only=args.tables_only)
-    _log_run(out, {"event": "end", "command": command, "started_utc": started,
-                   "wall_s": round(time.monotonic() - t0, 1)})
+    with _audit(out, ["runner.py", *sys.argv[1:]], "local", args.workers):
+        run_paper(specs, agents, args.seeds, out, workers=args.workers, resume=not args.overwrite, reuse=reuse,
+                  drive=drive, tables_only=args.tables_only)
     print((out / "paper.md").read_text())
     return 0
 
@@ -446,6 +454,7 @@ def parser() -> argparse.ArgumentParser:
     sp.add_argument("--per-agent", type=int, default=1, help="without --records: the N quickest records per agent")
     sp.add_argument("--agents", default=None, help="without --records: only these agents (comma-separated)")
     sp.add_argument("--out", default=None, help="folder for the reruns and reproduce.json (default: a temporary one)")
+    sp.add_argument("--scenarios", default=str(ROUTES_DIR), help="folder of the route files the records were driven on")
     sp.add_argument("--workers", type=int, default=1)
     sp.set_defaults(func=cmd_reproduce)
 

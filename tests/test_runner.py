@@ -261,6 +261,18 @@ def test_resume_after_kill_loses_nothing(tmp_path, cli):
     assert log[2]["tasks"] == 4 and log[2]["ran"] == 4 - len(done) and log[2]["wall_s"] > 0
 
 
+def test_reproduce_drives_a_record_again_and_finds_the_same_drive(batch_dir, tmp_path, cli):
+    out, _ = batch_dir
+    proc = cli("reproduce", out, "--out", tmp_path / "again", timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "town01_01__expert__s1.json" in proc.stdout and "reproduces" in proc.stdout
+    res = json.loads((tmp_path / "again" / "reproduce.json").read_text())
+    (row,) = res["records"]
+    assert res["reproduced"] == 1 and row["comparable"] and row["same_scores"]
+    again = json.loads((tmp_path / "again" / "records" / "town01_01__expert__s1.json").read_text())
+    assert again["density"] == 0.5  # the record's density, not the route file's
+
+
 def test_report_compares_runs(batch_dir, tmp_path, cli):
     out, _ = batch_dir
     scen = _short_routes(tmp_path / "scen", 1)

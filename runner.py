@@ -309,9 +309,9 @@ def cmd_paper(args) -> int:
         print(f"paper: {len(specs)} route(s) x {args.seeds} seed(s) x {len(drive)} rows ({', '.join(drive)}) -> {out}",
               flush=True)
     out.mkdir(parents=True, exist_ok=True)
-    with _audit(out, ["runner.py", *sys.argv[1:]], "local", args.workers):
+    with _audit(out, ["runner.py", *sys.argv[1:]], args.backend, args.workers):
         run_paper(specs, agents, args.seeds, out, workers=args.workers, resume=not args.overwrite, reuse=reuse,
-                  drive=drive, tables_only=args.tables_only)
+                  drive=drive, tables_only=args.tables_only, backend=args.backend, address=args.address)
     print((out / "paper.md").read_text())
     return 0
 
@@ -440,7 +440,12 @@ def parser() -> argparse.ArgumentParser:
     sp.add_argument("--tables-only", action="store_true",
                     help="drive nothing: adopt (with --reuse), then write paper.md/json from the records the folder has "
                          "(rows short of runs marked partial)")
-    sp.add_argument("--workers", type=int, default=1)
+    sp.add_argument("--workers", type=int, default=1,
+                    help="simulations at once (with --backend ray: at most this many tasks, 0 for the cluster's CPUs)")
+    sp.add_argument("--backend", choices=["local", "ray"], default="local",
+                    help="local processes, or a Ray cluster (the nodes need this package installed)")
+    sp.add_argument("--address", default=None, help="with --backend ray: the cluster (ray.init address, e.g. auto); "
+                                                    "default: a Ray started on this machine")
     sp.add_argument("--out", default=None, help="folder (default results/paper): records, traces, paper.md/json")
     sp.add_argument("--reuse", default=None,
                     help="DIR[,DIR...]: batch folders (e.g. results/network,results/expert) whose records of the same "

@@ -11,7 +11,7 @@ import json
 import math
 from pathlib import Path
 
-from .batch import adopt, plan_tasks, run_local, seeds_for
+from .batch import adopt, plan_tasks, run_local, run_ray, seeds_for
 from .records import read_records, write_json_atomic
 from .summary import build_summary, numerics_counts
 
@@ -167,7 +167,8 @@ def paper_rows(registered: list[str], check=_check) -> dict:
 
 
 def run_paper(specs: list, agents: list[str], seeds: int, out: Path, workers: int = 1, resume: bool = True,
-              progress=None, reuse: list | tuple = (), drive: list[str] | None = None, tables_only: bool = False) -> dict:
+              progress=None, reuse: list | tuple = (), drive: list[str] | None = None, tables_only: bool = False,
+              backend: str = "local", address: str | None = None) -> dict:
     """``reuse``: other batch folders whose records of exactly these tasks
     (same agent configuration, seed and world revision) are adopted instead of
     driven again (``batch.adopt``); paper.md says how many came from where.
@@ -175,13 +176,18 @@ def run_paper(specs: list, agents: list[str], seeds: int, out: Path, workers: in
     the tables always show every row of ``agents`` with the runs it has.
     Tasks run seed by seed (every row's first seed before any second one), so
     a run stopped half way leaves whole seeds to tabulate. ``tables_only``:
-    adopt (with ``reuse``) but drive nothing, then write the tables."""
+    adopt (with ``reuse``) but drive nothing, then write the tables.
+    ``backend``: 'local' (``workers`` processes here) or 'ray' (a Ray cluster
+    at ``address``, as ``batch.run_ray``; ``workers`` caps the tasks at once,
+    0 for the cluster's CPUs)."""
     out = Path(out)
     tasks = plan_tasks(specs, agents if drive is None else drive, seeds, None, out, traces=True)
     tasks.sort(key=lambda t: t.repetition)  # stable: row and route order within a seed
     if resume and reuse:
         adopt(tasks, reuse, progress=progress or print)
-    if not tables_only:
+    if not tables_only and backend == "ray":
+        run_ray(tasks, workers or None, address=address, overwrite=not resume, progress=progress)
+    elif not tables_only:
         run_local(tasks, workers, overwrite=not resume, progress=progress)
     return write_paper(out, agents, specs, seeds)
 

@@ -169,6 +169,17 @@ def test_ray_backend_runs_the_batch_with_crash_isolation(local_ray, tmp_path):
     assert Path(tasks[0].record_path).read_text() == before
 
 
+def test_paper_drives_its_rows_on_ray(local_ray, tmp_path):
+    from fusionassurance.evaluation.paper import run_paper
+
+    lines: list[str] = []
+    run_paper([_spec("good")], ["expert"], 1, tmp_path, workers=2, backend="ray", progress=lines.append)
+    rec = json.loads((tmp_path / "records" / "good__expert__s4.json").read_text())
+    assert rec["status"] == "completed" and rec["host"]  # driven by a Ray worker, record shipped back
+    assert rec["numerics"]["signature"] == numerics.signature()  # the worker ran under the same kernel caps
+    assert "| expert |  |  |  | 100.00 | 1.000 | 100.00 | completed 1 |" in (tmp_path / "paper.md").read_text()
+
+
 def test_resume_key_ignores_where_the_checkpoint_lies_but_not_what_it_holds():
     from fusionassurance.evaluation.episode import config_hash, resume_key
 

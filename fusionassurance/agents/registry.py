@@ -37,10 +37,15 @@ _AGENTS: dict[str, tuple[str, str, str]] = {
                          "ablation: planner network (2-D histogram lidar) + MPC with potential fields"),
 }
 
-NETWORK_AGENTS = {"fusionassurance": "pointpillars", "interfuser": "pointpillars", "pointpillars-pid": "pointpillars",
-                  "pointpillars-mpc": "pointpillars", "histogram-pid": "histogram", "histogram-mpc": "histogram",
-                  "histogram-mpc-pf": "histogram"}
-"""agents that run the planner network, and the lidar encoder each needs; they take ``checkpoint``"""
+def lidar_encoder_of(name: str) -> str | None:
+    """The lidar encoder a registered agent's planner network needs (its
+    class's ``lidar_encoder``), or None for an agent without one: the network
+    agents, which take a ``checkpoint``. Imports the agent's module."""
+    check_name(name)
+    module, attr, _ = _AGENTS[name]
+    factory = getattr(importlib.import_module(module), attr)
+    enc = getattr(factory, "lidar_encoder", None)
+    return enc if isinstance(enc, str) else None
 
 
 def register(name: str, module: str, attr: str, description: str) -> None:
@@ -61,17 +66,16 @@ def check_name(name: str) -> None:
 def agent_kwargs_for(name: str, checkpoint: str | None = None) -> dict:
     """The keyword arguments ``name`` is made with for a ``--checkpoint``
     option (only the network agents take one)."""
-    return {"checkpoint": str(checkpoint)} if checkpoint and name in NETWORK_AGENTS else {}
+    return {"checkpoint": str(checkpoint)} if checkpoint and lidar_encoder_of(name) else {}
 
 
 def check_agent(name: str, checkpoint: str | None = None) -> None:
     """The name, and for a network agent its checkpoint (the given one or
     the shipped default): loaded once, ``CheckpointError`` naming the file."""
-    check_name(name)
-    if name in NETWORK_AGENTS:
+    enc = lidar_encoder_of(name)
+    if enc:
         from .network import check_checkpoint, default_checkpoint
 
-        enc = NETWORK_AGENTS[name]
         check_checkpoint(checkpoint or default_checkpoint(enc), enc)
 
 

@@ -72,7 +72,7 @@ def test_network_agent_acts(short_run, tiny_routes):
 
 
 def test_network_agents_are_registered_and_check_their_checkpoint(short_run, tmp_path):
-    from fusionassurance.agents.registry import NETWORK_AGENTS, agent_kwargs_for, available, check_agent
+    from fusionassurance.agents.registry import agent_kwargs_for, available, check_agent, lidar_encoder_of
     from fusionassurance.model.train import CheckpointError
 
     out, _ = short_run
@@ -88,7 +88,10 @@ def test_network_agents_are_registered_and_check_their_checkpoint(short_run, tmp
         check_agent("interfuser", str(bad))
     assert agent_kwargs_for("fusionassurance", "x.pt") == {"checkpoint": "x.pt"}
     assert agent_kwargs_for("expert", "x.pt") == {}  # only network agents take one
-    assert set(NETWORK_AGENTS) <= names
+    assert {n: lidar_encoder_of(n) for n in names if lidar_encoder_of(n)} == {
+        "fusionassurance": "pointpillars", "interfuser": "pointpillars", "pointpillars-pid": "pointpillars",
+        "pointpillars-mpc": "pointpillars", "histogram-pid": "histogram", "histogram-mpc": "histogram",
+        "histogram-mpc-pf": "histogram"}  # each network agent's class says its encoder; the others have none
 
 
 def test_batch_drives_a_network_agent_with_its_checkpoint(short_run, tmp_path):

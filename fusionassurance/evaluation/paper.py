@@ -91,7 +91,10 @@ def check_claims(records: list[dict], claims=CLAIMS) -> list[dict]:
         a = [float(by[(c["a"], *k)][c["metric"]]) for k in keys]
         b = [float(by[(c["b"], *k)][c["metric"]]) for k in keys]
         row = {**{k: c[k] for k in ("claim", "a", "b", "metric")}, "paper_a": c["paper"][0], "paper_b": c["paper"][1],
-               "runs": len(d)}
+               "runs": len(d),
+               # pairs whose two runs were not made under one known set of kernels (numerics fingerprint)
+               "pairs_across_kernels": sum(_kernels(by[(c["a"], *k)]) is None
+                                           or _kernels(by[(c["a"], *k)]) != _kernels(by[(c["b"], *k)]) for k in keys)}
         if not d:
             out.append({**row, "verdict": "not measured"})
             continue
@@ -104,6 +107,11 @@ def check_claims(records: list[dict], claims=CLAIMS) -> list[dict]:
                     "wins": sum(x > 0 for x in d), "losses": sum(x < 0 for x in d), "ties": sum(x == 0 for x in d),
                     "verdict": verdict})
     return out
+
+
+def _kernels(rec: dict) -> str | None:
+    n = rec.get("numerics")
+    return n.get("signature") if isinstance(n, dict) else None
 
 
 def _claims_md(claims: list[dict]) -> list[str]:
@@ -120,8 +128,10 @@ def _claims_md(claims: list[dict]) -> list[str]:
                                                  "({:+.{d}f} to {:+.{d}f})".format(*c["ci95"], d=digits))
             cells = [paper, f"{c['mean_a']:.{digits}f} / {c['mean_b']:.{digits}f}", ci,
                      f"{c['wins']} / {c['losses']} / {c['ties']} of {c['runs']}"]
+        across = c.get("pairs_across_kernels") or 0
+        verdict = f"**{c['verdict']}**" + (f" ({across} of {c['runs']} pairs across kernel sets)" if across else "")
         lines.append("| " + " | ".join([c["claim"], f"`{c['a']}` vs `{c['b']}` ({c['metric']})", *cells,
-                                        f"**{c['verdict']}**"]) + " |")
+                                        verdict]) + " |")
     return lines
 
 

@@ -131,6 +131,18 @@ def test_claims_are_paired_on_shared_runs_and_judged_by_their_interval():
     from fusionassurance.evaluation.paper import _claims_md
 
     assert "+20.00 (one run)" in _claims_md([c])[-1] and "**not shown**" in _claims_md([c])[-1]
+    assert c["pairs_across_kernels"] == 1 and "(1 of 1 pairs across kernel sets)" in _claims_md([c])[-1]
+    # a pair made under one known set of kernels is not marked; one across two sets, or of unknown kernels, is
+    same, other = {"signature": "k1"}, {"signature": "k2"}
+    pairs = recs("a", [60, 70, 80]) + recs("b", [40, 50, 60])
+    for r, n in zip(pairs, [same, same, None, same, other, same]):
+        r["numerics"] = n
+    (c,) = check_claims(pairs, [claim])
+    assert c["pairs_across_kernels"] == 2 and "(2 of 3 pairs across kernel sets)" in _claims_md([c])[-1]
+    for r in pairs:
+        r["numerics"] = same
+    (c,) = check_claims(pairs, [claim])
+    assert c["pairs_across_kernels"] == 0 and "across kernel sets" not in _claims_md([c])[-1]
 
 
 def test_paper_figure_draws_the_fielded_rows_beside_the_papers():

@@ -273,32 +273,33 @@ def run_local(tasks: list[Task], workers: int, overwrite: bool = False, route_wa
     if len(todo) < len(tasks):
         rep.message(f"{len(tasks) - len(todo)} record(s) finished already; running {len(todo)}")
     ctx = mp.get_context("spawn")
-    running: list[tuple[Task, mp.Process, float]] = []
+    running: list[tuple[Task, mp.Process, float, tuple[int, int] | None]] = []
     queue = list(todo)
     out = []
     try:
         while queue or running:
             while queue and len(running) < max(1, workers):
                 task = queue.pop(0)
-                Path(task.record_path).unlink(missing_ok=True)
+                # a stale record stays until the worker replaces it (a batch stopped half way keeps it)
+                before = _file_stamp(task.record_path)
                 proc = ctx.Process(target=_run_task, args=(task,), daemon=False)
                 proc.start()
-                running.append((task, proc, time.monotonic()))
+                running.append((task, proc, time.monotonic(), before))
                 rep.started(task.record_path, task.label)
             time.sleep(POLL_S)
             still = []
-            for task, proc, t0 in running:
+            for task, proc, t0, before in running:
                 if proc.is_alive() and time.monotonic() - t0 > route_wall_s:
                     proc.kill()
                     proc.join()
                     write_json_atomic(Path(task.record_path),
                                       error_record(task, f"killed after {route_wall_s:.0f} s wall time"))
                 elif proc.is_alive():
-                    still.append((task, proc, t0))
+                    still.append((task, proc, t0, before))
                     continue
                 else:
                     proc.join()
-                    if not Path(task.record_path).exists():
+                    if _file_stamp(task.record_path) in (None, before):  # the worker wrote no record
                         write_json_atomic(Path(task.record_path),
                                           error_record(task, f"worker process died (exit code {proc.exitcode})"))
                 rec = json.loads(Path(task.record_path).read_text())
@@ -307,12 +308,23 @@ def run_local(tasks: list[Task], workers: int, overwrite: bool = False, route_wa
             running = still
             rep.tick()
     finally:
-        for _, proc, _ in running:  # Ctrl-C: no orphan simulations
+        for _, proc, _, _ in running:  # Ctrl-C: no orphan simulations
             if proc.is_alive():
                 proc.kill()
                 proc.join()
         rep.close()
     return out
+
+
+def _file_stamp(path: str) -> tuple[int, int] | None:
+    """(inode, mtime) of a file, None when absent: an atomic write (a rename)
+    gives the record a new inode, so a record the worker wrote differs from
+    the one that was there when it started."""
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return st.st_ino, st.st_mtime_ns
 
 
 # ------------------------------------------------------------------ ray
@@ -367,8 +379,7 @@ def run_ray(tasks: list[Task], workers: int | None = None, address: str | None =
         while queue or inflight:
             while queue and len(inflight) < limit:
                 task = queue.pop(0)
-                Path(task.record_path).unlink(missing_ok=True)
-                inflight[remote.remote(task)] = (task, time.monotonic())
+                inflight[remote.remote(task)] = (task, time.monotonic())  # a stale record stays until replaced
                 rep.started(task.record_path, task.label)
             ready, _ = ray.wait(list(inflight), num_returns=1, timeout=0.2)
             now = time.monotonic()

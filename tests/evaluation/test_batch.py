@@ -121,6 +121,33 @@ def test_resume_reruns_failed_missing_and_stale_records_only(tmp_path):
     assert not batch.finished(tasks[0])
 
 
+def test_a_stale_record_stays_until_replaced_and_a_dead_worker_still_gets_its_error_record(tmp_path):
+    (task,) = batch.plan_tasks([_spec("crash")], "test_crasher", 1, None, tmp_path, traces=False)
+    stale = {"status": "completed", "agent": "test_crasher", "seed": 4, "density": 0.0, "driving_score": 100.0,
+             "agent_config_hash": "0123456789abcdef", "world": world_signature()}
+    Path(task.record_path).parent.mkdir(parents=True)
+    Path(task.record_path).write_text(json.dumps(stale))
+    (rec,) = batch.run_local([task], workers=1, progress=lambda _: None)
+    # the worker died before writing: its error record replaces the stale one (which is not read back as the result)
+    assert rec["status"] == "failed" and "died" in rec["error"]
+    assert json.loads(Path(task.record_path).read_text())["status"] == "failed"
+    # while a worker drives a stale record's task again, the stale record is still there (a batch stopped
+    # now would keep it: a resume reruns it), until the new record replaces it
+    import threading
+
+    (hang,) = batch.plan_tasks([_spec("hang")], "test_hanger", 1, None, tmp_path, traces=False)
+    Path(hang.record_path).write_text(json.dumps({**stale, "agent": "test_hanger"}))
+    done: list = []
+    runner = threading.Thread(target=lambda: done.extend(batch.run_local([hang], 1, route_wall_s=4.0,
+                                                                         progress=lambda _: None)))
+    runner.start()
+    time.sleep(2.0)
+    assert runner.is_alive() and json.loads(Path(hang.record_path).read_text())["driving_score"] == 100.0
+    runner.join(timeout=60)
+    assert done[0]["status"] == "failed" and "killed" in done[0]["error"]
+    assert json.loads(Path(hang.record_path).read_text())["status"] == "failed"
+
+
 def test_error_record_has_the_full_schema():
     spec = _spec("ev", events=[{"type": "cut_in", "at_m": 50.0}])
     task = batch.plan_tasks([spec], "expert", 1, None, Path("/nonexistent"))[0]

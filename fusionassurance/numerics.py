@@ -17,6 +17,7 @@ A machine without AVX2 gets no caps and a fingerprint of its own."""
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -33,26 +34,25 @@ _CAPS_AVX2 = {
 PINNED_VARS = tuple(_CAPS_AVX2)
 
 
-def _cpu_flags() -> set[str]:
+@functools.lru_cache(maxsize=None)
+def _cpuinfo(field: str) -> str | None:
+    """The first ``field`` line of /proc/cpuinfo (read once per process)."""
     try:
         with open("/proc/cpuinfo") as fh:
             for line in fh:
-                if line.startswith("flags"):
-                    return set(line.split(":", 1)[1].split())
-    except OSError:
-        pass
-    return set()
-
-
-def _cpu_model() -> str:
-    try:
-        with open("/proc/cpuinfo") as fh:
-            for line in fh:
-                if line.startswith("model name"):
+                if line.startswith(field):
                     return line.split(":", 1)[1].strip()
     except OSError:
         pass
-    return platform.processor() or platform.machine()
+    return None
+
+
+def _cpu_flags() -> set[str]:
+    return set((_cpuinfo("flags") or "").split())
+
+
+def _cpu_model() -> str:
+    return _cpuinfo("model name") or platform.processor() or platform.machine()
 
 
 def caps() -> dict[str, str]:
@@ -93,3 +93,10 @@ def fingerprint() -> dict:
 
 def signature() -> str:
     return fingerprint()["signature"]
+
+
+def signature_of(rec: dict) -> str | None:
+    """The signature a record was made under (None: a record from before
+    records carried a fingerprint, of unknown kernels)."""
+    n = rec.get("numerics")
+    return n.get("signature") if isinstance(n, dict) else None

@@ -163,14 +163,8 @@ def finished(task: Task, config_hash: str | None = None) -> bool:
     return (rec.get("status") not in (None, FAILED) and rec.get("agent") == task.agent
             and rec.get("seed") == task.seed and rec.get("density") == want_density
             and (config_hash is None or (key == config_hash and rec.get("world") == world_signature()
-                                         and _numerics_of(rec) == numerics.signature())))
+                                         and numerics.signature_of(rec) == numerics.signature())))
 
-
-def _numerics_of(rec: dict) -> str | None:
-    """The numerics signature a record was made under (None: a record from
-    before records carried one, of unknown kernels)."""
-    n = rec.get("numerics")
-    return n.get("signature") if isinstance(n, dict) else None
 
 
 def agent_config_hashes(tasks: list[Task]) -> list[str]:

@@ -11,6 +11,7 @@ import json
 import math
 from pathlib import Path
 
+from ..numerics import signature_of
 from .batch import adopt, plan_tasks, run_local, run_ray, seeds_for
 from .records import read_records, write_json_atomic
 from .summary import build_summary, numerics_counts
@@ -93,8 +94,9 @@ def check_claims(records: list[dict], claims=CLAIMS) -> list[dict]:
         row = {**{k: c[k] for k in ("claim", "a", "b", "metric")}, "paper_a": c["paper"][0], "paper_b": c["paper"][1],
                "runs": len(d),
                # pairs whose two runs were not made under one known set of kernels (numerics fingerprint)
-               "pairs_across_kernels": sum(_kernels(by[(c["a"], *k)]) is None
-                                           or _kernels(by[(c["a"], *k)]) != _kernels(by[(c["b"], *k)]) for k in keys)}
+               "pairs_across_kernels": sum(signature_of(by[(c["a"], *k)]) is None
+                                           or signature_of(by[(c["a"], *k)]) != signature_of(by[(c["b"], *k)])
+                                           for k in keys)}
         if not d:
             out.append({**row, "verdict": "not measured"})
             continue
@@ -107,11 +109,6 @@ def check_claims(records: list[dict], claims=CLAIMS) -> list[dict]:
                     "wins": sum(x > 0 for x in d), "losses": sum(x < 0 for x in d), "ties": sum(x == 0 for x in d),
                     "verdict": verdict})
     return out
-
-
-def _kernels(rec: dict) -> str | None:
-    n = rec.get("numerics")
-    return n.get("signature") if isinstance(n, dict) else None
 
 
 def _claims_md(claims: list[dict]) -> list[str]:

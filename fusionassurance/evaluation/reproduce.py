@@ -16,7 +16,7 @@ from ..errors import ConfigError
 from ..paths import ROUTES_DIR
 from ..world.route import load_routes
 from ..world.simulation import world_signature
-from .batch import Task, _numerics_of, agent_config_hashes, run_local
+from .batch import Task, agent_config_hashes, run_local
 from .episode import resume_key
 from .records import record_name, write_json_atomic
 from .scoring import FAILED
@@ -87,7 +87,7 @@ def compare(old: dict, new: dict, key_now: str | None) -> dict:
     old_key = resume_key(old["agent_config"]) if isinstance(old.get("agent_config"), dict) else None
     same = {"agent_config": old_key is not None and old_key == key_now,
             "world": old.get("world") == world_signature(),
-            "numerics": _numerics_of(old) == numerics.signature()}
+            "numerics": numerics.signature_of(old) == numerics.signature()}
     out = {"record": record_name(old["route_id"], old["agent"], int(old["seed"])), "agent": old["agent"],
            "made_by": (old.get("versions") or {}).get("git_commit"),
            "reproduces": new.get("status") != FAILED and old.get("trace_sha256") == new.get("trace_sha256"),

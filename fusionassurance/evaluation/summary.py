@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from ..numerics import signature_of
 from .abilities import success_table
 from .records import read_records
 from .scoring import INFRACTION_TYPES, STATUSES, global_scores
@@ -128,10 +129,9 @@ def world_counts(records: list[dict]) -> dict[str, int]:
 def numerics_label(rec: dict) -> str:
     """The numerical kernels a record was made under (``numerics.fingerprint``),
     in words; records before fingerprints are of unknown kernels."""
-    n = rec.get("numerics")
-    if not isinstance(n, dict):
+    if signature_of(rec) is None:
         return "unknown kernels (before numerics fingerprints)"
-    return f"kernels {n.get('signature')} (numpy {'+'.join(n.get('numpy_simd') or []) or '?'})"
+    return f"kernels {signature_of(rec)} (numpy {'+'.join(rec['numerics'].get('numpy_simd') or []) or '?'})"
 
 
 def numerics_counts(records: list[dict]) -> dict[str, int]:

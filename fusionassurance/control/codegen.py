@@ -6,7 +6,11 @@ per-user cache directory, keyed by a hash of the generated source, and
 loads it back with ``casadi.external``. The next process finds the library
 and loads it in milliseconds. Without a compiler (or when the build fails)
 the casadi Function itself is returned, which gives the same numbers,
-only slower; ``last_status()`` says which happened.
+only slower; ``last_status()`` says which happened. (Checked: oracle-mpc
+routes driven interpreted, ``FUSIONASSURANCE_NO_CODEGEN=1 runner.py reproduce``,
+give the compiled runs' trace hashes bit for bit.) ``note_use`` /
+``used()``: which kind the solvers built since ``forget_use()`` ran on, for the
+evaluation record's ``numerics``.
 
 Cache directory: ``$FUSIONASSURANCE_CACHE`` or ``$XDG_CACHE_HOME`` /
 ``~/.cache``, then ``fusionassurance/codegen``. ``FUSIONASSURANCE_NO_CODEGEN=1``
@@ -25,6 +29,7 @@ from pathlib import Path
 import casadi as ca
 
 _STATUS: dict[str, str] = {}
+_USED: list[str] = []
 
 
 def cache_dir() -> Path:
@@ -45,6 +50,25 @@ def compiler() -> str | None:
 def last_status(name: str) -> str:
     """'compiled', 'cached', 'interpreted (<why>)' for the Function ``name``."""
     return _STATUS.get(name, "unknown")
+
+
+def note_use(status: str) -> None:
+    """A solver built on generated code with this status ('compiled' or 'interpreted (why)')."""
+    _USED.append(status)
+
+
+def forget_use() -> None:
+    _USED.clear()
+
+
+def used() -> str:
+    """'none' (no generated code since ``forget_use``), 'compiled', or the
+    interpreted statuses (one per kind, joined by '; ')."""
+    if not _USED:
+        return "none"
+    if all(st == "compiled" for st in _USED):
+        return "compiled"
+    return "; ".join(dict.fromkeys(st for st in _USED if st != "compiled"))
 
 
 def compiled(fns: list[ca.Function], name: str, flags: tuple[str, ...] = ("-O2",)) -> list[ca.Function]:

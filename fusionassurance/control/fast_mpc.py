@@ -253,6 +253,7 @@ class FastMpcProblem:
         self.max_time_ms = float(spec.max_time_ms if max_time_ms is None else max_time_ms)
         n, veh, dt = spec.steps, spec.vehicle, spec.dt_s
         self._fns, self.codegen_status = compiled_functions(spec)
+        codegen.note_use(self.codegen_status)
         self.n_u = NU * n
         self._bind_buffers()
         # constant constraint matrix: inputs, input rates (k >= 1), vx_k = vx_0 + dt sum_{j<k} a_j (k = 1..N)

@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from ..agents.registry import make_agent
+from ..control import codegen
 from ..control.command import Command
 from ..world.network import RoadNetwork
 from ..world.route import PlannedRoute, RouteSpec, plan_route
@@ -158,6 +159,7 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
     spec, route = setup.spec, setup.route
     density = spec.density if density is None else float(density)
     wall0 = time.perf_counter()
+    codegen.forget_use()
     agent = make_agent(agent_name, **(agent_kwargs or {}))
     a_cfg = agent_config(agent, agent_kwargs)
     monitor = RouteMonitor(route.length_m, monitor_config or MonitorConfig(), route=route, network=setup.network)
@@ -259,7 +261,7 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
         "trace_sha256": trace_digest(trace),
         "agent_reasons": dict(sorted(debug_reasons.items())),
         "versions": software_versions(),
-        "numerics": numerics.fingerprint(),
+        "numerics": {**numerics.fingerprint(), "codegen": codegen.used()},
         "error": error,
     }
     if monitor.outcome == FAILED and not error:

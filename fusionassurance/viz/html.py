@@ -30,6 +30,7 @@ td:first-child,th:first-child{text-align:left}
 .replay img{width:260px;height:260px;border:1px solid #ccc}
 figure{display:inline-block;margin:6px}figure img{max-width:1150px;border:1px solid #eee}
 .note{color:#666;font-size:12px}
+.warn{color:#a40}
 """
 
 
@@ -62,8 +63,16 @@ def summary_section(summary: dict) -> str:
         rows.append([agent, g["n"], f"{g['route_completion']:.2f} ± {g['route_completion_std']:.2f}",
                      f"{g['infraction_score']:.3f} ± {g['infraction_score_std']:.3f}",
                      f"{g['driving_score']:.2f} ± {g['driving_score_std']:.2f}", f"{100 * g['success_rate']:.1f}%",
-                     ", ".join(f"{k} {v}" for k, v in g["outcomes"].items() if v)])
-    html = "<h2>Summary</h2>\n" + _table(["agent", "runs", "RC", "IS", "DS", "success", "outcomes"], rows, "summary")
+                     ", ".join(f"{k} {v}" for k, v in g["outcomes"].items() if v),
+                     "; ".join(f"{w} ({n})" for w, n in g.get("worlds", {}).items()),
+                     "; ".join(f"{k} ({n})" for k, n in g.get("numerics", {}).items())])
+    html = "<h2>Summary</h2>\n" + _table(["agent", "runs", "RC", "IS", "DS", "success", "outcomes", "world (records)",
+                                          "numerical kernels (records)"], rows, "summary")
+    kernels = {k for g in summary["agents"].values() if g.get("n") for k in g.get("numerics", {})}
+    if len(kernels) > 1:
+        html += ("<p class='note warn'>These records were made under more than one set of numerical kernels (or "
+                 "unknown ones): the same seed need not give the same drive across them (<code>runner.py reproduce "
+                 "DIR</code> checks; <code>evaluate --resume</code> reruns those not of this machine's).</p>\n")
     inf_rows = [[a, *[g["infractions"].get(t, 0) for t in INFRACTION_TYPES]] for a, g in summary["agents"].items()
                 if g.get("n")]
     html += "<h3>Infractions</h3>\n" + _table(["agent", *INFRACTION_TYPES], inf_rows, "infractions")

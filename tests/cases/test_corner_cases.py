@@ -66,6 +66,10 @@ def test_case2_rule_based_stands_face_to_face_mpc_pf_swerves_and_completes(case2
     assert trace["cmd_accel"].min() < -2.0, "MPC+PF decelerates"
     assert (out / "potential_control.png").stat().st_size > 10_000
     assert "potential_control.png" in json.loads((out / "case.json").read_text())["figures"]
+    # each record says how its solver ran: MPC+PF on generated C (gcc is there), InterFuser's controller on none
+    recs = {k: json.loads((out / e[k]["record"]).read_text()) for k in ("MPC+PF", "InterFuser")}
+    assert recs["MPC+PF"]["numerics"]["codegen"] == "compiled"
+    assert recs["InterFuser"]["numerics"]["codegen"] == "none"
 
 
 def test_case3_potential_field_and_lower_position_weight_keep_more_distance(case3):

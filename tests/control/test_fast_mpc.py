@@ -91,7 +91,9 @@ def test_bounds_hold_when_the_warm_start_violates_them(fast, problems):
 
 def test_interpreted_functions_give_the_same_numbers(monkeypatch):
     spec = MpcProblemSpec.from_config(_cfg("sqp_fast", steps=6, obstacles=2), VehicleParams())
+    codegen.forget_use()
     compiled = FastMpcProblem(spec)
+    assert codegen.used() == "compiled"
     monkeypatch.setenv("FUSIONASSURANCE_NO_CODEGEN", "1")
     compiled_functions.cache_clear()
     try:
@@ -99,6 +101,9 @@ def test_interpreted_functions_give_the_same_numbers(monkeypatch):
     finally:
         compiled_functions.cache_clear()
     assert plain.codegen_status.startswith("interpreted")
+    assert codegen.used() == plain.codegen_status  # one solver interpreted: the record says so (and why)
+    codegen.forget_use()
+    assert codegen.used() == "none"
     rng = np.random.default_rng(1)
     args = (np.array([0.0, 0.0, 0.0, 5.0, 0.0, 0.0]), np.zeros(2),
             np.column_stack([np.arange(7) * 0.5, np.zeros((7, 2)), np.full(7, 5.0), np.zeros((7, 2))]),

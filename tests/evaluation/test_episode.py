@@ -36,6 +36,7 @@ def test_expert_completes_short_route_with_trace(short_setup, tmp_path):
     assert rec["route_completion"] == 100.0 and rec["infraction_score"] == 1.0 and rec["driving_score"] == 100.0
     assert rec["error"] is None and rec["infractions"] == []
     assert rec["density"] == 0.0  # the argument overrides the route's 1.0
+    assert rec["numerics"]["codegen"] == "none"  # the expert builds no solver
     assert rec["route_length_m"] == pytest.approx(short_setup.route.length_m, abs=1e-3)
     assert rec["sim_time_s"] == pytest.approx(rec["steps"] * 0.05)
     # well inside the timeout (0.8 s/m + 5 s), at a sensible speed

@@ -52,6 +52,10 @@ def test_html_report_opens_from_disk_with_tables_bars_cases_and_replays(run_dir)
     assert page == out / "report.html"
     dom = _dom(page)
     assert re.search(r'<table class="summary">.*?<td>expert</td>', dom, re.S), "summary table with the agent row"
+    from fusionassurance import numerics
+
+    assert f"kernels {numerics.signature()}" in dom and "(2)" in dom, "which kernels made the records"
+    assert "more than one set of numerical kernels" not in dom
     assert len(re.findall(r'class="route-row"', dom)) == 2, "one outcome bar per route"
     assert len(re.findall(r'class="replay-gif"', dom)) == 2, "one replay per route"
     assert len(re.findall(r'class="case-figure"', dom)) >= 2, "the case's figures"
@@ -111,3 +115,16 @@ def test_html_report_of_a_paper_folder_shows_its_tables_claims_and_figure(run_di
     assert 'src="paper.svg"' in dom
     n = int(re.search(r'data-images="(\d+)"', dom).group(1))
     assert n >= 1 and int(re.search(r'data-images-loaded="(\d+)"', dom).group(1)) == n, "paper.svg decodes"
+
+
+def test_the_summary_warns_when_records_come_from_several_kernel_sets(run_dir):
+    from fusionassurance.evaluation.summary import build_summary
+    from fusionassurance.viz.html import summary_section
+
+    out, _ = run_dir
+    recs = [json.loads(p.read_text()) for p in sorted((out / "records").glob("*.json"))]
+    assert "more than one set" not in summary_section(build_summary(recs))
+    recs[1]["numerics"] = None  # a record from before fingerprints
+    html = summary_section(build_summary(recs))
+    assert "unknown kernels (before numerics fingerprints) (1)" in html
+    assert "more than one set of numerical kernels" in html

@@ -11,7 +11,7 @@ import json
 import math
 from pathlib import Path
 
-from ..numerics import signature_of
+from ..numerics import signature, signature_of
 from .batch import adopt, plan_tasks, run_local, run_ray, seeds_for
 from .records import read_records, write_json_atomic
 from .summary import build_summary, numerics_counts
@@ -257,6 +257,37 @@ def paper_bars(rows: list[list[str]], groups: dict) -> str:
     return bar_chart("The paper's tables: CARLA (paper) and this testbed (ours)", cats, series, errors)
 
 
+def left_to_drive(records: list[dict], agents: list[str], planned: set) -> dict:
+    """What a resume would still drive on this machine, per row: the planned
+    runs with no record or with a record of other numerical kernels (a
+    resume reruns those), and an estimate of the time from the row's own
+    records (``wall_s``: their mean wall time per run times the runs left;
+    ``None`` for a row with none)."""
+    here = signature()
+    out = {}
+    for a in agents:
+        recs = [r for r in records if r.get("agent") == a]
+        done = {(r.get("route_id"), r.get("seed")) for r in recs if signature_of(r) == here}
+        walls = [float(r["wall_time_s"]) for r in recs if isinstance(r.get("wall_time_s"), (int, float))]
+        runs = len(planned - done)
+        if runs:
+            out[a] = {"runs": runs, "wall_s": round(runs * sum(walls) / len(walls), 1) if walls else None}
+    return out
+
+
+def _left_md(left: dict) -> list[str]:
+    if not left:
+        return []
+    timed = [v["wall_s"] / 3600 for v in left.values() if v["wall_s"] is not None]
+    untimed = [a for a, v in left.items() if v["wall_s"] is None]
+    return [f"**Left to drive on this machine** (runs without a record or with one of other kernels, which a resume "
+            "drives again): " + ", ".join(f"{a} {v['runs']}" + (f" (~{v['wall_s'] / 3600:.1f} h)" if v["wall_s"] is not None
+                                                               else "") for a, v in left.items())
+            + f"; about {sum(timed):.1f} hours of one worker in all, estimated from each row's mean wall time per "
+            "run so far" + (f" (not counting {', '.join(untimed)}: no runs yet to time)" if untimed else "")
+            + "; divide by the workers.", ""]
+
+
 def write_paper(out: Path, agents: list[str], specs: list, seeds: int) -> dict:
     """paper.md / paper.json from the records in ``out`` of the planned runs
     (``agents`` x ``specs`` x ``seeds``), however many of them exist: each row
@@ -288,6 +319,7 @@ def write_paper(out: Path, agents: list[str], specs: list, seeds: int) -> dict:
     worlds = sorted({json.dumps(r.get("world"), sort_keys=True) for r in records})
     kernels = set(numerics_counts(records))
     partial = [a for a in agents if (groups.get(a) or {}).get("n", 0) < expected]  # rows run here, short of runs
+    left = left_to_drive(records, agents, planned)
     md = [f"# The paper's tables in this testbed", "",
           f"{n_routes} route(s) x {seeds} seed(s) (seed + 1000 k), the same traffic seeds for every row; "
           f"{n_runs} route runs. Ours: plain means over route x seed, ± the spread over seeds (std of the per-seed "
@@ -306,6 +338,7 @@ def write_paper(out: Path, agents: list[str], specs: list, seeds: int) -> dict:
           *([f"**Partial.** {expected} runs are planned per row; {len(partial)} row(s) have fewer so far "
              f"({', '.join(partial)}): their means are over the runs they have (column `runs`); the same command "
              "resumes the rest, seed by seed.", ""] if partial else []),
+          *_left_md(left),
           "## Table I: comparison with the state of the art", "", _md_table(t1), "",
           "## Table II: ablation of the network structure and the safety controller", "", _md_table(t2), "",
           "## Rows of this testbed beyond the paper's", "",
@@ -323,7 +356,8 @@ def write_paper(out: Path, agents: list[str], specs: list, seeds: int) -> dict:
     if rows["missing"]:
         md += ["## Rows not fielded", ""] + [f"- {k}: {v}" for k, v in rows["missing"].items()] + [""]
     data = {"routes": route_ids, "seeds": seeds, "agents": agents, "missing": rows["missing"], "adopted": sources,
-            "runs_per_row": expected, "partial_rows": partial, "complete": not partial, "claims": claims,
+            "runs_per_row": expected, "partial_rows": partial, "complete": not partial, "left_to_drive": left,
+            "claims": claims,
             "oracle_claims": oracle_claims,
             "table_i": t1, "table_ii": t2, "testbed_rows": t3, "header": HEADER, "summary": summary}
     out.mkdir(parents=True, exist_ok=True)

@@ -96,6 +96,15 @@ def test_paper_drives_seed_by_seed_and_marks_partial_rows(tmp_path, monkeypatch)
     assert rows["oracle-mpc-pf"][-1] == "0/2" and rows["oracle-mpc-pf"][4].startswith("—")
     assert data["partial_rows"] == ["oracle-mpc-pf"] and not data["complete"]
     assert "**Partial.** 2 runs are planned per row; 1 row(s) have fewer" in (tmp_path / "paper.md").read_text()
+    # what a resume would drive: the row with no runs (not timed yet); a record of other kernels counts as left
+    assert data["left_to_drive"] == {"oracle-mpc-pf": {"runs": 2, "wall_s": None}}
+    assert "not counting oracle-mpc-pf: no runs yet to time" in (tmp_path / "paper.md").read_text()
+    rec_path = sorted((tmp_path / "records").glob("*expert*.json"))[0]
+    rec = json.loads(rec_path.read_text())
+    rec_path.write_text(json.dumps({**rec, "numerics": None}))
+    left = paper.write_paper(tmp_path, ["expert", "oracle-mpc-pf"], specs[:1], 2)["left_to_drive"]
+    assert left["expert"]["runs"] == 1 and left["expert"]["wall_s"] > 0
+    rec_path.write_text(json.dumps(rec))
     # the tables of one seed take the first seed's records only: no spread, nothing partial for the expert
     one = paper.write_paper(tmp_path, ["expert"], specs[:1], 1)
     (expert,) = one["testbed_rows"]

@@ -12,8 +12,10 @@ import math
 from pathlib import Path
 
 from ..numerics import signature, signature_of
+from ..world.simulation import world_signature
 from .batch import adopt, plan_tasks, run_local, run_ray, seeds_for
 from .records import read_records, write_json_atomic
+from .scoring import FAILED
 from .summary import build_summary, numerics_counts
 
 # The paper's numbers (CARLA 0.9.10, 42 routes), Tables I and II, as copied in
@@ -259,15 +261,17 @@ def paper_bars(rows: list[list[str]], groups: dict) -> str:
 
 def left_to_drive(records: list[dict], agents: list[str], planned: set) -> dict:
     """What a resume would still drive on this machine, per row: the planned
-    runs with no record or with a record of other numerical kernels (a
-    resume reruns those), and an estimate of the time from the row's own
-    records (``wall_s``: their mean wall time per run times the runs left;
-    ``None`` for a row with none)."""
-    here = signature()
+    runs with no record or with a failed one, one of another world revision
+    or of other numerical kernels (a resume reruns those; a changed agent
+    configuration is not looked at here), and an estimate of the time from
+    the row's own records (``wall_s``: their mean wall time per run times
+    the runs left; ``None`` for a row with none)."""
+    here, world = signature(), world_signature()
     out = {}
     for a in agents:
         recs = [r for r in records if r.get("agent") == a]
-        done = {(r.get("route_id"), r.get("seed")) for r in recs if signature_of(r) == here}
+        done = {(r.get("route_id"), r.get("seed")) for r in recs
+                if signature_of(r) == here and r.get("world") == world and r.get("status") not in (None, FAILED)}
         walls = [float(r["wall_time_s"]) for r in recs if isinstance(r.get("wall_time_s"), (int, float))]
         runs = len(planned - done)
         if runs:
@@ -280,8 +284,8 @@ def _left_md(left: dict) -> list[str]:
         return []
     timed = [v["wall_s"] / 3600 for v in left.values() if v["wall_s"] is not None]
     untimed = [a for a, v in left.items() if v["wall_s"] is None]
-    return [f"**Left to drive on this machine** (runs without a record or with one of other kernels, which a resume "
-            "drives again): " + ", ".join(f"{a} {v['runs']}" + (f" (~{v['wall_s'] / 3600:.1f} h)" if v["wall_s"] is not None
+    return [f"**Left to drive on this machine** (runs without a record, or with a failed one or one of another world "
+            "or other kernels, which a resume drives again): " + ", ".join(f"{a} {v['runs']}" + (f" (~{v['wall_s'] / 3600:.1f} h)" if v["wall_s"] is not None
                                                                else "") for a, v in left.items())
             + f"; about {sum(timed):.1f} hours of one worker in all, estimated from each row's mean wall time per "
             "run so far" + (f" (not counting {', '.join(untimed)}: no runs yet to time)" if untimed else "")

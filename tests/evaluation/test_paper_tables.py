@@ -104,6 +104,8 @@ def test_paper_drives_seed_by_seed_and_marks_partial_rows(tmp_path, monkeypatch)
     rec_path.write_text(json.dumps({**rec, "numerics": None}))
     left = paper.write_paper(tmp_path, ["expert", "oracle-mpc-pf"], specs[:1], 2)["left_to_drive"]
     assert left["expert"]["runs"] == 1 and left["expert"]["wall_s"] > 0
+    rec_path.write_text(json.dumps({**rec, "status": "failed"}))  # a failed run is driven again too
+    assert paper.write_paper(tmp_path, ["expert"], specs[:1], 2)["left_to_drive"]["expert"]["runs"] == 1
     rec_path.write_text(json.dumps(rec))
     # the tables of one seed take the first seed's records only: no spread, nothing partial for the expert
     one = paper.write_paper(tmp_path, ["expert"], specs[:1], 1)

@@ -15,6 +15,10 @@ REPO_ROOT = Path(__file__).resolve().parent.parent
 if str(REPO_ROOT) not in sys.path:
     sys.path.insert(0, str(REPO_ROOT))
 
+# the package caps the numerical kernels when it is imported, and numpy takes them only if it loads after: this
+# conftest is imported before any test module (an AVX-512 machine would otherwise test under numpy's AVX-512)
+import fusionassurance  # noqa: E402,F401
+
 TOWN01_NET = REPO_ROOT / "sumo_nets" / "town01" / "town01.net.xml"
 
 

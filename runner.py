@@ -77,10 +77,10 @@ def cmd_evaluate(args) -> int:
     cfg = batch.run_config(sys.argv[1:], tasks, workers, args.backend)
     write_json_atomic(out / "config.json", cfg)
     print(f"evaluating {len(specs)} route(s) x {args.seeds} seed(s) with {', '.join(agents)} -> {out}", flush=True)
-    run = dict(overwrite=args.overwrite, route_wall_s=args.route_wall_s)
+    run = dict(overwrite=args.overwrite, route_wall_s=args.route_wall_s, same_kernels=args.same_kernels)
     with _audit(out, cfg["command"], cfg["backend"], cfg["workers"]) as end:
         if reuse and not args.overwrite:
-            batch.adopt(tasks, reuse, progress=print)
+            batch.adopt(tasks, reuse, progress=print, same_kernels=args.same_kernels)
         if args.backend == "ray":
             ran = batch.run_ray(tasks, args.workers, address=args.address, **run)
         else:
@@ -311,7 +311,8 @@ def cmd_paper(args) -> int:
     out.mkdir(parents=True, exist_ok=True)
     with _audit(out, ["runner.py", *sys.argv[1:]], args.backend, args.workers):
         run_paper(specs, agents, args.seeds, out, workers=args.workers, resume=not args.overwrite, reuse=reuse,
-                  drive=drive, tables_only=args.tables_only, backend=args.backend, address=args.address)
+                  drive=drive, tables_only=args.tables_only, backend=args.backend, address=args.address,
+                  same_kernels=args.same_kernels)
     print((out / "paper.md").read_text())
     return 0
 
@@ -354,6 +355,10 @@ def parser() -> argparse.ArgumentParser:
     sp.add_argument("--resume", action="store_true",
                     help="continue a batch in DIR: finished records are kept, failed or missing ones rerun")
     sp.add_argument("--overwrite", action="store_true", help="rerun every route, replacing existing records")
+    sp.add_argument("--same-kernels", action="store_true",
+                    help="with --resume / --reuse: keep only records made under this machine's numerical kernels "
+                         "(numerics fingerprint); by default a record of any known kernels is kept, one of unknown "
+                         "kernels (before fingerprints) is driven again")
     sp.add_argument("--backend", choices=["local", "ray"], default="local",
                     help="local processes (default), or a Ray cluster")
     sp.add_argument("--address", default=None, help="with --backend ray: the cluster (ray.init address, e.g. auto); "
@@ -437,6 +442,10 @@ def parser() -> argparse.ArgumentParser:
     sp.add_argument("--rows", default=None, help="drive only these agents now (default: every registered row of the "
                                                  "tables, the network ablations, the oracle agents and the expert); "
                                                  "the tables show every row with the runs it has")
+    sp.add_argument("--same-kernels", action="store_true",
+                    help="with --resume / --reuse: keep only records made under this machine's numerical kernels "
+                         "(numerics fingerprint); by default a record of any known kernels is kept, one of unknown "
+                         "kernels (before fingerprints) is driven again")
     sp.add_argument("--tables-only", action="store_true",
                     help="drive nothing: adopt (with --reuse), then write paper.md/json from the records the folder has "
                          "(rows short of runs marked partial)")

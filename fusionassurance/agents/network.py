@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 import torch
 
+from .. import numerics
 from ..control.base import EgoMeasurement
 from ..control.command import Command
 from ..control.factory import make_controller
@@ -80,6 +81,7 @@ class NetworkAgent(Agent):
         if device == "cpu" and threads > 0:
             torch.set_num_threads(int(threads))
         self.device = torch.device(device)
+        numerics.note_torch()  # the record signs torch's MKL branch (numerics.py)
         checkpoint = checkpoint or default_checkpoint(self.lidar_encoder)
         self.model, self.meta = load_planner(checkpoint, self.lidar_encoder, self.device)
         self.checkpoint = str(checkpoint)

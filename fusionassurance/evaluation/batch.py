@@ -139,18 +139,22 @@ def error_record(task: Task, error: str) -> dict:
             "driving_score": 0.0, "infractions": [], "infraction_counts": counts_by_type([]),
             "outside_lanes_pct": 0.0, "blocked_by": [], "metrics": {}, "events": events,
             "sim_time_s": None, "steps": None, "wall_time_s": None, "versions": software_versions(),
-            "numerics": numerics.fingerprint(),
+            "numerics": numerics.fingerprint(torch=False),  # nothing ran (a failed record is driven again)
             "error": error}
 
 
 # --------------------------------------------------------------- resume
-def finished(task: Task, config_hash: str | None = None) -> bool:
+def finished(task: Task, config_hash: str | None = None, same_kernels: bool = False) -> bool:
     """The task's record exists, is readable, is of this task (density,
     agent, seed and, when ``config_hash`` is given, the agent configuration:
     checkpoint content, controller settings (``episode.resume_key``, which
-    ``agent_config_hashes`` gives), the world revision and the numerics
-    fingerprint: the kernels it ran on, ``numerics.signature``) and did not
-    fail: a resumed batch skips it."""
+    ``agent_config_hashes`` gives), the world revision and known kernels: a
+    numerics fingerprint, ``numerics.signature_of``; with ``same_kernels``
+    the kernels this machine runs, ``numerics.same_kernels``) and did not
+    fail: a resumed batch skips it. A record of other known kernels is kept by
+    default: it reproduces on a machine of its kind (a network record: of its
+    CPU vendor), and a batch spread over unlike machines (sessions, a Ray
+    cluster) would otherwise never finish."""
     p = Path(task.record_path)
     if not p.is_file():
         return False
@@ -163,7 +167,12 @@ def finished(task: Task, config_hash: str | None = None) -> bool:
     return (rec.get("status") not in (None, FAILED) and rec.get("agent") == task.agent
             and rec.get("seed") == task.seed and rec.get("density") == want_density
             and (config_hash is None or (key == config_hash and rec.get("world") == world_signature()
-                                         and numerics.signature_of(rec) == numerics.signature())))
+                                         and kernels_ok(rec, same_kernels))))
+
+
+def kernels_ok(rec: dict, same_kernels: bool = False) -> bool:
+    """The record's kernels are known (or, with ``same_kernels``, this machine's)."""
+    return numerics.same_kernels(rec) if same_kernels else numerics.signature_of(rec) is not None
 
 
 
@@ -184,7 +193,8 @@ def agent_config_hashes(tasks: list[Task]) -> list[str]:
     return out
 
 
-def to_run(tasks: list[Task], overwrite: bool = False, progress: Callable[[str], None] | None = None) -> list[Task]:
+def to_run(tasks: list[Task], overwrite: bool = False, progress: Callable[[str], None] | None = None,
+           same_kernels: bool = False) -> list[Task]:
     """The tasks a batch must run: all with ``overwrite``, else those without
     a finished record made by the same agent configuration (a record of
     another checkpoint or other controller settings is run again)."""
@@ -195,17 +205,19 @@ def to_run(tasks: list[Task], overwrite: bool = False, progress: Callable[[str],
     hashes = dict(zip(map(id, done), agent_config_hashes(done)))
     todo, stale = [], 0
     for t in tasks:
-        if id(t) in hashes and finished(t, hashes[id(t)]):
+        if id(t) in hashes and finished(t, hashes[id(t)], same_kernels):
             continue
         stale += id(t) in hashes
         todo.append(t)
     if stale and progress is not None:
         progress(f"{stale} record(s) were made with another agent configuration (checkpoint or settings), "
-                 f"an older world revision or other numerical kernels (numerics fingerprint): running them again")
+                 f"an older world revision or {'other' if same_kernels else 'unknown'} numerical kernels (numerics "
+                 f"fingerprint): running them again")
     return todo
 
 
-def adopt(tasks: list[Task], sources: Iterable[Path], progress: Callable[[str], None] | None = None) -> dict:
+def adopt(tasks: list[Task], sources: Iterable[Path], progress: Callable[[str], None] | None = None,
+          same_kernels: bool = False) -> dict:
     """Copy into the batch the finished records of other batch folders that
     are exactly these tasks' records: same route, agent, seed, density, agent
     configuration hash (checkpoint and settings) and world revision, as a
@@ -222,13 +234,13 @@ def adopt(tasks: list[Task], sources: Iterable[Path], progress: Callable[[str], 
     if not tasks or not sources:
         return {}
     hashes = dict(zip(map(id, tasks), agent_config_hashes(tasks)))
-    pending = [t for t in tasks if not finished(t, hashes[id(t)])]
+    pending = [t for t in tasks if not finished(t, hashes[id(t)], same_kernels)]
     adopted: dict[str, int] = {}
     for t in pending:
         name = Path(t.record_path).name
         for src in sources:
             cand = src / "records" / name
-            if not finished(replace(t, record_path=str(cand)), hashes[id(t)]):
+            if not finished(replace(t, record_path=str(cand)), hashes[id(t)], same_kernels):
                 continue
             rec = json.loads(cand.read_text())
             rec["adopted_from"] = str(src)
@@ -258,11 +270,11 @@ def _reporter(tasks: list[Task], progress) -> Progress:
 
 # ---------------------------------------------------------------- local
 def run_local(tasks: list[Task], workers: int, overwrite: bool = False, route_wall_s: float = DEFAULT_ROUTE_WALL_S,
-              progress: Callable[[str], None] | None = None) -> list[dict]:
+              progress: Callable[[str], None] | None = None, same_kernels: bool = False) -> list[dict]:
     """Run tasks in spawned processes, at most `workers` at once; returns
     the records written. ``progress`` receives one line per finished route
     (default: stdout, with a live bar and ETA when it is a terminal)."""
-    todo = to_run(tasks, overwrite, progress or print)
+    todo = to_run(tasks, overwrite, progress or print, same_kernels)
     rep = _reporter(todo, progress)
     if len(todo) < len(tasks):
         rep.message(f"{len(tasks) - len(todo)} record(s) finished already; running {len(todo)}")
@@ -341,7 +353,8 @@ def _ray_task(task: Task) -> dict:
 
 
 def run_ray(tasks: list[Task], workers: int | None = None, address: str | None = None, overwrite: bool = False,
-            route_wall_s: float = DEFAULT_ROUTE_WALL_S, progress: Callable[[str], None] | None = None) -> list[dict]:
+            route_wall_s: float = DEFAULT_ROUTE_WALL_S, progress: Callable[[str], None] | None = None,
+            same_kernels: bool = False) -> list[dict]:
     """The same batch on a Ray cluster: ``address`` as for ray.init ('auto',
     'ray://host:10001', or None for a local Ray started here; an already
     initialised Ray is used as it is). Each task runs in a fresh worker
@@ -357,7 +370,7 @@ def run_ray(tasks: list[Task], workers: int | None = None, address: str | None =
     if started_here:
         local = {"_node_ip_address": "127.0.0.1"} if address is None else {}
         ray.init(address=address, include_dashboard=False, log_to_driver=False, configure_logging=False, **local)
-    todo = to_run(tasks, overwrite, progress or print)
+    todo = to_run(tasks, overwrite, progress or print, same_kernels)
     rep = _reporter(todo, progress)
     if len(todo) < len(tasks):
         rep.message(f"{len(tasks) - len(todo)} record(s) finished already; running {len(todo)}")

@@ -160,6 +160,7 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
     density = spec.density if density is None else float(density)
     wall0 = time.perf_counter()
     codegen.forget_use()
+    numerics.forget_torch()
     agent = make_agent(agent_name, **(agent_kwargs or {}))
     a_cfg = agent_config(agent, agent_kwargs)
     monitor = RouteMonitor(route.length_m, monitor_config or MonitorConfig(), route=route, network=setup.network)

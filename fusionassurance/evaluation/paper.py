@@ -11,9 +11,9 @@ import json
 import math
 from pathlib import Path
 
-from ..numerics import signature, signature_of
+from ..numerics import signature_of
 from ..world.simulation import world_signature
-from .batch import adopt, plan_tasks, run_local, run_ray, seeds_for
+from .batch import adopt, kernels_ok, plan_tasks, run_local, run_ray, seeds_for
 from .records import read_records, write_json_atomic
 from .scoring import FAILED
 from .summary import build_summary, numerics_counts
@@ -177,7 +177,7 @@ def paper_rows(registered: list[str], check=_check) -> dict:
 
 def run_paper(specs: list, agents: list[str], seeds: int, out: Path, workers: int = 1, resume: bool = True,
               progress=None, reuse: list | tuple = (), drive: list[str] | None = None, tables_only: bool = False,
-              backend: str = "local", address: str | None = None) -> dict:
+              backend: str = "local", address: str | None = None, same_kernels: bool = False) -> dict:
     """``reuse``: other batch folders whose records of exactly these tasks
     (same agent configuration, seed and world revision) are adopted instead of
     driven again (``batch.adopt``); paper.md says how many came from where.
@@ -188,17 +188,19 @@ def run_paper(specs: list, agents: list[str], seeds: int, out: Path, workers: in
     adopt (with ``reuse``) but drive nothing, then write the tables.
     ``backend``: 'local' (``workers`` processes here) or 'ray' (a Ray cluster
     at ``address``, as ``batch.run_ray``; ``workers`` caps the tasks at once,
-    0 for the cluster's CPUs)."""
+    0 for the cluster's CPUs). ``same_kernels``: records of other known
+    kernels than this machine's are driven again, not kept (``batch.finished``)."""
     out = Path(out)
     tasks = plan_tasks(specs, agents if drive is None else drive, seeds, None, out, traces=True)
     tasks.sort(key=lambda t: t.repetition)  # stable: row and route order within a seed
     if resume and reuse:
-        adopt(tasks, reuse, progress=progress or print)
+        adopt(tasks, reuse, progress=progress or print, same_kernels=same_kernels)
     if not tables_only and backend == "ray":
-        run_ray(tasks, workers or None, address=address, overwrite=not resume, progress=progress)
+        run_ray(tasks, workers or None, address=address, overwrite=not resume, progress=progress,
+                same_kernels=same_kernels)
     elif not tables_only:
-        run_local(tasks, workers, overwrite=not resume, progress=progress)
-    return write_paper(out, agents, specs, seeds)
+        run_local(tasks, workers, overwrite=not resume, progress=progress, same_kernels=same_kernels)
+    return write_paper(out, agents, specs, seeds, same_kernels)
 
 
 def _measured(groups: dict, agent: str | None) -> dict | None:
@@ -259,19 +261,20 @@ def paper_bars(rows: list[list[str]], groups: dict) -> str:
     return bar_chart("The paper's tables: CARLA (paper) and this testbed (ours)", cats, series, errors)
 
 
-def left_to_drive(records: list[dict], agents: list[str], planned: set) -> dict:
+def left_to_drive(records: list[dict], agents: list[str], planned: set, same_kernels: bool = False) -> dict:
     """What a resume would still drive on this machine, per row: the planned
     runs with no record or with a failed one, one of another world revision
-    or of other numerical kernels (a resume reruns those; a changed agent
+    or of unknown numerical kernels (with ``same_kernels``: of other kernels
+    than this machine's) (a resume reruns those; a changed agent
     configuration is not looked at here), and an estimate of the time from
     the row's own records (``wall_s``: their mean wall time per run times
     the runs left; ``None`` for a row with none)."""
-    here, world = signature(), world_signature()
+    world = world_signature()
     out = {}
     for a in agents:
         recs = [r for r in records if r.get("agent") == a]
         done = {(r.get("route_id"), r.get("seed")) for r in recs
-                if signature_of(r) == here and r.get("world") == world and r.get("status") not in (None, FAILED)}
+                if kernels_ok(r, same_kernels) and r.get("world") == world and r.get("status") not in (None, FAILED)}
         walls = [float(r["wall_time_s"]) for r in recs if isinstance(r.get("wall_time_s"), (int, float))]
         runs = len(planned - done)
         if runs:
@@ -279,20 +282,21 @@ def left_to_drive(records: list[dict], agents: list[str], planned: set) -> dict:
     return out
 
 
-def _left_md(left: dict) -> list[str]:
+def _left_md(left: dict, same_kernels: bool = False) -> list[str]:
     if not left:
         return []
+    kernels = "other kernels than this machine's" if same_kernels else "unknown kernels"
     timed = [v["wall_s"] / 3600 for v in left.values() if v["wall_s"] is not None]
     untimed = [a for a, v in left.items() if v["wall_s"] is None]
     return [f"**Left to drive on this machine** (runs without a record, or with a failed one or one of another world "
-            "or other kernels, which a resume drives again): " + ", ".join(f"{a} {v['runs']}" + (f" (~{v['wall_s'] / 3600:.1f} h)" if v["wall_s"] is not None
+            f"or {kernels}, which a resume drives again): " + ", ".join(f"{a} {v['runs']}" + (f" (~{v['wall_s'] / 3600:.1f} h)" if v["wall_s"] is not None
                                                                else "") for a, v in left.items())
             + f"; about {sum(timed):.1f} hours of one worker in all, estimated from each row's mean wall time per "
             "run so far" + (f" (not counting {', '.join(untimed)}: no runs yet to time)" if untimed else "")
             + "; divide by the workers.", ""]
 
 
-def write_paper(out: Path, agents: list[str], specs: list, seeds: int) -> dict:
+def write_paper(out: Path, agents: list[str], specs: list, seeds: int, same_kernels: bool = False) -> dict:
     """paper.md / paper.json from the records in ``out`` of the planned runs
     (``agents`` x ``specs`` x ``seeds``), however many of them exist: each row
     says how many of its runs it has (``runs``), and a row with fewer is
@@ -323,7 +327,7 @@ def write_paper(out: Path, agents: list[str], specs: list, seeds: int) -> dict:
     worlds = sorted({json.dumps(r.get("world"), sort_keys=True) for r in records})
     kernels = set(numerics_counts(records))
     partial = [a for a in agents if (groups.get(a) or {}).get("n", 0) < expected]  # rows run here, short of runs
-    left = left_to_drive(records, agents, planned)
+    left = left_to_drive(records, agents, planned, same_kernels)
     md = [f"# The paper's tables in this testbed", "",
           f"{n_routes} route(s) x {seeds} seed(s) (seed + 1000 k), the same traffic seeds for every row; "
           f"{n_runs} route runs. Ours: plain means over route x seed, ± the spread over seeds (std of the per-seed "
@@ -342,7 +346,7 @@ def write_paper(out: Path, agents: list[str], specs: list, seeds: int) -> dict:
           *([f"**Partial.** {expected} runs are planned per row; {len(partial)} row(s) have fewer so far "
              f"({', '.join(partial)}): their means are over the runs they have (column `runs`); the same command "
              "resumes the rest, seed by seed.", ""] if partial else []),
-          *_left_md(left),
+          *_left_md(left, same_kernels),
           "## Table I: comparison with the state of the art", "", _md_table(t1), "",
           "## Table II: ablation of the network structure and the safety controller", "", _md_table(t2), "",
           "## Rows of this testbed beyond the paper's", "",

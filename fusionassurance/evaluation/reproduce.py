@@ -87,7 +87,7 @@ def compare(old: dict, new: dict, key_now: str | None) -> dict:
     old_key = resume_key(old["agent_config"]) if isinstance(old.get("agent_config"), dict) else None
     same = {"agent_config": old_key is not None and old_key == key_now,
             "world": old.get("world") == world_signature(),
-            "numerics": numerics.signature_of(old) == numerics.signature()}
+            "numerics": numerics.same_kernels(old)}
     out = {"record": record_name(old["route_id"], old["agent"], int(old["seed"])), "agent": old["agent"],
            "made_by": (old.get("versions") or {}).get("git_commit"),
            "reproduces": new.get("status") != FAILED and old.get("trace_sha256") == new.get("trace_sha256"),

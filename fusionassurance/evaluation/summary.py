@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..numerics import signature_of
+from ..numerics import mkl_branch_of, signature_of
 from .abilities import success_table
 from .records import read_records
 from .scoring import INFRACTION_TYPES, STATUSES, global_scores
@@ -131,7 +131,9 @@ def numerics_label(rec: dict) -> str:
     in words; records before fingerprints are of unknown kernels."""
     if signature_of(rec) is None:
         return "unknown kernels (before numerics fingerprints)"
-    return f"kernels {signature_of(rec)} (numpy {'+'.join(rec['numerics'].get('numpy_simd') or []) or '?'})"
+    mkl = mkl_branch_of(rec)
+    return (f"kernels {signature_of(rec)} (numpy {'+'.join(rec['numerics'].get('numpy_simd') or []) or '?'}"
+            f"{'' if mkl is None else ', MKL ' + mkl})")
 
 
 def numerics_counts(records: list[dict]) -> dict[str, int]:
@@ -192,8 +194,8 @@ def summary_markdown(summary: dict, title: str) -> str:
                                    for a, ks in kernels.items()) + ".\n\n"
     if len({k for ks in kernels.values() for k in ks}) > 1:
         md += ("**These records were made under more than one set of numerical kernels (or unknown ones): the same "
-               "seed need not give the same drive across them** (`evaluate --resume` reruns those not of this "
-               "machine's; `runner.py reproduce DIR` checks).\n\n")
+               "seed need not give the same drive across them** (`evaluate --resume` reruns those of unknown kernels, "
+               "with `--same-kernels` those not of this machine's; `runner.py reproduce DIR` checks).\n\n")
     md += "## Infractions (count, per km)\n\n"
     md += markdown_table(["agent", "km", *INFRACTION_TYPES, "collisions the ego did not cause"],
                          [[a, g["completed_km"], *[f"{g['infractions'][k]} ({g['infractions_per_km'][k] or 0:.3f})"

@@ -95,7 +95,7 @@ def test_resume_reruns_failed_missing_and_stale_records_only(tmp_path):
         Path(t.record_path).write_text(json.dumps({"status": status, "agent": "expert", "seed": 4, "density": 0.0,
                                                    "agent_config_hash": expert_hash,
                                                    "world": world_signature(),
-                                                   "numerics": numerics.fingerprint()}))
+                                                   "numerics": numerics.fingerprint(torch=False)}))
     Path(tasks[2].record_path).write_text(Path(tasks[2].record_path).read_text().replace("0.0", "1.0"))  # other density
     assert [batch.finished(t) for t in tasks] == [True, False, False, False]
     assert [t.spec.id for t in batch.to_run(tasks)] == ["b", "c", "d"]
@@ -111,10 +111,17 @@ def test_resume_reruns_failed_missing_and_stale_records_only(tmp_path):
     for world in ({**world_signature(), "revision": WORLD_REVISION - 1}, None):
         Path(tasks[0].record_path).write_text(json.dumps({**rec, "world": world}))
         assert batch.finished(tasks[0]) and not batch.finished(tasks[0], expert_hash)
-    # ... and so does a record made under other numerical kernels, or one that does not say which
-    for numbers in ({**rec["numerics"], "signature": "another machine"}, None):
-        Path(tasks[0].record_path).write_text(json.dumps({**rec, "numerics": numbers}))
-        assert batch.finished(tasks[0]) and not batch.finished(tasks[0], expert_hash)
+    # ... and so does a record that does not say which kernels it ran on (made before fingerprints)
+    Path(tasks[0].record_path).write_text(json.dumps({**rec, "numerics": None}))
+    assert batch.finished(tasks[0]) and not batch.finished(tasks[0], expert_hash)
+    assert [t.spec.id for t in batch.to_run(tasks, progress=said.append)] == ["a", "b", "c", "d"]
+    assert "unknown numerical kernels" in said[-1]
+    # one made under other known kernels (another kind of machine) is kept, unless the batch asks for this machine's
+    Path(tasks[0].record_path).write_text(json.dumps({**rec, "numerics": {**rec["numerics"], "signature": "elsewhere"}}))
+    assert batch.finished(tasks[0], expert_hash) and not batch.finished(tasks[0], expert_hash, same_kernels=True)
+    assert [t.spec.id for t in batch.to_run(tasks)] == ["b", "c", "d"]
+    assert [t.spec.id for t in batch.to_run(tasks, same_kernels=True, progress=said.append)] == ["a", "b", "c", "d"]
+    assert "other numerical kernels" in said[-1]
     Path(tasks[0].record_path).write_text(json.dumps(rec))
     assert batch.finished(tasks[0], expert_hash)
     Path(tasks[0].record_path).write_text("{ half a reco")  # a torn file (not from our atomic writes) reruns
@@ -203,7 +210,7 @@ def test_paper_drives_its_rows_on_ray(local_ray, tmp_path):
     run_paper([_spec("good")], ["expert"], 1, tmp_path, workers=2, backend="ray", progress=lines.append)
     rec = json.loads((tmp_path / "records" / "good__expert__s4.json").read_text())
     assert rec["status"] == "completed" and rec["host"]  # driven by a Ray worker, record shipped back
-    assert rec["numerics"]["signature"] == numerics.signature()  # the worker ran under the same kernel caps
+    assert numerics.same_kernels(rec)  # the worker ran under the same kernel caps
     assert "| expert |  |  |  | 100.00 | 1.000 | 100.00 | completed 1 |" in (tmp_path / "paper.md").read_text()
 
 

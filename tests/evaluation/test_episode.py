@@ -37,6 +37,7 @@ def test_expert_completes_short_route_with_trace(short_setup, tmp_path):
     assert rec["error"] is None and rec["infractions"] == []
     assert rec["density"] == 0.0  # the argument overrides the route's 1.0
     assert rec["numerics"]["codegen"] == "none"  # the expert builds no solver
+    assert rec["numerics"]["torch"] is False  # ... and runs no network: its signature leaves MKL out
     assert rec["route_length_m"] == pytest.approx(short_setup.route.length_m, abs=1e-3)
     assert rec["sim_time_s"] == pytest.approx(rec["steps"] * 0.05)
     # well inside the timeout (0.8 s/m + 5 s), at a sensible speed
@@ -177,7 +178,7 @@ def test_summary_says_which_kernels_made_the_records(tmp_path):
     from fusionassurance import numerics
     from fusionassurance.world.simulation import world_signature
 
-    here = numerics.fingerprint()
+    here = numerics.fingerprint(torch=False)
     recs = [_rec("expert", r, 0, "completed", 100.0, 1.0, world=world_signature(), numerics=here) for r in "ab"]
     for r in recs:
         write_json_atomic(tmp_path / "records" / f"{r['route_id']}.json", r)

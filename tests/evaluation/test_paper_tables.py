@@ -96,7 +96,7 @@ def test_paper_drives_seed_by_seed_and_marks_partial_rows(tmp_path, monkeypatch)
     assert rows["oracle-mpc-pf"][-1] == "0/2" and rows["oracle-mpc-pf"][4].startswith("—")
     assert data["partial_rows"] == ["oracle-mpc-pf"] and not data["complete"]
     assert "**Partial.** 2 runs are planned per row; 1 row(s) have fewer" in (tmp_path / "paper.md").read_text()
-    # what a resume would drive: the row with no runs (not timed yet); a record of other kernels counts as left
+    # what a resume would drive: the row with no runs (not timed yet); a record of unknown kernels counts as left
     assert data["left_to_drive"] == {"oracle-mpc-pf": {"runs": 2, "wall_s": None}}
     assert "not counting oracle-mpc-pf: no runs yet to time" in (tmp_path / "paper.md").read_text()
     rec_path = sorted((tmp_path / "records").glob("*expert*.json"))[0]
@@ -104,6 +104,11 @@ def test_paper_drives_seed_by_seed_and_marks_partial_rows(tmp_path, monkeypatch)
     rec_path.write_text(json.dumps({**rec, "numerics": None}))
     left = paper.write_paper(tmp_path, ["expert", "oracle-mpc-pf"], specs[:1], 2)["left_to_drive"]
     assert left["expert"]["runs"] == 1 and left["expert"]["wall_s"] > 0
+    # one of other known kernels is kept, unless the resume asks for this machine's (--same-kernels)
+    rec_path.write_text(json.dumps({**rec, "numerics": {**rec["numerics"], "signature": "elsewhere"}}))
+    assert "expert" not in paper.write_paper(tmp_path, ["expert"], specs[:1], 2)["left_to_drive"]
+    assert paper.write_paper(tmp_path, ["expert"], specs[:1], 2, same_kernels=True)["left_to_drive"]["expert"]["runs"] == 1
+    assert "other kernels than this machine's" in (tmp_path / "paper.md").read_text()
     rec_path.write_text(json.dumps({**rec, "status": "failed"}))  # a failed run is driven again too
     assert paper.write_paper(tmp_path, ["expert"], specs[:1], 2)["left_to_drive"]["expert"]["runs"] == 1
     rec_path.write_text(json.dumps(rec))

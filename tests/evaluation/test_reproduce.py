@@ -90,10 +90,51 @@ def _fingerprint_in_fresh_process(**env) -> dict:
 def test_the_package_caps_the_kernels_before_numpy_loads_and_keeps_a_users_setting():
     fp = _fingerprint_in_fresh_process()
     assert fp["env"] == {k: numerics.caps().get(k) for k in numerics.PINNED_VARS}
-    assert fp["signature"] == numerics.signature()  # the test process is capped the same way
+    assert fp["signature"] == numerics.signature(torch=False)  # the test process is capped the same way
     if "X86_V3" not in fp["numpy_simd"]:
         pytest.skip("this CPU has no AVX2 dispatch in numpy to turn off")
     # a variable the user set stays, and the fingerprint says what numpy then uses
     mine = _fingerprint_in_fresh_process(NPY_DISABLE_CPU_FEATURES="X86_V3")
     assert mine["env"]["NPY_DISABLE_CPU_FEATURES"] == "X86_V3"
     assert "X86_V3" not in mine["numpy_simd"] and mine["signature"] != fp["signature"]
+
+
+def test_mkl_takes_the_capped_branch_on_intel_only():
+    assert numerics.mkl_branch("AVX2", "GenuineIntel", True) == "AVX2"
+    assert numerics.mkl_branch("BRANCH=AVX2,STRICT", "GenuineIntel", False) == "AVX2"
+    # other vendors: only COMPATIBLE is honoured, everything else is MKL's AUTO, whose kernels the CPU decides
+    assert numerics.mkl_branch("AVX2", "AuthenticAMD", False) == "AUTO (AuthenticAMD)"
+    assert numerics.mkl_branch("COMPATIBLE", "AuthenticAMD", True) == "COMPATIBLE"
+    assert numerics.mkl_branch(None, "GenuineIntel", True) == "AUTO (GenuineIntel, AVX-512)"
+
+
+def _old_record(agent_config: dict, cpu: str, avx512: bool) -> dict:
+    """A record signed as before the MKL branch was part of the signature (no 'torch' field): by this process's
+    caps, numpy features and machine, on the CPU named."""
+    decides = {k: numerics.fingerprint(torch=False)[k] for k in ("env", "numpy_simd", "machine")}
+    return {"agent_config": agent_config,
+            "numerics": {"signature": numerics._sign(decides), **decides, "cpu": cpu, "avx512": avx512}}
+
+
+def test_a_network_record_signs_the_mkl_branch_and_an_old_one_is_signed_again_from_its_cpu(monkeypatch):
+    monkeypatch.setenv("MKL_CBWR", "AVX2")  # as the caps set it on an AVX2 machine
+    monkeypatch.setattr(numerics, "_cpu_flags", lambda: {"avx2", "fma"})
+    network = {"class": "x.NetworkAgent", "config": {"checkpoint_sha256": "ab", "controller_preset": "mpc"}}
+    expert = {"class": "x.ExpertAgent", "config": {"target_speed": 8.0}}
+    amd, intel = _old_record(network, "AMD EPYC", False), _old_record(network, "Intel(R) Xeon(R) Processor", True)
+    old_expert = _old_record(expert, "AMD EPYC", False)
+    # a record that ran no network keeps its signature; network records of the two vendors part
+    assert numerics.signature_of(old_expert) == old_expert["numerics"]["signature"]
+    assert len({numerics.signature_of(amd), numerics.signature_of(intel), old_expert["numerics"]["signature"]}) == 3
+    assert numerics.mkl_branch_of(amd) == "AUTO (AuthenticAMD)" and numerics.mkl_branch_of(intel) == "AVX2"
+    assert numerics.mkl_branch_of(old_expert) is None
+    # this process as an AMD and as an Intel machine under the same caps: the AMD network record is kept on AMD
+    # only, the Intel one on Intel only, the expert's on both
+    for vendor, keeps_amd in (("AuthenticAMD", True), ("GenuineIntel", False)):
+        monkeypatch.setattr(numerics, "_cpu_vendor", lambda v=vendor: v)
+        assert numerics.same_kernels(amd) is keeps_amd and numerics.same_kernels(intel) is not keeps_amd
+        assert numerics.same_kernels(old_expert)
+        assert numerics.fingerprint(torch=False)["signature"] == old_expert["numerics"]["signature"]
+        fp = numerics.fingerprint(torch=True)
+        assert fp["signature"] == numerics.signature_of({"agent_config": network, "numerics": fp})
+        assert fp["signature"] == numerics.signature_of(amd if keeps_amd else intel)

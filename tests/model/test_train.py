@@ -109,6 +109,11 @@ def test_batch_drives_a_network_agent_with_its_checkpoint(short_run, tmp_path):
 
     rec = run_episode(setup_route(spec), "interfuser", spec.seed, agent_kwargs=tasks[0].agent_kwargs, max_sim_s=2.0)
     assert rec["agent"] == "interfuser" and rec["steps"] > 0
+    from fusionassurance import numerics
+
+    # the network ran: the record signs torch's MKL branch, and a resume on this machine would keep it
+    assert rec["numerics"]["torch"] is True and rec["numerics"]["signature"] == numerics.signature(torch=True)
+    assert numerics.same_kernels(rec) and numerics.signature_of(rec) == rec["numerics"]["signature"]
     assert rec["agent_config"]["config"]["checkpoint"] == str(out / "best.pt")
 
 

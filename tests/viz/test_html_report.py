@@ -54,7 +54,7 @@ def test_html_report_opens_from_disk_with_tables_bars_cases_and_replays(run_dir)
     assert re.search(r'<table class="summary">.*?<td>expert</td>', dom, re.S), "summary table with the agent row"
     from fusionassurance import numerics
 
-    assert f"kernels {numerics.signature()}" in dom and "(2)" in dom, "which kernels made the records"
+    assert f"kernels {numerics.signature(torch=False)}" in dom and "(2)" in dom, "which kernels made the records"
     assert "more than one set of numerical kernels" not in dom
     assert len(re.findall(r'class="route-row"', dom)) == 2, "one outcome bar per route"
     assert len(re.findall(r'class="replay-gif"', dom)) == 2, "one replay per route"

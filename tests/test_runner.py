@@ -300,6 +300,10 @@ def test_bench_sim_json(cli):
     assert res["real_time_factor"] > 0
     assert set(res["split_s"]) == {"sumo", "observation", "agent", "scoring", "setup_and_other"}
     assert sum(res["split_share"].values()) <= 1.0
+    # the drive's hash: the same seed drives the same trace (the benchmark compares kernels or settings with it)
+    again = json.loads(cli("bench", "sim", "--sim-s", "5", "--density", "0.5", "--json", timeout=120).stdout)
+    assert len(res["trace_sha256"]) == 64 and again["trace_sha256"] == res["trace_sha256"]
+    assert res["kernels"] == again["kernels"]
 
 
 def test_paper_reuse_of_a_folder_without_records_is_one_error(cli, tmp_path):

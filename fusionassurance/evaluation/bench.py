@@ -24,6 +24,8 @@ def bench_sim(route_id: str = "town01_01", agent: str = "expert", density: float
         "route": spec.id, "agent": agent, "density": density, "seed": rec["seed"], "status": rec["status"],
         "sim_s": prof["sim_s"], "wall_s": wall, "real_time_factor": prof["real_time_factor"],
         "steps": prof["steps"], "agent_steps": prof["agent_steps"],
+        # the drive itself (same seed, same hash): to compare kernels or settings, not to time them
+        "trace_sha256": rec["trace_sha256"], "kernels": rec["numerics"]["signature"],
         "split_s": {k[:-2]: prof[k] for k in parts} | {"setup_and_other": round(wall - loop, 4)},
         "split_share": {k[:-2]: round(prof[k] / wall, 4) for k in parts},
         "per_step_ms": {k[:-2]: round(1e3 * prof[k] / steps, 4) for k in parts},

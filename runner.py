@@ -356,7 +356,7 @@ def parser() -> argparse.ArgumentParser:
                     help="continue a batch in DIR: finished records are kept, failed or missing ones rerun")
     sp.add_argument("--overwrite", action="store_true", help="rerun every route, replacing existing records")
     sp.add_argument("--same-kernels", action="store_true",
-                    help="with --resume / --reuse: keep only records made under this machine's numerical kernels "
+                    help="when resuming (and with --reuse): keep only records made under this machine's numerical kernels "
                          "(numerics fingerprint); by default a record of any known kernels is kept, one of unknown "
                          "kernels (before fingerprints) is driven again")
     sp.add_argument("--backend", choices=["local", "ray"], default="local",
@@ -443,7 +443,7 @@ def parser() -> argparse.ArgumentParser:
                                                  "tables, the network ablations, the oracle agents and the expert); "
                                                  "the tables show every row with the runs it has")
     sp.add_argument("--same-kernels", action="store_true",
-                    help="with --resume / --reuse: keep only records made under this machine's numerical kernels "
+                    help="when resuming (and with --reuse): keep only records made under this machine's numerical kernels "
                          "(numerics fingerprint); by default a record of any known kernels is kept, one of unknown "
                          "kernels (before fingerprints) is driven again")
     sp.add_argument("--tables-only", action="store_true",

@@ -1,6 +1,7 @@
 # README "The paper's tables": how long each network row stands while its planner sees no reason to.
-#   .venv/bin/python results/paper/standstill.py [folder]   (default results/paper; needs the traces, which git
-#   does not keep: they are written by runner.py paper into <folder>/traces/)
+#   .venv/bin/python results/paper/standstill.py [folder] [--seed K]   (default results/paper, every seed; needs the
+#   traces, which git does not keep: they are written by runner.py paper into <folder>/traces/; --seed K: only the
+#   runs of paper seed K, whose traffic seeds are route index + 1000 (K - 1))
 # Standing: speed below 0.1 m/s. "For nothing": the planner's red-light and stop-sign probabilities are below 0.5
 # and its BEV holds no object, yet the speed its waypoints imply (planned_speed_mps, 2nd waypoint gap / 0.5 s)
 # is below 0.4 m/s: PID (the waypoints' spacing), InterFuser's controller (the distance it may drive along them)
@@ -8,11 +9,20 @@
 # A row's traces may be fewer than its records (records adopted without their traces).
 import glob, sys, collections, pyarrow.parquet as pq
 
-folder = sys.argv[1] if len(sys.argv) > 1 else 'results/paper'
+args = sys.argv[1:]
+seed = None
+if '--seed' in args:
+    i = args.index('--seed')
+    seed = int(args[i + 1])
+    del args[i:i + 2]
+folder = args[0] if args else 'results/paper'
 cols = ['t', 'vx', 'dbg_p_red_light', 'dbg_p_stop_sign', 'dbg_objects', 'dbg_planned_speed_mps']
 rows = collections.defaultdict(lambda: [0, 0.0, 0.0, 0.0, 0.0, 0.0])  # traces, sim s, standing, nothing, slow, no sign
 for f in sorted(glob.glob(folder + '/traces/*.parquet')):
-    agent = f.rsplit('/', 1)[1].split('__')[1]
+    name = f.rsplit('/', 1)[1]
+    agent = name.split('__')[1]
+    if seed is not None and (int(name.rsplit('__s', 1)[1].split('.')[0]) - 1) // 1000 != seed - 1:
+        continue
     try:
         t = pq.read_table(f, columns=cols).to_pandas()
     except Exception:  # not a network row: its traces carry no planner columns

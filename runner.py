@@ -8,6 +8,7 @@ import argparse
 import contextlib
 import json
 import os
+import signal
 import sys
 import time
 from pathlib import Path
@@ -111,7 +112,8 @@ def _log_run(out: Path, entry: dict) -> None:
 @contextlib.contextmanager
 def _audit(out: Path, command: list[str], backend: str, workers):
     """The audit trail of a folder (``runs.jsonl``): a line when a command
-    that writes it starts, one more when it ends (a killed one leaves the
+    that writes it starts, one more when it ends or is stopped (SIGTERM,
+    Ctrl-C: a ``stopped`` line naming the signal; a killed one leaves the
     first only). The body may add fields to the end line."""
     from fusionassurance import numerics
     from fusionassurance.evaluation.records import software_versions
@@ -120,7 +122,13 @@ def _audit(out: Path, command: list[str], backend: str, workers):
     _log_run(out, {"event": "start", "command": command, "versions": software_versions(), "backend": backend,
                    "workers": workers, "numerics": numerics.fingerprint(), "started_utc": started})
     end: dict = {}
-    yield end
+    try:
+        yield end
+    except KeyboardInterrupt as exc:
+        _log_run(out, {"event": "stopped", "command": command, "started_utc": started,
+                       "wall_s": round(time.monotonic() - t0, 1), "signal": getattr(exc, "signame", "SIGINT"),
+                       "why": str(exc) or "stopped by SIGINT"})
+        raise
     _log_run(out, {"event": "end", "command": command, "started_utc": started,
                    "wall_s": round(time.monotonic() - t0, 1), **end})
 
@@ -495,6 +503,11 @@ def main(argv: list[str] | None = None) -> int:
     except ConfigError as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt as exc:  # SIGTERM (batch.Stopped) or Ctrl-C: the workers are ended already
+        name = getattr(exc, "signame", "SIGINT")
+        print(f"stopped: {exc or 'stopped by SIGINT'}; finished records are kept and the routes that were running "
+              f"have none: the same command resumes (evaluate: with --resume)", file=sys.stderr)
+        return 128 + signal.Signals[name].value
     except Exception as exc:  # a bad checkpoint: one line naming the file
         if type(exc).__name__ != "CheckpointError":
             raise

@@ -261,6 +261,95 @@ def test_resume_after_kill_loses_nothing(tmp_path, cli):
     assert log[2]["tasks"] == 4 and log[2]["ran"] == 4 - len(done) and log[2]["wall_s"] > 0
 
 
+def _workers_of(pid: int) -> list[int]:
+    """The batch's worker processes: children of ``pid`` that multiprocessing spawned (not its resource tracker)."""
+    try:
+        kids = Path(f"/proc/{pid}/task/{pid}/children").read_text().split()
+    except OSError:
+        return []
+    out = []
+    for kid in map(int, kids):
+        try:
+            if b"spawn_main" in Path(f"/proc/{kid}/cmdline").read_bytes():
+                out.append(kid)
+        except OSError:
+            pass
+    return out
+
+
+def _group_gone(pgid: int, within_s: float = 15.0) -> bool:
+    import os
+
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < within_s:
+        try:
+            os.killpg(pgid, 0)
+        except ProcessLookupError:
+            return True
+        time.sleep(0.1)
+    return False
+
+
+def test_sigterm_stops_a_batch_cleanly_and_a_resume_finishes_it(tmp_path, cli):
+    """SIGTERM to the runner alone (how a background batch is stopped) ends
+    its workers, writes no record for the routes they were driving, logs the
+    stop and exits 128 + 15; a worker ended by SIGTERM stops the batch the
+    same way, and is not recorded as a failed route. A resume then drives
+    what is left."""
+    import os
+    import signal
+    import subprocess
+    import sys
+
+    scen, out = _short_routes(tmp_path / "scen", 4), tmp_path / "out"
+    args = ["evaluate", "--agent", "expert", "--scenarios", str(scen), "--out", str(out), "--workers", "2",
+            "--no-traces"]
+
+    def records():
+        return {p.name: json.loads(p.read_text()) for p in (out / "records").glob("*.json")}
+
+    def start(*extra, records_at_least=0):
+        proc = subprocess.Popen([sys.executable, "runner.py", *args, *extra], cwd=REPO_ROOT, stdout=subprocess.PIPE,
+                                stderr=subprocess.PIPE, text=True, start_new_session=True)
+        t0 = time.monotonic()
+        while ((len(records()) < records_at_least or not _workers_of(proc.pid))
+               and time.monotonic() - t0 < 120):
+            time.sleep(0.05)
+        workers = _workers_of(proc.pid)
+        assert workers, "the batch must have a worker running"
+        return proc, workers
+
+    # 1. SIGTERM to the runner only (its workers get nothing from us), once a route has finished
+    proc, workers = start(records_at_least=1)
+    os.kill(proc.pid, signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 128 + signal.SIGTERM, err
+    assert "stopped: stopped by SIGTERM" in err and "Traceback" not in err
+    assert _group_gone(proc.pid), "no worker may outlive the stopped runner"
+    first = records()
+    assert 1 <= len(first) < 4 and all(r["status"] == "completed" for r in first.values()), first
+
+    # 2. a resumed batch whose worker is ended by SIGTERM stops too, with no failed record for that route
+    proc, workers = start("--resume")
+    os.kill(workers[0], signal.SIGTERM)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 128 + signal.SIGTERM, err
+    assert "stopped by SIGTERM" in err and "worker of" in err and "Traceback" not in err
+    assert _group_gone(proc.pid)
+    second = records()
+    assert len(first) <= len(second) < 4 and all(r["status"] == "completed" for r in second.values()), second
+
+    # 3. the resume finishes exactly the rest, and the audit trail tells the story
+    done = cli(*args, "--resume", timeout=300)
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert f"{len(second)} record(s) finished already; running {4 - len(second)}" in done.stdout
+    final = records()
+    assert len(final) == 4 and all(r["status"] == "completed" for r in final.values())
+    log = [json.loads(line) for line in (out / "runs.jsonl").read_text().splitlines()]
+    assert [e["event"] for e in log] == ["start", "stopped", "start", "stopped", "start", "end"]
+    assert log[1]["signal"] == log[3]["signal"] == "SIGTERM" and "worker of" in log[3]["why"]
+
+
 def test_reproduce_drives_a_record_again_and_finds_the_same_drive(batch_dir, tmp_path, cli):
     out, _ = batch_dir
     proc = cli("reproduce", out, "--out", tmp_path / "again", timeout=300)

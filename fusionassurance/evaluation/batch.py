@@ -3,7 +3,10 @@ hosts one simulation per process), a few at a time, on this machine or on a
 Ray cluster. A crash, a hang or an error in one route is that route's
 'failed' record; the other records are kept. Records are written
 atomically, so an interrupted batch loses nothing that had finished, and a
-rerun with resume skips what finished and reruns what failed or is missing."""
+rerun with resume skips what finished and reruns what failed or is missing.
+A batch asked to stop (SIGTERM or Ctrl-C to the runner, or a worker stopped
+by a signal) is not a failure: the routes it interrupts get no record, and a
+resume drives them."""
 
 from __future__ import annotations
 
@@ -11,9 +14,12 @@ import json
 import multiprocessing as mp
 import os
 import platform
+import signal
 import sys
 import tempfile
+import threading
 import time
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 from typing import Callable, Iterable
@@ -30,6 +36,39 @@ from .scoring import FAILED, counts_by_type
 DEFAULT_ROUTE_WALL_S = 3600.0
 """a route still running after this much wall time is killed and recorded failed [s]"""
 POLL_S = 0.05
+STOP_SIGNALS = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)
+"""a worker that one of these ended was stopped from outside (a user, a
+shell, a scheduler), not a route that crashed: the batch stops"""
+
+
+class Stopped(KeyboardInterrupt):
+    """The batch was asked to stop: finished records stay, interrupted routes
+    get none (a resume drives them). A KeyboardInterrupt, so that no
+    ``except Exception`` takes it for a route's error."""
+
+    def __init__(self, signame: str, why: str):
+        super().__init__(why)
+        self.signame = signame
+
+
+@contextmanager
+def stop_on_sigterm():
+    """Within the block, SIGTERM raises ``Stopped`` (as Ctrl-C raises
+    KeyboardInterrupt), so the batch's ``finally`` ends its workers rather
+    than the runner dying and leaving them to run on. Only the main thread
+    can take signals; elsewhere this does nothing."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum, _frame):
+        raise Stopped(signal.Signals(signum).name, f"stopped by {signal.Signals(signum).name}")
+
+    old = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
 
 
 @dataclass(frozen=True)
@@ -118,7 +157,12 @@ def execute(task: Task) -> dict:
 
 
 def _run_task(task: Task) -> None:
-    """Child process body: the record on disk is the only output."""
+    """Child process body: the record on disk is the only output. Ctrl-C
+    (which reaches the whole process group) ends the worker by the signal
+    itself, so the parent reads it as a stop and not as a crash; an ignored
+    SIGINT (a background job's) stays ignored."""
+    if signal.getsignal(signal.SIGINT) is signal.default_int_handler:
+        signal.signal(signal.SIGINT, signal.SIG_DFL)
     write_json_atomic(Path(task.record_path), execute(task))
 
 
@@ -273,7 +317,10 @@ def run_local(tasks: list[Task], workers: int, overwrite: bool = False, route_wa
               progress: Callable[[str], None] | None = None, same_kernels: bool = False) -> list[dict]:
     """Run tasks in spawned processes, at most `workers` at once; returns
     the records written. ``progress`` receives one line per finished route
-    (default: stdout, with a live bar and ETA when it is a terminal)."""
+    (default: stdout, with a live bar and ETA when it is a terminal).
+    Raises ``Stopped`` (SIGTERM to this process, or a worker ended by one of
+    ``STOP_SIGNALS``) or KeyboardInterrupt after ending the other workers;
+    the routes they were driving get no record."""
     todo = to_run(tasks, overwrite, progress or print, same_kernels)
     rep = _reporter(todo, progress)
     if len(todo) < len(tasks):
@@ -282,44 +329,55 @@ def run_local(tasks: list[Task], workers: int, overwrite: bool = False, route_wa
     running: list[tuple[Task, mp.Process, float, tuple[int, int] | None]] = []
     queue = list(todo)
     out = []
-    try:
-        while queue or running:
-            while queue and len(running) < max(1, workers):
-                task = queue.pop(0)
-                # a stale record stays until the worker replaces it (a batch stopped half way keeps it)
-                before = _file_stamp(task.record_path)
-                proc = ctx.Process(target=_run_task, args=(task,), daemon=False)
-                proc.start()
-                running.append((task, proc, time.monotonic(), before))
-                rep.started(task.record_path, task.label)
-            time.sleep(POLL_S)
-            still = []
-            for task, proc, t0, before in running:
-                if proc.is_alive() and time.monotonic() - t0 > route_wall_s:
+    with stop_on_sigterm():
+        try:
+            _drive(queue, running, out, rep, workers, route_wall_s, ctx)
+        finally:
+            for _, proc, _, _ in running:  # a stop: no orphan simulations
+                if proc.is_alive():
                     proc.kill()
                     proc.join()
-                    write_json_atomic(Path(task.record_path),
-                                      error_record(task, f"killed after {route_wall_s:.0f} s wall time"))
-                elif proc.is_alive():
-                    still.append((task, proc, t0, before))
-                    continue
-                else:
-                    proc.join()
-                    if _file_stamp(task.record_path) in (None, before):  # the worker wrote no record
-                        write_json_atomic(Path(task.record_path),
-                                          error_record(task, f"worker process died (exit code {proc.exitcode})"))
-                rec = json.loads(Path(task.record_path).read_text())
-                out.append(rec)
-                rep.finished(task.record_path, _line(task, rec, time.monotonic() - t0))
-            running = still
-            rep.tick()
-    finally:
-        for _, proc, _, _ in running:  # Ctrl-C: no orphan simulations
-            if proc.is_alive():
+            rep.close()
+    return out
+
+
+def _drive(queue: list[Task], running: list, out: list[dict], rep: Progress, workers: int, route_wall_s: float,
+           ctx) -> None:
+    """run_local's loop. ``running`` is changed in place, so that the
+    caller's ``finally`` sees the workers still alive when this raises."""
+    while queue or running:
+        while queue and len(running) < max(1, workers):
+            task = queue.pop(0)
+            # a stale record stays until the worker replaces it (a batch stopped half way keeps it)
+            before = _file_stamp(task.record_path)
+            proc = ctx.Process(target=_run_task, args=(task,), daemon=False)
+            running.append((task, proc, time.monotonic(), before))  # before start: a stop now still ends it
+            proc.start()
+            rep.started(task.record_path, task.label)
+        time.sleep(POLL_S)
+        for entry in list(running):
+            task, proc, t0, before = entry
+            if proc.is_alive() and time.monotonic() - t0 > route_wall_s:
                 proc.kill()
                 proc.join()
-        rep.close()
-    return out
+                write_json_atomic(Path(task.record_path),
+                                  error_record(task, f"killed after {route_wall_s:.0f} s wall time"))
+            elif proc.is_alive():
+                continue
+            else:
+                proc.join()
+                if _file_stamp(task.record_path) in (None, before):  # the worker wrote no record
+                    if proc.exitcode is not None and -proc.exitcode in STOP_SIGNALS:
+                        running.remove(entry)
+                        name = signal.Signals(-proc.exitcode).name
+                        raise Stopped(name, f"worker of {task.label} stopped by {name}")
+                    write_json_atomic(Path(task.record_path),
+                                      error_record(task, f"worker process died (exit code {proc.exitcode})"))
+            running.remove(entry)
+            rec = json.loads(Path(task.record_path).read_text())
+            out.append(rec)
+            rep.finished(task.record_path, _line(task, rec, time.monotonic() - t0))
+        rep.tick()
 
 
 def _file_stamp(path: str) -> tuple[int, int] | None:

@@ -11,6 +11,11 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass, field
 from typing import Iterable, Mapping
 
+#: the revision of the scorer's rules (criteria, penalties, metrics): bumped with every change that changes a
+#: score or a metric of the same trace, so that a resumed batch scores its records again.
+#: 2: Leaderboard 1.0's collision bookkeeping, bicycles as vehicles, fault categories, nuPlan metrics (issue 26)
+SCORER_REVISION = 2
+
 # ----------------------------------------------------------------- names
 COLLISION_PEDESTRIAN = "collision_pedestrian"
 COLLISION_VEHICLE = "collision_vehicle"

@@ -63,7 +63,9 @@ class WorldConfig:
 #: the revision of what the world does on a route (SUMO options, background behaviour): bumped with every
 #: change that changes a run, so that a resumed batch runs again the records of an older world.
 #: 2: background vehicles brake for the ego's box on their path, pedestrians stop before it (yielding.py)
-WORLD_REVISION = 2
+#: 3: contacts with consequences (both parties at rest, no pass-through, static obstacles), walkers never walk into
+#:    the ego (they wait, and are removed when stuck) (issue 26)
+WORLD_REVISION = 3
 
 
 def world_signature(config: WorldConfig = WorldConfig()) -> dict:

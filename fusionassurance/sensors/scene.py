@@ -14,7 +14,6 @@ Frames: map = SUMO x/y [m], z up from the road [m]."""
 
 from __future__ import annotations
 
-import hashlib
 import math
 import weakref
 from dataclasses import dataclass, field
@@ -23,6 +22,10 @@ from typing import TYPE_CHECKING
 
 import cv2
 import numpy as np
+
+from ..world import statics
+from ..world.statics import hash01 as _hash01
+from ..world.statics import lane_polygon, offset_polyline
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..world.network import RoadNetwork
@@ -149,33 +152,7 @@ def ground_colours(wetness: float = 0.0) -> np.ndarray:
 
 
 # ------------------------------------------------------------------ geometry
-def offset_polyline(points: np.ndarray, d: float) -> np.ndarray:
-    """The polyline shifted sideways by d [m] (left +), mitred at vertices."""
-    p = np.asarray(points, dtype=np.float64).reshape(-1, 2)
-    if len(p) < 2:
-        return p.copy()
-    seg = np.diff(p, axis=0)
-    ln = np.hypot(*seg.T)
-    keep = np.concatenate([[True], ln > 1e-6])
-    p = p[keep]
-    if len(p) < 2:
-        return p.copy()
-    seg = np.diff(p, axis=0)
-    seg /= np.hypot(*seg.T)[:, None]
-    nrm = np.stack([-seg[:, 1], seg[:, 0]], axis=1)
-    vn = np.empty_like(p)
-    vn[0], vn[-1] = nrm[0], nrm[-1]
-    if len(p) > 2:
-        m = nrm[:-1] + nrm[1:]
-        m /= np.maximum(np.hypot(*m.T), 1e-9)[:, None]
-        cos_half = np.clip((m * nrm[1:]).sum(1), 0.3, 1.0)
-        vn[1:-1] = m / cos_half[:, None]
-    return p + d * vn
-
-
-def lane_polygon(shape: np.ndarray, width: float) -> np.ndarray:
-    """(M, 2) outline of a lane of the given width around its centreline."""
-    return np.vstack([offset_polyline(shape, width / 2.0), offset_polyline(shape, -width / 2.0)[::-1]])
+# offset_polyline, lane_polygon and _hash01 live with the buildings in world.statics (imported above)
 
 
 def dashes(points: np.ndarray, dash: float = DASH_M, gap: float = GAP_M) -> list[np.ndarray]:
@@ -190,11 +167,6 @@ def dashes(points: np.ndarray, dash: float = DASH_M, gap: float = GAP_M) -> list
         out.append(np.stack([np.interp(ss, s, p[:, 0]), np.interp(ss, s, p[:, 1])], axis=1))
         start += dash + gap
     return out
-
-
-def _hash01(*keys) -> float:
-    h = hashlib.blake2b(repr(keys).encode(), digest_size=8).digest()
-    return int.from_bytes(h, "little") / 2.0**64
 
 
 # -------------------------------------------------------------------- prisms
@@ -555,83 +527,13 @@ class StaticScene:
         return rows
 
     # ----------------------------------------------------- buildings
-    def _occupancy(self, net: "RoadNetwork", res: float = 1.0, margin_m: float = 1.5):
-        xmin, ymin, xmax, ymax = net.bounds
-        xmin, ymin = xmin - 60.0, ymin - 60.0
-        w = int(math.ceil((xmax + 60.0 - xmin) / res))
-        h = int(math.ceil((ymax + 60.0 - ymin) / res))
-        occ = np.zeros((h, w), np.uint8)
-        to_px = lambda p: np.round(((p - (xmin, ymin)) / res) * 8).astype(np.int32)
-        for _, poly in self._polys:
-            cv2.fillPoly(occ, [to_px(poly)], 1, lineType=cv2.LINE_8, shift=3)
-        for lane in net.lanes.values():
-            if len(lane.shape) >= 2:
-                cv2.polylines(occ, [to_px(lane.shape)], False, 1, thickness=max(1, int(round(lane.width_m / res))),
-                              shift=3)
-        k = int(math.ceil(margin_m / res))
-        occ = cv2.dilate(occ, np.ones((2 * k + 1, 2 * k + 1), np.uint8))
-        return occ, xmin, ymin, res
-
     def _build_buildings(self, net: "RoadNetwork") -> list[tuple]:
-        occ, ox, oy, res = self._occupancy(net)
-        taken = np.zeros_like(occ)
-        rows: list[tuple] = []
+        """Prisms of the network's buildings (world.statics: the same boxes the ego collides with)."""
         palette = [(176, 150, 128), (150, 120, 100), (196, 186, 170), (128, 112, 110), (170, 170, 160),
                    (140, 150, 165), (190, 160, 120), (120, 125, 120)]
-        for edge in sorted(net.net.getEdges(withInternal=False), key=lambda e: e.getID()):
-            if edge.getFunction() != "" or edge.getSpeed() > 22.0:  # no houses along motorways
-                continue
-            lanes = sorted(edge.getLanes(), key=lambda l: l.getIndex())
-            outer = net.lanes[lanes[0].getID()]
-            shape = offset_polyline(outer.shape, -outer.width_m / 2.0)
-            s = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(shape, axis=0).T))])
-            if s[-1] < 12.0:
-                continue
-            pos = 4.0 + 6.0 * _hash01(edge.getID(), "start")
-            k = 0
-            while pos < s[-1] - 6.0:
-                u = [_hash01(edge.getID(), k, j) for j in range(6)]
-                k += 1
-                front = 8.0 + 12.0 * u[0]
-                depth = 8.0 + 8.0 * u[1]
-                setback = 1.0 + 3.0 * u[2]
-                height = 4.0 + 12.0 * u[3] ** 1.5
-                mid = min(pos + front / 2.0, s[-1])
-                i = min(int(np.searchsorted(s, mid)), len(shape) - 1)
-                i = max(i, 1)
-                d = shape[i] - shape[i - 1]
-                d /= max(np.hypot(*d), 1e-9)
-                n = np.array([-d[1], d[0]])
-                base = np.array([np.interp(mid, s, shape[:, 0]), np.interp(mid, s, shape[:, 1])])
-                c = base - n * (setback + depth / 2.0)
-                yaw = math.atan2(d[1], d[0])
-                if u[4] > 0.12 and self._footprint_free(occ, taken, ox, oy, res, c, yaw, front, depth):
-                    rows.append((c[0], c[1], yaw, front, depth, 0.0, height, Material.BUILDING, Kind.BUILDING,
-                                 palette[int(u[5] * len(palette)) % len(palette)], -1))
-                    self._mark(taken, ox, oy, res, c, yaw, front + 1.0, depth + 1.0)
-                pos += front + 1.0 + 4.0 * u[4]
-        return rows
-
-    @staticmethod
-    def _box_px(ox, oy, res, c, yaw, length, width) -> np.ndarray:
-        cs, sn = math.cos(yaw), math.sin(yaw)
-        local = np.array([[1, 1], [-1, 1], [-1, -1], [1, -1]]) * (length / 2.0, width / 2.0)
-        pts = local @ np.array([[cs, sn], [-sn, cs]]) + c
-        return np.round((pts - (ox, oy)) / res * 8).astype(np.int32)
-
-    def _footprint_free(self, occ, taken, ox, oy, res, c, yaw, length, width) -> bool:
-        px = self._box_px(ox, oy, res, c, yaw, length, width)
-        lo = px.min(0) // 8 - 1
-        hi = px.max(0) // 8 + 2
-        if (lo < 0).any() or hi[0] >= occ.shape[1] or hi[1] >= occ.shape[0]:
-            return False  # off the occupancy grid (beyond the network's margin)
-        mask = np.zeros((hi[1] - lo[1], hi[0] - lo[0]), np.uint8)
-        cv2.fillPoly(mask, [px - lo * 8], 1, shift=3)
-        sub = (occ[lo[1]:hi[1], lo[0]:hi[0]] | taken[lo[1]:hi[1], lo[0]:hi[0]])
-        return not bool((sub & mask).any())
-
-    def _mark(self, taken, ox, oy, res, c, yaw, length, width) -> None:
-        cv2.fillPoly(taken, [self._box_px(ox, oy, res, c, yaw, length, width)], 1, shift=3)
+        b = statics.buildings(net)
+        return [(b.cx[i], b.cy[i], b.yaw[i], b.length[i], b.width[i], 0.0, b.height[i], Material.BUILDING,
+                 Kind.BUILDING, palette[int(b.shade[i] * len(palette)) % len(palette)], -1) for i in range(len(b))]
 
     # --------------------------------------------------------- index
     def _build_index(self) -> None:

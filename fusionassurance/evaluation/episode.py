@@ -29,7 +29,8 @@ from .abilities import score_events
 from .metrics import comfort
 from .monitor import FAILED, MonitorConfig, RouteMonitor
 from .. import numerics
-from .records import software_versions
+from .records import route_sha256, software_versions, source_sha256
+from .scoring import SCORER_REVISION
 
 TRACE_COLUMNS = ("t", "x", "y", "yaw", "vx", "vy", "omega", "accel", "steer", "cmd_accel", "cmd_steer",
                  "route_s", "lateral_m", "n_actors")
@@ -211,7 +212,8 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
             t0 = pc()
             world.step(cmd)
             t1 = pc()
-            out = monitor.update(world.t, world.ego_state(), world.route_s, world.lateral_m, world.actors, signals)
+            out = monitor.update(world.t, world.ego_state(), world.route_s, world.lateral_m, world.scored_actors(),
+                                 signals)
             split["sumo_s"] += t1 - t0
             split["scoring_s"] += pc() - t1
             signals = None
@@ -263,6 +265,8 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
         "agent_reasons": dict(sorted(debug_reasons.items())),
         "versions": software_versions(),
         "numerics": {**numerics.fingerprint(), "codegen": codegen.used()},
+        # what the record signs: a resume drives it again when its route file or scorer revision is not the tree's
+        "route_sha256": route_sha256(spec), "scorer_revision": SCORER_REVISION, "source_sha256": source_sha256(),
         "error": error,
     }
     if monitor.outcome == FAILED and not error:

@@ -163,14 +163,25 @@ class EventRunner:
         self._t0: dict[str, float] = {}
 
     # -------------------------------------------------------------- step
-    def update(self, world) -> None:
-        """Once per SUMO step, before it: trigger, then move the actors."""
+    def update(self, world, frozen: set[str] = frozenset()) -> None:
+        """Once per SUMO step, before it: trigger, then move the actors.
+        ``frozen``: actors that stand this step (a contact holds them): their
+        script waits, to go on from where they stand."""
         for i in list(self._pending):
             if world.route_s >= self.plans[i].trigger_m:
                 self._pending.remove(i)
                 self._trigger(world, i)
         for a in self.actors:
+            stand = a.sumo_id in frozen and not a.gone
+            if stand:
+                a.keys[:, 0] += world.cfg.step_s
             self._move(world, a)
+            if stand:
+                a.speed = 0.0
+
+    def parked(self) -> set[str]:
+        """Live scripted actors that never move (one keyframe): parked vehicles, static obstacles to the scorer."""
+        return {a.sumo_id for a in self.actors if not a.gone and len(a.keys) == 1 and a.hold and a.kind != "walker"}
 
     def observed(self) -> list:
         """Live scripted actors as observation Actors, from their exact poses

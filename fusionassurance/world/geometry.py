@@ -83,3 +83,31 @@ def boxes_overlap(a: np.ndarray, b: np.ndarray) -> bool:
             if pa.max() < pb.min() or pb.max() < pa.min():
                 return False
     return True
+
+
+def boxes_corners(x: np.ndarray, y: np.ndarray, yaw: np.ndarray, length: np.ndarray, width: np.ndarray) -> np.ndarray:
+    """(N, 4, 2) corners of N oriented boxes, in ``box_corners``' order."""
+    x, y, yaw, length, width = (np.asarray(v, np.float64).reshape(-1) for v in (x, y, yaw, length, width))
+    c, s_ = np.cos(yaw), np.sin(yaw)
+    lx = np.array([1.0, -1.0, -1.0, 1.0])[None, :] * (length / 2.0)[:, None]
+    ly = np.array([1.0, 1.0, -1.0, -1.0])[None, :] * (width / 2.0)[:, None]
+    return np.stack([x[:, None] + lx * c[:, None] - ly * s_[:, None], y[:, None] + lx * s_[:, None] + ly * c[:, None]],
+                    axis=-1)
+
+
+def overlap_depths(a: np.ndarray, bs: np.ndarray) -> np.ndarray:
+    """Penetration depth [m] of convex quad ``a`` (4, 2) into each of the
+    quads ``bs`` (N, 4, 2): the smallest overlap of their projections over
+    the four edge normals (separating-axis theorem), 0 where they do not
+    overlap. It is the shortest translation that separates the pair."""
+    bs = np.asarray(bs, np.float64).reshape(-1, 4, 2)
+    if not len(bs):
+        return np.zeros(0)
+    ea = np.stack([a[1] - a[0], a[2] - a[1]])  # (2, 2)
+    eb = np.stack([bs[:, 1] - bs[:, 0], bs[:, 2] - bs[:, 1]], axis=1)  # (N, 2, 2)
+    axes = np.concatenate([np.broadcast_to(ea, (len(bs), 2, 2)), eb], axis=1)  # (N, 4, 2)
+    axes = axes / np.maximum(np.linalg.norm(axes, axis=-1, keepdims=True), 1e-12)
+    pa = np.einsum("kd,nad->nak", a, axes)  # (N, 4 axes, 4 corners)
+    pb = np.einsum("nkd,nad->nak", bs, axes)
+    ov = np.minimum(pa.max(-1), pb.max(-1)) - np.maximum(pa.min(-1), pb.min(-1))  # (N, 4)
+    return np.maximum(ov.min(axis=1), 0.0)

@@ -4,6 +4,7 @@ pushed into SUMO with moveToXY every 0.05 s step."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -14,9 +15,10 @@ from ..control.command import Command
 from ..control.vehicle_model import StateIndex as S
 from ..control.vehicle_model import VehicleParams
 from ..paths import sumo_binary
-from . import coupling, geometry
+from . import coupling, geometry, statics
+from .contact import ContactPhysics
 from .network import RoadNetwork
-from .observation import (BICYCLE, PEDESTRIAN, VEHICLE, Actor, EgoState, JunctionAhead, LightAhead,
+from .observation import (BICYCLE, PEDESTRIAN, STATIC, VEHICLE, Actor, EgoState, JunctionAhead, LightAhead,
                           Observation, StopAhead)
 from .plant import EgoPlant
 from .events import EventRunner
@@ -53,6 +55,15 @@ class WorldConfig:
     for one that has stood inside a junction this long, which dissolves
     background gridlocks but also lets them drive into a standing ego;
     -1 (default) never ignores a blocker"""
+    contact_stop_s: float = 10.0
+    """on a contact both parties stand this long [s] (world.contact), and SUMO's
+    own colliding vehicles too (``--collision.stoptime``): a minor crash, in
+    which the drivers stop, look and move on; in CARLA the physics leaves a
+    crashed car at rest or wedged, here it stands this long and is then free
+    to move only away from what it hit"""
+    static_obstacles: bool = True
+    """the buildings of world.statics (what the lidar sees) are solid, and the
+    scorer counts hitting them, or a parked vehicle, as collision_static"""
     traffic_yields_to_ego: bool = True
     """background vehicles and bicycles brake for the ego's box on their path
     and pedestrians stop before walking into it (world/yielding.py), also where
@@ -71,7 +82,8 @@ WORLD_REVISION = 3
 def world_signature(config: WorldConfig = WorldConfig()) -> dict:
     """What a record stores of the world that produced it."""
     return {"revision": WORLD_REVISION, "traffic_yields_to_ego": bool(config.traffic_yields_to_ego),
-            "junction_blocker_s": float(config.junction_blocker_s)}
+            "junction_blocker_s": float(config.junction_blocker_s), "contact_stop_s": float(config.contact_stop_s),
+            "static_obstacles": bool(config.static_obstacles)}
 
 
 def _load_sim(gui: bool):
@@ -109,6 +121,10 @@ class World:
         self.traffic: TrafficManager | None = None
         self.yielding = EgoYield(self.sim) if config.traffic_yields_to_ego else None
         self.events = EventRunner(list(route.events))
+        self.contacts = ContactPhysics(self.sim, float(config.contact_stop_s))
+        self.buildings = statics.buildings(network) if config.static_obstacles else None
+        self._building_actors: dict[int, Actor] = {}
+        self._by_ego: set[str] = set()
         self._started = False
 
     # ------------------------------------------------------------ setup
@@ -123,6 +139,7 @@ class World:
             "--ignore-junction-blocker", f"{self.cfg.junction_blocker_s}",
             "--collision.action", "warn",
             "--collision.mingap-factor", "0",
+            "--collision.stoptime", f"{self.cfg.contact_stop_s}",
             "--collision.check-junctions", "true",
             "--device.rerouting.threads", "0",
             "--pedestrian.model", "striping",
@@ -215,18 +232,85 @@ class World:
         self._update_progress()
 
     def step(self, cmd: Command) -> None:
-        """One SUMO step (0.05 s): plant, moveToXY, events, traffic, SUMO."""
+        """One SUMO step (0.05 s): plant (cut short by contacts), moveToXY,
+        events, traffic, SUMO, then the response to new contacts."""
         accel, steer = self.events.perturb(self, cmd.accel, cmd.steer)
-        self.plant.step(Command(accel, steer) if (accel, steer) != (cmd.accel, cmd.steer) else cmd, self.cfg.step_s)
+        prev = self.plant.state.x.copy()
+        if self.contacts.ego_held(self.t):
+            self._stand()  # a contact: it stands for the contact's stop time
+        else:
+            self.plant.step(Command(accel, steer) if (accel, steer) != (cmd.accel, cmd.steer) else cmd,
+                            self.cfg.step_s)
+            self._constrain(prev)
         self._push_ego()
-        self.events.update(self)
+        self.events.update(self, frozen=self.contacts.frozen())
         x0, y0 = self.plant.box_centre()
         if self.yielding is not None:
             p = self.cfg.vehicle
+            skip = {a.sumo_id for a in self.events.actors} | self.contacts.held_ids("vehicle")
             self.yielding.update(self.actors, (x0, y0), float(self.plant.state.x[S.PHI]), p.length_m, p.width_m,
-                                 self.cfg.step_s, skip={a.sumo_id for a in self.events.actors}, t=self.t)
+                                 self.cfg.step_s, skip=skip, t=self.t, hold=self.contacts.held_ids("person"))
         self.traffic.topup(self.t, np.array([x0, y0]))
         self._sumo_step()
+        self._respond()
+
+    # ---------------------------------------------------------- contacts
+    def _ego_box(self, x: np.ndarray | None = None) -> np.ndarray:
+        x = self.plant.state.x if x is None else x
+        p = self.cfg.vehicle
+        d = p.cog_to_centre_m
+        return geometry.box_corners(x[S.PX] + d * math.cos(x[S.PHI]), x[S.PY] + d * math.sin(x[S.PHI]), x[S.PHI],
+                                    p.length_m, p.width_m)
+
+    def _stand(self) -> None:
+        st = self.plant.state
+        st.x[S.VX] = st.x[S.VY] = st.x[S.OMEGA] = 0.0
+        st.accel = 0.0
+
+    def _constrain(self, prev: np.ndarray) -> None:
+        """Cut the plant's move where it would start or push into a contact."""
+        new = self.plant.state.x
+        box0, box1 = self._ego_box(prev), self._ego_box(new)
+        frac, touched = self.contacts.constrain_ego(self.t, box0, box1, self.actors + self.static_obstacles())
+        if frac < 1.0:
+            x = new.copy()
+            x[S.PX] = prev[S.PX] + frac * (new[S.PX] - prev[S.PX])
+            x[S.PY] = prev[S.PY] + frac * (new[S.PY] - prev[S.PY])
+            x[S.PHI] = float(geometry.wrap_angle(prev[S.PHI] + frac * geometry.wrap_angle(new[S.PHI] - prev[S.PHI])))
+            self.plant.state.x = x
+        if frac < 1.0 and not touched:
+            self._stand()  # it pushed on into a contact: it does not move
+        # a new contact keeps this step's speed (the scorer sees the impact); the hold stops it from the next step
+        self._by_ego = {a.id for a in touched}
+
+    def _respond(self) -> None:
+        new = self.contacts.respond(self.t, self._ego_box(), self.actors, self.static_obstacles(),
+                                    {a.sumo_id for a in self.events.actors}, self._by_ego)
+        self._by_ego = set()
+
+    def static_obstacles(self, radius: float = 4.0) -> list[Actor]:
+        """Buildings within ``radius`` of the ego's box, as boxes of class 'static'."""
+        if self.buildings is None or not len(self.buildings):
+            return []
+        p = self.cfg.vehicle
+        cx, cy = self.plant.box_centre()
+        out = []
+        b = self.buildings
+        for i in self.buildings.near(cx, cy, radius + math.hypot(p.length_m, p.width_m) / 2.0):
+            a = self._building_actors.get(int(i))
+            if a is None:
+                a = self._building_actors[int(i)] = Actor(f"building_{int(i)}", STATIC, float(b.cx[i]), float(b.cy[i]),
+                                                          float(b.yaw[i]), float(b.length[i]), float(b.width[i]),
+                                                          float(b.height[i]), 0.0, "building", "")
+            out.append(a)
+        return out
+
+    def scored_actors(self) -> list[Actor]:
+        """What the scorer checks collisions against: the road users, with
+        parked vehicles as static obstacles, and the buildings near the ego."""
+        parked = self.events.parked() if self.events.actors else set()
+        out = [a if a.id not in parked else dataclasses.replace(a, cls=STATIC) for a in self.actors]
+        return out + self.static_obstacles()
 
     def _sync_route(self) -> None:
         """Keep SUMO's ego route = remaining route edges, so junction foes see

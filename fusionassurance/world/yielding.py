@@ -20,10 +20,12 @@ too late still hits it (it brakes at most at ``BRAKE_MPS2``).
 
 Pedestrians do the same on foot: one about to walk into the ego's box
 (within a second of walking) stops (``person.setSpeed(0)``) and walks on at
-its own speed once the way is clear, or after ``WALKER_PATIENCE_S`` (then as
-SUMO walks it, through the ego if it still stands there: a person cannot step
-around a car in SUMO's pedestrian model). Scripted event actors are moved by
-moveToXY and are left alone.
+its own speed once its way is clear. It never walks through the ego: a
+person cannot step around a car in SUMO's pedestrian model, so one that has
+waited ``WALKER_REMOVE_S`` is removed from the simulation, as CARLA removes
+stuck actors. A walker in a contact (world.contact) is held the same way for
+the contact's stop time. Scripted event actors are moved by moveToXY and are
+left alone: their danger is the ego's to avoid.
 """
 
 from __future__ import annotations
@@ -51,9 +53,8 @@ MAX_CURVATURE = 0.25
 WALKER_LOOKAHEAD_S = 1.0
 #: ... and stops this far from the ego's box [m]
 WALKER_GAP_M = 0.5
-#: the longest a pedestrian waits for the ego [s]; then it walks on as SUMO walks it, for WALKER_IGNORE_S
-WALKER_PATIENCE_S = 10.0
-WALKER_IGNORE_S = 20.0
+#: the longest a pedestrian waits for the ego [s]; then it is removed (never walked through the ego)
+WALKER_REMOVE_S = 60.0
 
 
 class EgoYield:
@@ -66,13 +67,17 @@ class EgoYield:
         """vehicle id -> the speed cap set on the last step [m/s]"""
         self.held: dict[str, tuple[float, float]] = {}
         """person id -> (its walking speed to give back [m/s], since when it waits [s])"""
-        self._ignore_until: dict[str, float] = {}
+        self.removed: list[tuple[float, str]] = []
+        """(t, person id) of the walkers removed after waiting WALKER_REMOVE_S"""
 
     def update(self, actors: list[Actor], ego_xy: tuple[float, float], ego_yaw: float, ego_length: float,
-               ego_width: float, step_s: float, skip: set[str] = frozenset(), t: float = 0.0) -> None:
+               ego_width: float, step_s: float, skip: set[str] = frozenset(), t: float = 0.0,
+               hold: set[str] = frozenset()) -> None:
+        """``skip``: actors left alone (scripted ones, vehicles a contact holds);
+        ``hold``: walkers to keep standing whatever their way (a contact's stop time)."""
         walkers = [a for a in actors if a.cls == PEDESTRIAN and a.id not in skip]
         if walkers or self.held:
-            self._hold_walkers(walkers, ego_xy, ego_yaw, ego_length, ego_width, t)
+            self._hold_walkers(walkers, ego_xy, ego_yaw, ego_length, ego_width, t, hold)
         movers = [a for a in actors if a.cls in (VEHICLE, BICYCLE) and a.id not in skip]
         caps = self.caps(movers, ego_xy, ego_yaw, ego_length, ego_width, step_s)
         veh = self.sim.vehicle
@@ -81,7 +86,7 @@ class EgoYield:
                 veh.setSpeed(vid, cap)
             except self.sim.TraCIException:
                 pass  # it left the simulation on the last step
-        for vid in [v for v in self.capped if v not in caps]:
+        for vid in [v for v in self.capped if v not in caps and v not in skip]:
             try:
                 veh.setSpeed(vid, -1.0)  # back to SUMO's own driving
             except self.sim.TraCIException:
@@ -90,28 +95,32 @@ class EgoYield:
         present = {a.id for a in movers}
         self._prev_yaw = {k: v for k, v in self._prev_yaw.items() if k in present}
 
-    def _hold_walkers(self, walkers: list[Actor], ego_xy, ego_yaw, ego_length, ego_width, t: float) -> None:
-        blocked = set(self.blocked_walkers(walkers, ego_xy, ego_yaw, ego_length, ego_width))
+    def _hold_walkers(self, walkers: list[Actor], ego_xy, ego_yaw, ego_length, ego_width, t: float,
+                      hold: set[str] = frozenset()) -> None:
+        blocked = set(self.blocked_walkers(walkers, ego_xy, ego_yaw, ego_length, ego_width)) | set(hold)
         person = self.sim.person
         for a in walkers:
-            if a.id in blocked and a.id not in self.held and self._ignore_until.get(a.id, -1.0) <= t:
+            if a.id in blocked and a.id not in self.held:
                 try:
                     self.held[a.id] = (person.getMaxSpeed(a.id), t)
                     person.setSpeed(a.id, 0.0)
                 except self.sim.TraCIException:
                     self.held.pop(a.id, None)
         for pid, (speed, since) in list(self.held.items()):
-            patience_out = t - since >= WALKER_PATIENCE_S
-            if pid in blocked and not patience_out:
+            if pid in blocked:
+                if t - since >= WALKER_REMOVE_S:  # stuck for long: removed, never walked through the ego
+                    del self.held[pid]
+                    try:
+                        person.remove(pid)
+                        self.removed.append((round(t, 3), pid))
+                    except self.sim.TraCIException:
+                        pass  # it has arrived
                 continue
-            if patience_out:
-                self._ignore_until[pid] = t + WALKER_IGNORE_S
             del self.held[pid]
             try:
                 person.setSpeed(pid, speed)  # its own walking speed again
             except self.sim.TraCIException:
                 pass  # it has arrived
-        self._ignore_until = {k: v for k, v in self._ignore_until.items() if v > t}
 
     @staticmethod
     def blocked_walkers(walkers: list[Actor], ego_xy, ego_yaw, ego_length, ego_width) -> list[str]:
@@ -128,7 +137,8 @@ class EgoYield:
             lx = (px - ex) * c + (py - ey) * sn
             ly = -(px - ex) * sn + (py - ey) * c
             d = np.hypot(np.maximum(np.abs(lx) - ego_length / 2.0, 0.0), np.maximum(np.abs(ly) - ego_width / 2.0, 0.0))
-            if (d <= a.width / 2.0).any():
+            # in the way: its walk reaches the box; a walker already touching it may still walk away from it
+            if (d[1:] <= a.width / 2.0).any() and not (d[0] <= a.width / 2.0 and d[-1] > d[0] + 1e-6):
                 out.append(a.id)
         return out
 

@@ -1,0 +1,192 @@
+"""Contacts with consequences.
+
+SUMO runs with ``--collision.action warn``: left alone, nothing would
+respond to a contact and the ego and SUMO's road users would drive through
+each other. This module gives a contact its physical consequence, as a
+crash in CARLA has:
+
+- **No pass-through for the ego.** Before the plant's new pose is pushed
+  into SUMO it is checked against the boxes of every road user near the ego
+  and the static obstacles (buildings, parked vehicles). A move that starts
+  a contact is cut at the moment of touching (the boxes overlap by at most
+  ``TOUCH_M``, so the scorer sees the contact); a move while in contact is
+  allowed only if it separates the two, by at least half the distance moved
+  (``SEPARATE_RATIO``), so the ego cannot push on or scrape along.
+- **Both parties at rest.** On contact the ego stops (speed, yaw rate and
+  lateral speed zero) and stands for ``stop_s``; the other party stands as
+  long: a SUMO vehicle or bicycle is stopped at once (speed mode 0, speed 0),
+  a pedestrian stops walking (world.yielding holds it), a scripted event actor stops on its path. SUMO
+  stops its own colliding vehicles for the same time (``--collision.stoptime``).
+- **Then on, once it is clear.** After ``stop_s`` the other party goes on as
+  soon as its own forward motion does not deepen the overlap (a car that was
+  hit from behind drives off, a crossing car hit in its side slides clear;
+  one that drove into the ego waits until the ego has moved away), and is
+  stopped again if it presses deeper. Static obstacles never move.
+
+The scorer (evaluation) finds collisions on its own, from the boxes; this
+module only makes them physical."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import geometry
+from .observation import PEDESTRIAN, STATIC, Actor
+
+TOUCH_M = 0.05
+"""how deep a contact the ego's move is cut at [m]: enough for any box test to see the overlap"""
+SEPARATE_RATIO = 0.5
+"""while in contact, a move of the ego must reduce the overlap by at least this share of its length"""
+PRESS_M = 0.02
+"""a party let go that presses this much deeper into the ego in one step is stopped again [m]"""
+PROBE_M = 0.3
+"""how far forward an actor's next motion is probed when deciding whether it may go on [m]"""
+EPS = 1e-6
+
+
+@dataclass
+class Hold:
+    """A road user stopped by a contact."""
+
+    until: float
+    """simulation time [s] before which it stands whatever happens"""
+    kind: str
+    """'vehicle' (SUMO vehicle or bicycle), 'person' or 'scripted'"""
+    speed_mode: int = -1
+    """the SUMO speed mode to give back (vehicles)"""
+
+
+@dataclass
+class ContactPhysics:
+    """The contact state of one world. ``sim`` is libsumo (or traci)."""
+
+    sim: object
+    stop_s: float
+    holds: dict[str, Hold] = field(default_factory=dict)
+    ego_until: float = -math.inf
+    """the ego stands until this time [s]"""
+    log: list[dict] = field(default_factory=list)
+    """one entry per contact the world responded to: t, actor id and class, who moved into whom"""
+    _touching: dict[str, float] = field(default_factory=dict)
+    """actor id -> overlap depth with the ego after the last step [m]"""
+
+    # ---------------------------------------------------------------- ego
+    def ego_held(self, t: float) -> bool:
+        return t < self.ego_until - EPS
+
+    def constrain_ego(self, t: float, box_prev: np.ndarray, box_new: np.ndarray, obstacles: list[Actor]
+                      ) -> tuple[float, list[Actor]]:
+        """How much of the move box_prev -> box_new the ego may make, as a
+        fraction in [0, 1] (1: all of it; 0: it stays), and the obstacles it
+        touches by the end of that fraction for the first time (new contacts)."""
+        if not obstacles:
+            return 1.0, []
+        corners = geometry.boxes_corners([a.x for a in obstacles], [a.y for a in obstacles],
+                                         [a.yaw for a in obstacles], [a.length for a in obstacles],
+                                         [a.width for a in obstacles])
+        d0 = geometry.overlap_depths(box_prev, corners)
+        d1 = geometry.overlap_depths(box_new, corners)
+        disp = float(np.hypot(*(box_new.mean(0) - box_prev.mean(0))))
+        in_contact = d0 > EPS
+        bad_old = in_contact & (d1 > EPS) & (d1 > d0 - SEPARATE_RATIO * disp + EPS)
+        if bad_old.any():
+            return 0.0, []  # it would push on into (or along) a contact: it stays where it is
+        new = (~in_contact) & (d1 > TOUCH_M)
+        touched = (~in_contact) & (d1 > EPS)
+        if not new.any():
+            return 1.0, [obstacles[i] for i in np.flatnonzero(touched)]
+        # cut the move where the deepest new overlap is TOUCH_M (bisection on the straight-line move)
+        lo, hi = 0.0, 1.0
+        sub = corners[new]
+        for _ in range(12):
+            mid = 0.5 * (lo + hi)
+            if geometry.overlap_depths(box_prev + mid * (box_new - box_prev), sub).max() > TOUCH_M:
+                hi = mid
+            else:
+                lo = mid
+        box = box_prev + hi * (box_new - box_prev)
+        d = geometry.overlap_depths(box, corners)
+        return hi, [obstacles[i] for i in np.flatnonzero((~in_contact) & (d > EPS))]
+
+    # ------------------------------------------------------------ actors
+    def respond(self, t: float, ego_box: np.ndarray, actors: list[Actor], statics: list[Actor],
+                scripted: set[str], by_ego: set[str] = frozenset()) -> list[str]:
+        """After a SUMO step: start a hold for every new contact (both
+        parties), keep holding the parties still pressed into the ego, and
+        let the others go. Returns the ids of the new contacts."""
+        everything = actors + statics
+        if everything:
+            corners = geometry.boxes_corners([a.x for a in everything], [a.y for a in everything],
+                                             [a.yaw for a in everything], [a.length for a in everything],
+                                             [a.width for a in everything])
+            depth = geometry.overlap_depths(ego_box, corners)
+        else:
+            corners, depth = np.zeros((0, 4, 2)), np.zeros(0)
+        touching = {everything[i].id: i for i in np.flatnonzero(depth > EPS)}
+        new = [aid for aid in touching if aid not in self._touching]
+        for aid in new:
+            a = everything[touching[aid]]
+            self.log.append({"t": round(t, 3), "actor_id": aid, "actor_class": a.cls,
+                             "moved_in": "ego" if aid in by_ego else "actor"})
+            self.ego_until = max(self.ego_until, t + self.stop_s)
+            if a.cls != STATIC and aid not in self.holds:
+                self._hold(aid, a, t, scripted)
+            elif aid in self.holds:
+                self.holds[aid].until = max(self.holds[aid].until, t + self.stop_s)
+        # a party let go that presses deeper into the ego is stopped again (the same contact)
+        for aid, i in touching.items():
+            a = everything[i]
+            if (aid not in new and aid not in self.holds and a.cls != STATIC
+                    and depth[i] > self._touching.get(aid, 0.0) + PRESS_M):
+                self._hold(aid, a, t, scripted, 0.0)
+        self._touching = {aid: float(depth[i]) for aid, i in touching.items()}
+        # release the held ones whose time is up and whose next motion does not press further into the ego
+        by_id = {a.id: a for a in actors}
+        for aid, h in list(self.holds.items()):
+            if t < h.until - EPS:
+                continue
+            a = by_id.get(aid)
+            if a is not None and aid in touching:
+                c, s = math.cos(a.yaw), math.sin(a.yaw)
+                ahead = geometry.box_corners(a.x + PROBE_M * c, a.y + PROBE_M * s, a.yaw, a.length, a.width)
+                if geometry.overlap_depths(ego_box, ahead[None])[0] > depth[touching[aid]] + EPS:
+                    continue  # going on would press further into the ego: it waits
+            self._release(aid, h)
+        return new
+
+    def frozen(self) -> set[str]:
+        """Scripted actors that stand this step."""
+        return {aid for aid, h in self.holds.items() if h.kind == "scripted"}
+
+    def held_ids(self, kind: str | None = None) -> set[str]:
+        return {aid for aid, h in self.holds.items() if kind is None or h.kind == kind}
+
+    def _hold(self, aid: str, a: Actor, t: float, scripted: set[str], stop_s: float | None = None) -> None:
+        sim = self.sim
+        until = t + (self.stop_s if stop_s is None else stop_s)
+        if aid in scripted:
+            self.holds[aid] = Hold(until, "scripted")
+            return
+        try:
+            if a.cls == PEDESTRIAN:  # world.yielding stops it (one owner of a walker's speed): see world.step
+                self.holds[aid] = Hold(until, "person", -1)
+            else:
+                mode = int(sim.vehicle.getSpeedMode(aid))
+                sim.vehicle.setSpeedMode(aid, 0)  # stop at once, whatever its deceleration limits
+                sim.vehicle.setSpeed(aid, 0.0)
+                self.holds[aid] = Hold(until, "vehicle", mode)
+        except sim.TraCIException:
+            pass  # it left the simulation
+
+    def _release(self, aid: str, h: Hold) -> None:
+        del self.holds[aid]
+        sim = self.sim
+        try:
+            if h.kind == "vehicle":
+                sim.vehicle.setSpeed(aid, -1.0)
+                sim.vehicle.setSpeedMode(aid, h.speed_mode if h.speed_mode >= 0 else 31)
+        except sim.TraCIException:
+            pass  # it has left

@@ -30,8 +30,8 @@ from ..world.town import net_name
 from ..world.simulation import world_signature
 from .episode import RECORD_VERSION, resume_key, run_episode, setup_route
 from .progress import Progress
-from .records import read_records, record_name, software_versions, write_json_atomic
-from .scoring import FAILED, counts_by_type
+from .records import read_records, record_name, route_sha256, software_versions, source_sha256, write_json_atomic
+from .scoring import FAILED, SCORER_REVISION, counts_by_type
 
 DEFAULT_ROUTE_WALL_S = 3600.0
 """a route still running after this much wall time is killed and recorded failed [s]"""
@@ -83,6 +83,13 @@ class Task:
     fcd_path: str | None = None
     agent_kwargs: dict | None = None
     """keyword arguments the agent is made with (a network agent's ``checkpoint``)"""
+    route_sha256: str | None = None
+    """the route's hash when the batch was planned (``records.route_sha256``): what the worker drives (the spec
+    travels with the task) and what a resume compares; None: computed from ``spec`` when asked"""
+
+    @property
+    def route_hash(self) -> str:
+        return self.route_sha256 or route_sha256(self.spec)
 
     @property
     def label(self) -> str:
@@ -110,6 +117,7 @@ def plan_tasks(specs: list[RouteSpec], agent: str | Iterable[str], n_seeds: int,
 
     out_dir = Path(out_dir)
     tasks = []
+    hashes = {id(spec): route_sha256(spec) for spec in specs}
     for name in agent_list(agent):
         for spec in specs:
             for k, seed in enumerate(seeds_for(spec, n_seeds)):
@@ -118,7 +126,7 @@ def plan_tasks(specs: list[RouteSpec], agent: str | Iterable[str], n_seeds: int,
                 tasks.append(Task(spec, name, seed, k, density, str(out_dir / "records" / rec),
                                   str(out_dir / "traces" / f"{stem}.parquet") if traces else None,
                                   str(out_dir / "fcd" / f"{stem}.fcd.xml.gz") if fcd else None,
-                                  agent_kwargs_for(name, checkpoint) or None))
+                                  agent_kwargs_for(name, checkpoint) or None, hashes[id(spec)]))
     return tasks
 
 
@@ -153,6 +161,8 @@ def execute(task: Task) -> dict:
         rec = error_record(task, f"{type(exc).__name__}: {exc}")
         rec["wall_time_s"] = round(time.perf_counter() - t0, 3)
     rec["repetition"] = task.repetition
+    if task.route_sha256:  # the planner's file, whose spec this drove (a Ray node need not have the file)
+        rec["route_sha256"] = task.route_sha256
     return rec
 
 
@@ -184,34 +194,74 @@ def error_record(task: Task, error: str) -> dict:
             "outside_lanes_pct": 0.0, "blocked_by": [], "metrics": {}, "events": events,
             "sim_time_s": None, "steps": None, "wall_time_s": None, "versions": software_versions(),
             "numerics": numerics.fingerprint(torch=False),  # nothing ran (a failed record is driven again)
+            "route_sha256": task.route_hash, "scorer_revision": SCORER_REVISION, "source_sha256": source_sha256(),
             "error": error}
 
 
 # --------------------------------------------------------------- resume
-def finished(task: Task, config_hash: str | None = None, same_kernels: bool = False) -> bool:
-    """The task's record exists, is readable, is of this task (density,
-    agent, seed and, when ``config_hash`` is given, the agent configuration:
-    checkpoint content, controller settings (``episode.resume_key``, which
-    ``agent_config_hashes`` gives), the world revision and known kernels: a
-    numerics fingerprint, ``numerics.signature_of``; with ``same_kernels``
-    the kernels this machine runs, ``numerics.same_kernels``) and did not
-    fail: a resumed batch skips it. A record of other known kernels is kept by
-    default: it reproduces on a machine of its kind (a network record: of its
-    CPU vendor), and a batch spread over unlike machines (sessions, a Ray
-    cluster) would otherwise never finish."""
+STALE_WHY = {
+    "agent_config": "another agent configuration (checkpoint or settings)",
+    "world": "another world signature (world revision or traffic behaviour)",
+    "scorer": "another scorer revision (or none)",
+    "route": "another route file (route_sha256, or none)",
+    "kernels": "unknown numerical kernels (numerics fingerprint)",
+    "other_kernels": "other numerical kernels than this machine's (numerics fingerprint)",
+}
+"""why a finished record of a task is driven again by a resume (``record_state``)"""
+
+
+def record_state(task: Task, config_hash: str | None = None, same_kernels: bool = False) -> str:
+    """What a resume makes of the task's record: 'missing' (none, or not
+    readable), 'failed', 'other task' (another agent, seed or density),
+    'finished' (a resumed batch skips it) or, with ``config_hash``, why a
+    record of this task is stale (a key of ``STALE_WHY``): another agent
+    configuration (``episode.resume_key``, which ``agent_config_hashes``
+    gives), world signature (``world_signature``), scorer revision
+    (``scoring.SCORER_REVISION``), route file (``records.route_sha256``) or
+    unknown kernels (no numerics fingerprint; with ``same_kernels``: not the
+    kernels this machine runs, ``numerics.same_kernels``). A record lacking
+    one of these fields is stale. The package source (``source_sha256``) is
+    not compared: a record of other source whose world, scorer, route and
+    agent configuration are this tree's is kept (the batch summary counts
+    them)."""
     p = Path(task.record_path)
     if not p.is_file():
-        return False
+        return "missing"
     try:
         rec = json.loads(p.read_text())
     except (OSError, ValueError):
-        return False
+        return "missing"
+    if rec.get("status") in (None, FAILED):
+        return "failed"
     want_density = task.spec.density if task.density is None else task.density
+    if rec.get("agent") != task.agent or rec.get("seed") != task.seed or rec.get("density") != want_density:
+        return "other task"
+    if config_hash is None:
+        return "finished"
     key = resume_key(rec["agent_config"]) if isinstance(rec.get("agent_config"), dict) else rec.get("agent_config_hash")
-    return (rec.get("status") not in (None, FAILED) and rec.get("agent") == task.agent
-            and rec.get("seed") == task.seed and rec.get("density") == want_density
-            and (config_hash is None or (key == config_hash and rec.get("world") == world_signature()
-                                         and kernels_ok(rec, same_kernels))))
+    if key != config_hash:
+        return "agent_config"
+    if rec.get("world") != world_signature():
+        return "world"
+    if rec.get("scorer_revision") != SCORER_REVISION:
+        return "scorer"
+    if rec.get("route_sha256") != task.route_hash:
+        return "route"
+    if not kernels_ok(rec, same_kernels):
+        return "other_kernels" if same_kernels else "kernels"
+    return "finished"
+
+
+def finished(task: Task, config_hash: str | None = None, same_kernels: bool = False) -> bool:
+    """The task's record exists, is readable, is of this task (density,
+    agent, seed and, when ``config_hash`` is given, the agent configuration,
+    world signature, scorer revision, route file and known kernels, as
+    ``record_state`` checks them) and did not fail: a resumed batch skips it.
+    A record of other known kernels is kept by default: it reproduces on a
+    machine of its kind (a network record: of its CPU vendor), and a batch
+    spread over unlike machines (sessions, a Ray cluster) would otherwise
+    never finish."""
+    return record_state(task, config_hash, same_kernels) == "finished"
 
 
 def kernels_ok(rec: dict, same_kernels: bool = False) -> bool:
@@ -247,16 +297,17 @@ def to_run(tasks: list[Task], overwrite: bool = False, progress: Callable[[str],
     done = [t for t in tasks if finished(t)]
     # agents are built only for tasks with a finished record (a fresh batch builds none)
     hashes = dict(zip(map(id, done), agent_config_hashes(done)))
-    todo, stale = [], 0
+    todo, stale = [], {}
     for t in tasks:
-        if id(t) in hashes and finished(t, hashes[id(t)], same_kernels):
+        state = record_state(t, hashes[id(t)], same_kernels) if id(t) in hashes else "missing"
+        if state == "finished":
             continue
-        stale += id(t) in hashes
+        if id(t) in hashes:
+            stale[state] = stale.get(state, 0) + 1
         todo.append(t)
     if stale and progress is not None:
-        progress(f"{stale} record(s) were made with another agent configuration (checkpoint or settings), "
-                 f"an older world revision or {'other' if same_kernels else 'unknown'} numerical kernels (numerics "
-                 f"fingerprint): running them again")
+        progress(f"{sum(stale.values())} record(s) are stale, running them again: "
+                 + ", ".join(f"{n} of {STALE_WHY[k]}" for k, n in stale.items()))
     return todo
 
 
@@ -264,8 +315,8 @@ def adopt(tasks: list[Task], sources: Iterable[Path], progress: Callable[[str], 
           same_kernels: bool = False) -> dict:
     """Copy into the batch the finished records of other batch folders that
     are exactly these tasks' records: same route, agent, seed, density, agent
-    configuration hash (checkpoint and settings) and world revision, as a
-    resume would accept them (``finished``). The copy is the file as it was
+    configuration hash (checkpoint and settings), world signature, scorer
+    revision and route file, as a resume would accept them (``finished``). The copy is the file as it was
     written, plus ``adopted_from`` (the folder it came from); its trace comes
     along when the source has it. Tasks that already have a finished record
     are left alone. Returns {source folder: records adopted}."""
@@ -298,7 +349,8 @@ def adopt(tasks: list[Task], sources: Iterable[Path], progress: Callable[[str], 
             break
     if progress is not None:
         for src, n in adopted.items():
-            progress(f"adopted {n} finished record(s) of the same agent configuration and world from {src}")
+            progress(f"adopted {n} finished record(s) of the same agent configuration, world, scorer revision and "
+                     f"route file from {src}")
     return adopted
 
 
@@ -502,7 +554,8 @@ def run_config(argv: list[str], tasks: list[Task], workers: int, backend: str = 
     return {"command": ["runner.py", *argv], "versions": software_versions(), "python": sys.version.split()[0],
             "platform": platform.platform(), "workers": workers, "cpu_count": os.cpu_count(), "backend": backend,
             "tasks": [{"route_id": t.spec.id, "seed": t.seed, "agent": t.agent, "density": t.density,
-                       "repetition": t.repetition, "source": t.spec.source} for t in tasks]}
+                       "repetition": t.repetition, "source": t.spec.source, "route_sha256": t.route_sha256}
+                      for t in tasks]}
 
 
 def expected_complete(tasks: list[Task]) -> bool:
@@ -510,4 +563,4 @@ def expected_complete(tasks: list[Task]) -> bool:
 
 
 __all__ = ["Task", "plan_tasks", "run_local", "run_ray", "validate", "read_records", "run_config", "asdict",
-           "execute", "finished", "to_run", "error_record", "agent_list"]
+           "execute", "finished", "record_state", "to_run", "error_record", "agent_list"]

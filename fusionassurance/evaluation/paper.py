@@ -8,14 +8,15 @@ registered, and the rows that cannot run say why."""
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 
+import numpy as np
+
 from ..numerics import signature_of
-from ..world.simulation import world_signature
+from ..world.simulation import WORLD_REVISION, world_signature
 from .batch import adopt, kernels_ok, plan_tasks, run_local, run_ray, seeds_for
-from .records import read_records, write_json_atomic
-from .scoring import FAILED
+from .records import read_records, route_sha256, source_counts, source_line, write_json_atomic
+from .scoring import FAILED, SCORER_REVISION
 from .summary import build_summary, numerics_counts
 
 # The paper's numbers (CARLA 0.9.10, 42 routes), Tables I and II, as copied in
@@ -78,54 +79,142 @@ ORACLE_CLAIMS = tuple(
         ("MPC+PF beats MPC", "oracle-mpc-pf", "oracle-mpc", (90.683, 82.576))))
 
 
-def check_claims(records: list[dict], claims=CLAIMS) -> list[dict]:
+BOOTSTRAP_RESAMPLES = 10_000
+"""resamples of the route-clustered bootstrap behind each claim's interval and p-value"""
+BOOTSTRAP_SEED = 26
+"""the bootstrap's fixed random seed: the same records give the same intervals, p-values and verdicts"""
+ALPHA = 0.05
+"""the family-wise error rate of the claims' verdicts (Holm's step-down method over the claims checked at once)"""
+
+
+def route_bootstrap(diffs, routes, resamples: int = BOOTSTRAP_RESAMPLES, seed: int = BOOTSTRAP_SEED):
+    """The paired mean difference of ``resamples`` bootstrap samples
+    clustered by route: each sample draws as many routes as there are, with
+    replacement, and keeps all of a drawn route's pairs (its seeds) together,
+    so that runs of one route, which share its map, its events and its traffic
+    pattern, count as one draw, not as independent runs. The mean of a sample
+    is over its pairs (sum of the drawn routes' differences / their pairs).
+    Deterministic: a generator of ``seed`` of its own, routes in sorted order.
+    None with fewer than two routes (one route gives no spread to resample)."""
+    ids = sorted(set(routes))
+    if len(ids) < 2:
+        return None
+    where = {r: i for i, r in enumerate(ids)}
+    idx = np.fromiter((where[r] for r in routes), dtype=np.intp, count=len(routes))
+    sums = np.bincount(idx, weights=np.asarray(diffs, dtype=np.float64), minlength=len(ids))
+    pairs = np.bincount(idx, minlength=len(ids)).astype(np.float64)
+    rng = np.random.default_rng(seed)
+    out = np.empty(resamples)
+    chunk = max(1, 4_000_000 // len(ids))  # bounded memory for many routes; the same stream for any chunking
+    for lo in range(0, resamples, chunk):
+        pick = rng.integers(0, len(ids), size=(min(chunk, resamples - lo), len(ids)))
+        out[lo:lo + len(pick)] = sums[pick].sum(axis=1) / pairs[pick].sum(axis=1)
+    return out
+
+
+def bootstrap_p(boot) -> float:
+    """Two-sided bootstrap p-value of 'the mean difference is 0': twice the
+    smaller share of resamples on either side of 0 (a resample at 0 counts on
+    both), with the +1 of an exact test, at most 1."""
+    below, above = int(np.sum(boot <= 0)), int(np.sum(boot >= 0))
+    return min(1.0, 2.0 * (min(below, above) + 1) / (len(boot) + 1))
+
+
+def holm(pvalues: list) -> list:
+    """Holm's step-down adjusted p-values (None stays None and is not counted
+    in the family): the k-th smallest of m p-values times (m - k + 1), made
+    non-decreasing, at most 1. A claim is significant at family-wise level
+    ALPHA when its adjusted p-value is below ALPHA."""
+    order = sorted((i for i, p in enumerate(pvalues) if p is not None), key=lambda i: (pvalues[i], i))
+    out: list = [None] * len(pvalues)
+    running = 0.0
+    for k, i in enumerate(order):
+        running = max(running, min(1.0, (len(order) - k) * pvalues[i]))
+        out[i] = running
+    return out
+
+
+def check_claims(records: list[dict], claims=CLAIMS, resamples: int = BOOTSTRAP_RESAMPLES,
+                 seed: int = BOOTSTRAP_SEED) -> list[dict]:
     """Each claim on the runs both of its rows have (the same route and
-    traffic seed): the paired mean difference a - b with a 95 % interval
-    (normal approximation), and how many runs a wins, loses and ties. The
-    verdict: 'holds' when the interval lies above 0, 'reversed' below 0,
-    'not shown' when it contains 0, 'not measured' without shared runs."""
+    traffic seed): the paired mean difference a - b, its 95 % bootstrap
+    interval (percentile interval of ``route_bootstrap``: routes resampled,
+    each with all of its seeds), the two-sided bootstrap p-value and the
+    p-value adjusted by Holm's step-down method over the claims given here
+    (those with a p-value: the family), and how many runs a wins, loses and
+    ties. The verdict: 'holds' when the Holm-adjusted p-value is below ALPHA
+    and the resamples lie above 0, 'reversed' when it is below ALPHA and they
+    lie below 0, 'not shown' otherwise (also with one route: no interval),
+    'not measured' without shared runs. So a claim whose own 95 % interval
+    excludes 0 is still 'not shown' when the correction for the number of
+    claims takes its significance away."""
     by = {}
     for r in records:
         by[(r.get("agent"), r.get("route_id"), r.get("seed"))] = r
-    out = []
+    out, boots = [], []
     for c in claims:
         keys = sorted(k[1:] for k in by if k[0] == c["a"] and (c["b"], *k[1:]) in by)
-        d = [float(by[(c["a"], *k)][c["metric"]]) - float(by[(c["b"], *k)][c["metric"]]) for k in keys]
         a = [float(by[(c["a"], *k)][c["metric"]]) for k in keys]
         b = [float(by[(c["b"], *k)][c["metric"]]) for k in keys]
+        d = [x - y for x, y in zip(a, b)]
         row = {**{k: c[k] for k in ("claim", "a", "b", "metric")}, "paper_a": c["paper"][0], "paper_b": c["paper"][1],
-               "runs": len(d),
+               "runs": len(d), "routes": len({k[0] for k in keys}),
                # pairs whose two runs were not made under one known set of kernels (numerics fingerprint)
                "pairs_across_kernels": sum(signature_of(by[(c["a"], *k)]) is None
                                            or signature_of(by[(c["a"], *k)]) != signature_of(by[(c["b"], *k)])
                                            for k in keys)}
         if not d:
             out.append({**row, "verdict": "not measured"})
+            boots.append(None)
             continue
-        n, mean = len(d), sum(d) / len(d)
-        sd = math.sqrt(sum((x - mean) ** 2 for x in d) / (n - 1)) if n > 1 else math.inf
-        half = 1.96 * sd / math.sqrt(n)
-        verdict = "holds" if mean - half > 0 else "reversed" if mean + half < 0 else "not shown"
-        out.append({**row, "mean_a": sum(a) / n, "mean_b": sum(b) / n, "diff": mean,
-                    "ci95": [mean - half, mean + half] if n > 1 else None,  # no interval from one run
-                    "wins": sum(x > 0 for x in d), "losses": sum(x < 0 for x in d), "ties": sum(x == 0 for x in d),
-                    "verdict": verdict})
+        n = len(d)
+        boot = route_bootstrap(d, [k[0] for k in keys], resamples, seed)
+        boots.append(boot)
+        out.append({**row, "mean_a": sum(a) / n, "mean_b": sum(b) / n, "diff": sum(d) / n,
+                    # no interval from one route (nor from one run)
+                    "ci95": None if boot is None else [float(v) for v in np.percentile(boot, [2.5, 97.5])],
+                    "p": None if boot is None else bootstrap_p(boot),
+                    "wins": sum(x > 0 for x in d), "losses": sum(x < 0 for x in d), "ties": sum(x == 0 for x in d)})
+    adjusted = holm([c.get("p") for c in out])
+    for c, p_holm, boot in zip(out, adjusted, boots):
+        if c.get("verdict") == "not measured":
+            continue
+        c["p_holm"] = p_holm
+        if p_holm is not None and p_holm < ALPHA:
+            c["verdict"] = "holds" if np.sum(boot <= 0) < np.sum(boot >= 0) else "reversed"
+        else:
+            c["verdict"] = "not shown"
     return out
 
 
+def claims_method(claims: list[dict], resamples: int = BOOTSTRAP_RESAMPLES, seed: int = BOOTSTRAP_SEED) -> dict:
+    """How ``check_claims`` judged (for paper.json)."""
+    return {"interval": "95 % percentile interval of a bootstrap clustered by route (routes resampled with "
+                        "replacement, each with all of its seed pairs)",
+            "resamples": resamples, "seed": seed, "p_value": "two-sided bootstrap p-value",
+            "correction": "Holm's step-down method on the bootstrap p-values", "alpha": ALPHA,
+            "family": sum(c.get("p") is not None for c in claims)}
+
+
+def _p(p) -> str:
+    return "—" if p is None else f"{p:.4f}" if p >= 0.0001 else "<0.0001"
+
+
 def _claims_md(claims: list[dict]) -> list[str]:
-    head = ["claim", "rows (a vs b)", "paper a / b", "ours a / b", "a - b (95 % interval)", "runs: a better / worse / tie",
-            "verdict"]
+    head = ["claim", "rows (a vs b)", "paper a / b", "ours a / b", "a - b (95 % route-bootstrap interval)",
+            "p / Holm p", "runs: a better / worse / tie", "verdict"]
     lines = ["| " + " | ".join(head) + " |", "|" + " --- |" * len(head)]
     for c in claims:
         digits = 3 if c["metric"] == "infraction_score" else 2
         paper = f"{c['paper_a']:.{digits}f} / {c['paper_b']:.{digits}f}"
         if c["verdict"] == "not measured":
-            cells = [paper, "—", "—", "—"]
+            cells = [paper, "—", "—", "—", "—"]
         else:
-            ci = f"{c['diff']:+.{digits}f} " + ("(one run)" if c["ci95"] is None else
+            none = "(one run)" if c["runs"] == 1 else "(one route)"
+            ci = f"{c['diff']:+.{digits}f} " + (none if c["ci95"] is None else
                                                  "({:+.{d}f} to {:+.{d}f})".format(*c["ci95"], d=digits))
             cells = [paper, f"{c['mean_a']:.{digits}f} / {c['mean_b']:.{digits}f}", ci,
+                     f"{_p(c.get('p'))} / {_p(c.get('p_holm'))}",
                      f"{c['wins']} / {c['losses']} / {c['ties']} of {c['runs']}"]
         across = c.get("pairs_across_kernels") or 0
         verdict = f"**{c['verdict']}**" + (f" ({across} of {c['runs']} pairs across kernel sets)" if across else "")
@@ -261,20 +350,24 @@ def paper_bars(rows: list[list[str]], groups: dict) -> str:
     return bar_chart("The paper's tables: CARLA (paper) and this testbed (ours)", cats, series, errors)
 
 
-def left_to_drive(records: list[dict], agents: list[str], planned: set, same_kernels: bool = False) -> dict:
+def left_to_drive(records: list[dict], agents: list[str], planned: set, same_kernels: bool = False,
+                  route_hashes: dict | None = None) -> dict:
     """What a resume would still drive on this machine, per row: the planned
-    runs with no record or with a failed one, one of another world revision
-    or of unknown numerical kernels (with ``same_kernels``: of other kernels
-    than this machine's) (a resume reruns those; a changed agent
-    configuration is not looked at here), and an estimate of the time from
-    the row's own records (``wall_s``: their mean wall time per run times
-    the runs left; ``None`` for a row with none)."""
+    runs with no record or with a failed one, one of another world signature
+    or scorer revision, of another route file (with ``route_hashes``, route id
+    -> ``records.route_sha256``) or of unknown numerical kernels (with
+    ``same_kernels``: of other kernels than this machine's) (a resume reruns
+    those; a changed agent configuration is not looked at here), and an
+    estimate of the time from the row's own records (``wall_s``: their mean
+    wall time per run times the runs left; ``None`` for a row with none)."""
     world = world_signature()
     out = {}
     for a in agents:
         recs = [r for r in records if r.get("agent") == a]
         done = {(r.get("route_id"), r.get("seed")) for r in recs
-                if kernels_ok(r, same_kernels) and r.get("world") == world and r.get("status") not in (None, FAILED)}
+                if kernels_ok(r, same_kernels) and r.get("world") == world and r.get("status") not in (None, FAILED)
+                and r.get("scorer_revision") == SCORER_REVISION
+                and (route_hashes is None or r.get("route_sha256") == route_hashes.get(r.get("route_id")))}
         walls = [float(r["wall_time_s"]) for r in recs if isinstance(r.get("wall_time_s"), (int, float))]
         runs = len(planned - done)
         if runs:
@@ -288,12 +381,56 @@ def _left_md(left: dict, same_kernels: bool = False) -> list[str]:
     kernels = "other kernels than this machine's" if same_kernels else "unknown kernels"
     timed = [v["wall_s"] / 3600 for v in left.values() if v["wall_s"] is not None]
     untimed = [a for a, v in left.items() if v["wall_s"] is None]
-    return [f"**Left to drive on this machine** (runs without a record, or with a failed one or one of another world "
-            f"or {kernels}, which a resume drives again): " + ", ".join(f"{a} {v['runs']}" + (f" (~{v['wall_s'] / 3600:.1f} h)" if v["wall_s"] is not None
+    return [f"**Left to drive on this machine** (runs without a record, or with a failed one or one of another world, "
+            f"scorer revision or route file or of {kernels}, which a resume drives again): " + ", ".join(f"{a} {v['runs']}" + (f" (~{v['wall_s'] / 3600:.1f} h)" if v["wall_s"] is not None
                                                                else "") for a, v in left.items())
             + f"; about {sum(timed):.1f} hours of one worker in all, estimated from each row's mean wall time per "
             "run so far" + (f" (not counting {', '.join(untimed)}: no runs yet to time)" if untimed else "")
             + "; divide by the workers.", ""]
+
+
+def stale_counts(records: list[dict]) -> dict:
+    """How many records are of another world or scorer revision than this
+    code's: {'world': {revision: n}, 'scorer': {revision: n}} (revision None:
+    the record names none), and 'records' (of either kind)."""
+    world, scorer = world_signature(), {}
+    worlds: dict = {}
+    stale = 0
+    for r in records:
+        w = r.get("world")
+        other_world = w != world
+        if other_world:
+            rev = w.get("revision") if isinstance(w, dict) else None
+            key = f"{rev}" + ("" if rev != WORLD_REVISION else " (other traffic settings)")
+            worlds[key] = worlds.get(key, 0) + 1
+        other_scorer = r.get("scorer_revision") != SCORER_REVISION
+        if other_scorer:
+            key = str(r.get("scorer_revision"))
+            scorer[key] = scorer.get(key, 0) + 1
+        stale += other_world or other_scorer
+    return {"records": stale, "world": worlds, "scorer": scorer}
+
+
+def _stale_md(stale: dict, n_runs: int) -> list[str]:
+    if not stale["records"]:
+        return []
+
+    def revs(counts: dict, what: str) -> str:
+        return ", ".join(f"{n} of {what} {'none (made before it was recorded)' if k == 'None' else k}"
+                         for k, n in sorted(counts.items()))
+
+    parts = []
+    if stale["world"]:
+        parts.append(f"{sum(stale['world'].values())} were made in another world than this code's (world revision "
+                     f"{WORLD_REVISION}): " + revs(stale["world"], "world revision"))
+    if stale["scorer"]:
+        parts.append(f"{sum(stale['scorer'].values())} were scored by another scorer than this code's (scorer "
+                     f"revision {SCORER_REVISION}): " + revs(stale["scorer"], "scorer revision"))
+    return [f"> **Warning: these tables are not of the current code.** {stale['records']} of these {n_runs} records "
+            f"are of another world or scorer revision: " + "; ".join(parts) + ". Their numbers, and the claims "
+            "checked on them, describe the code that drove them, not this one, until the paper run is driven again "
+            "(the same `runner.py paper` command without `--tables-only` resumes it: it drives every such record "
+            "again).", ""]
 
 
 def write_paper(out: Path, agents: list[str], specs: list, seeds: int, same_kernels: bool = False) -> dict:
@@ -327,21 +464,25 @@ def write_paper(out: Path, agents: list[str], specs: list, seeds: int, same_kern
     worlds = sorted({json.dumps(r.get("world"), sort_keys=True) for r in records})
     kernels = set(numerics_counts(records))
     partial = [a for a in agents if (groups.get(a) or {}).get("n", 0) < expected]  # rows run here, short of runs
-    left = left_to_drive(records, agents, planned, same_kernels)
-    md = [f"# The paper's tables in this testbed", "",
+    left = left_to_drive(records, agents, planned, same_kernels, {s.id: route_sha256(s) for s in specs})
+    stale = stale_counts(records)
+    sources_of = source_counts(records)
+    md = [f"# The paper's tables in this testbed", "", *_stale_md(stale, n_runs),
           f"{n_routes} route(s) x {seeds} seed(s) (seed + 1000 k), the same traffic seeds for every row; "
           f"{n_runs} route runs. Ours: plain means over route x seed, ± the spread over seeds (std of the per-seed "
           "means; a row with one seed shows no spread). The paper's numbers are CARLA 0.9.10 on its 42 routes (shared/reference/scoring.md); ours are "
           "SUMO on this testbed's 42 routes (or the subset named here), so they compare in kind, not digit for digit.",
           "", f"Routes: {', '.join(route_ids)}", "",
           "World: " + "; ".join(worlds) + (" (**mixed revisions**)" if len(worlds) > 1 else ""), "",
+          *([f"Source: {source_line(sources_of)}", ""] if records else []),
           "Numerics (the kernels the records were made under, `numerics.fingerprint`): "
           + "; ".join(f"{a}: " + ", ".join(f"{k} ({n})" for k, n in numerics_counts(
               [r for r in records if r.get("agent") == a]).items()) for a in agents
                       if any(r.get("agent") == a for r in records))
           + (" (**mixed: the same seed need not give the same drive across them**)" if len(kernels) > 1 else ""), "",
           *([f"Driven for this folder: {n_runs - sum(sources.values())} route runs; adopted unchanged from other batch "
-             "folders (same agent configuration hash, seed and world revision, as `--resume` accepts them): "
+             "folders (same agent configuration hash, seed, world signature, scorer revision and route file, as "
+             "`--resume` accepts them): "
              + ", ".join(f"{n} from `{src}`" for src, n in sources.items()), ""] if sources else []),
           *([f"**Partial.** {expected} runs are planned per row; {len(partial)} row(s) have fewer so far "
              f"({', '.join(partial)}): their means are over the runs they have (column `runs`); the same command "
@@ -352,12 +493,25 @@ def write_paper(out: Path, agents: list[str], specs: list, seeds: int, same_kern
           "## Rows of this testbed beyond the paper's", "",
           "The privileged expert and each controller on oracle perception (ground truth turned into the planner's "
           "output), and any registered network ablation not in the paper's tables.", "", _md_table(t3), ""]
-    claims = check_claims(records)
-    oracle_claims = check_claims(records, ORACLE_CLAIMS)
+    # one family: the paper's claims and their oracle versions are corrected together
+    every = check_claims(records, CLAIMS + ORACLE_CLAIMS)
+    claims, oracle_claims = every[:len(CLAIMS)], every[len(CLAIMS):]
+    method = claims_method(every)
     md += ["## The paper's claims, checked", "",
            "Each claim compares two rows on the runs both have (same route, same traffic seed): the paired mean "
-           "difference with a 95 % interval (normal approximation over the runs). **holds**: the interval lies "
-           "above 0; **reversed**: below 0; **not shown**: it contains 0; **not measured**: a row has no runs yet.",
+           f"difference a - b. Its 95 % interval and its p-value come from a bootstrap clustered by route: "
+           f"{BOOTSTRAP_RESAMPLES:,} resamples (random seed {BOOTSTRAP_SEED}, so the same records give the same "
+           "numbers), each drawing as many routes as there are with replacement and keeping all of a drawn route's "
+           "seed pairs together, so that a route's seeds, which share its map, events and traffic pattern, are not "
+           "taken for independent runs; the interval is the 2.5 to 97.5 percentile of the resampled mean "
+           "differences, the p-value (two-sided) twice the smaller share of resamples on either side of 0 "
+           f"(with the +1 of an exact test: {_p(2 / (BOOTSTRAP_RESAMPLES + 1))} is the smallest it can be). The "
+           f"verdicts are corrected for the number of claims: Holm's step-down method on the bootstrap p-values, "
+           f"over the {method['family']} claims of both tables below at once (the family-wise error rate "
+           f"{ALPHA:g}). **holds**: the Holm-adjusted p-value (`Holm p`) is below {ALPHA:g} and the resampled "
+           "differences lie above 0; **reversed**: below 0; **not shown**: the adjusted p-value is not below "
+           f"{ALPHA:g} (so a claim whose own 95 % interval excludes 0 can still be not shown), or the rows share "
+           "one route only; **not measured**: a row has no runs yet.",
            "", *_claims_md(claims), "",
            "The controller claims again with oracle perception in place of the network (the paper's numbers are "
            "those of the corresponding network rows):", "", *_claims_md(oracle_claims), ""]
@@ -366,7 +520,7 @@ def write_paper(out: Path, agents: list[str], specs: list, seeds: int, same_kern
     data = {"routes": route_ids, "seeds": seeds, "agents": agents, "missing": rows["missing"], "adopted": sources,
             "runs_per_row": expected, "partial_rows": partial, "complete": not partial, "left_to_drive": left,
             "claims": claims,
-            "oracle_claims": oracle_claims,
+            "oracle_claims": oracle_claims, "claims_method": method, "stale_records": stale, "source": sources_of,
             "table_i": t1, "table_ii": t2, "testbed_rows": t3, "header": HEADER, "summary": summary}
     out.mkdir(parents=True, exist_ok=True)
     (out / "paper.svg").write_text(paper_bars(t1 + t2, groups))

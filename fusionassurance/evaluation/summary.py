@@ -14,7 +14,7 @@ import pandas as pd
 
 from ..numerics import mkl_branch_of, signature_of
 from .abilities import success_table
-from .records import read_records
+from .records import read_records, source_counts, source_line
 from .scoring import INFRACTION_TYPES, STATUSES, global_scores
 
 COLUMNS = ["agent", "route_id", "town", "seed", "repetition", "density", "weather", "daylight", "route_length_m",
@@ -91,6 +91,8 @@ def build_summary(records: list[dict]) -> dict:
     agent x ability and x event type."""
     df = records_frame(records)
     out: dict = {"n": int(len(df)), "agents": {}}
+    if records:  # how many records were driven by other source than this tree's (records.source_counts)
+        out["source"] = source_counts(records)
     for agent in sorted(df["agent"].dropna().unique()) if len(df) else []:
         part = df[df["agent"] == agent]
         recs = [r for r in records if r.get("agent") == agent]
@@ -189,6 +191,8 @@ def summary_markdown(summary: dict, title: str) -> str:
     if len({w for ws in worlds.values() for w in ws}) > 1:
         md += ("**These records come from more than one world revision: their rows are not comparable** "
                "(`evaluate --resume` reruns the older ones).\n\n")
+    if summary.get("source", {}).get("records"):
+        md += source_line(summary["source"]) + "\n\n"
     kernels = {a: g.get("numerics", {}) for a, g in agents.items()}
     md += "Numerics: " + "; ".join(f"{a}: " + ", ".join(f"{k} ({n} records)" for k, n in ks.items())
                                    for a, ks in kernels.items()) + ".\n\n"

@@ -16,6 +16,7 @@ from fusionassurance import numerics
 from fusionassurance.errors import ConfigError
 from fusionassurance.evaluation import batch
 from fusionassurance.world.route import parse_route
+from fusionassurance.evaluation.scoring import SCORER_REVISION
 from fusionassurance.world.simulation import WORLD_REVISION, world_signature
 
 
@@ -69,6 +70,12 @@ def test_crash_and_hang_are_recorded_and_other_routes_kept(tmp_path):
     assert recs["crash"]["status"] == "failed"
     assert recs["crash"]["error"] == "worker process died (exit code 7)"
     assert recs["crash"]["agent"] == "test_crasher" and recs["crash"]["route_completion"] == 0.0
+    from fusionassurance.evaluation.records import source_sha256
+
+    for t in tasks:  # what every record signs, driven (the episode's record) or failed (the batch's)
+        r = recs[t.spec.id]
+        assert (r["route_sha256"], r["scorer_revision"], r["source_sha256"]) == (t.route_sha256, SCORER_REVISION,
+                                                                                 source_sha256())
     assert recs["crash"]["driving_score"] == 0.0
     assert recs["hang"]["status"] == "failed"
     assert recs["hang"]["error"] == "killed after 20 s wall time"
@@ -94,7 +101,8 @@ def test_resume_reruns_failed_missing_and_stale_records_only(tmp_path):
         Path(t.record_path).parent.mkdir(parents=True, exist_ok=True)
         Path(t.record_path).write_text(json.dumps({"status": status, "agent": "expert", "seed": 4, "density": 0.0,
                                                    "agent_config_hash": expert_hash,
-                                                   "world": world_signature(),
+                                                   "world": world_signature(), "scorer_revision": SCORER_REVISION,
+                                                   "route_sha256": t.route_sha256,
                                                    "numerics": numerics.fingerprint(torch=False)}))
     Path(tasks[2].record_path).write_text(Path(tasks[2].record_path).read_text().replace("0.0", "1.0"))  # other density
     assert [batch.finished(t) for t in tasks] == [True, False, False, False]
@@ -126,6 +134,97 @@ def test_resume_reruns_failed_missing_and_stale_records_only(tmp_path):
     assert batch.finished(tasks[0], expert_hash)
     Path(tasks[0].record_path).write_text("{ half a reco")  # a torn file (not from our atomic writes) reruns
     assert not batch.finished(tasks[0])
+
+
+def test_resume_reruns_records_of_another_scorer_route_file_or_world_and_counts_other_source(tmp_path):
+    from fusionassurance.evaluation.records import route_sha256, source_sha256, write_json_atomic
+    from fusionassurance.evaluation.summary import write_summary
+
+    specs = [_spec(x) for x in ("same", "source", "scorer", "noscorer", "route", "noroute", "world")]
+    tasks = batch.plan_tasks(specs, "expert", 1, None, tmp_path, traces=False)
+    (expert_hash,) = set(batch.agent_config_hashes(tasks))
+    assert all(t.route_sha256 == route_sha256(t.spec) for t in tasks)
+    base = {"status": "completed", "agent": "expert", "seed": 4, "density": 0.0, "agent_config_hash": expert_hash,
+            "world": world_signature(), "scorer_revision": SCORER_REVISION, "source_sha256": source_sha256(),
+            "numerics": numerics.fingerprint(torch=False), "route_completion": 100.0, "infraction_score": 1.0,
+            "driving_score": 100.0, "infractions": [], "events": [], "repetition": 0}
+    changes = {"same": {}, "source": {"source_sha256": "0" * 64}, "scorer": {"scorer_revision": SCORER_REVISION - 1},
+               "noscorer": {"scorer_revision": None}, "route": {"route_sha256": "f" * 64}, "noroute": {"route_sha256": None},
+               "world": {"world": {**world_signature(), "revision": WORLD_REVISION - 1}}}
+    for t in tasks:
+        rec = {**base, "route_id": t.spec.id, "route_sha256": t.route_sha256, **changes[t.spec.id]}
+        write_json_atomic(Path(t.record_path), {k: v for k, v in rec.items() if v is not None})
+    states = {t.spec.id: batch.record_state(t, expert_hash) for t in tasks}
+    assert states == {"same": "finished", "source": "finished", "scorer": "scorer", "noscorer": "scorer",
+                      "route": "route", "noroute": "route", "world": "world"}
+    said: list[str] = []
+    assert [t.spec.id for t in batch.to_run(tasks, progress=said.append)] == ["scorer", "noscorer", "route", "noroute",
+                                                                              "world"]
+    assert said == ["5 record(s) are stale, running them again: 2 of another scorer revision (or none), "
+                    "2 of another route file (route_sha256, or none), "
+                    "1 of another world signature (world revision or traffic behaviour)"]
+    # --reuse adopts by the same rule: the records of other source only, none of another scorer, route or world
+    fresh = batch.plan_tasks(specs, "expert", 1, None, tmp_path / "fresh", traces=False)
+    assert batch.adopt(fresh, [tmp_path]) == {str(tmp_path): 2}
+    assert sorted(p.name for p in (tmp_path / "fresh" / "records").glob("*.json")) == [
+        "same__expert__s4.json", "source__expert__s4.json"]
+    # a route file edited since the record: its hash changes with its bytes, and the record is stale
+    toml = tmp_path / "edited.toml"
+    toml.write_text('id = "edited"\ntown = "town01"\nvia_edges = ["sw_s", "s_c"]\ndensity = 0.0\nseed = 4\n')
+    from fusionassurance.world.route import load_route_file
+
+    (edited,) = batch.plan_tasks([load_route_file(toml)], "expert", 1, None, tmp_path, traces=False)
+    write_json_atomic(Path(edited.record_path), {**base, "route_id": "edited", "route_sha256": edited.route_sha256})
+    assert batch.finished(edited, expert_hash)
+    toml.write_text(toml.read_text() + "# a comment\n")
+    (again,) = batch.plan_tasks([load_route_file(toml)], "expert", 1, None, tmp_path, traces=False)
+    assert again.route_sha256 != edited.route_sha256 and batch.record_state(again, expert_hash) == "route"
+    # the summary says how many records other source drove (a missing fingerprint counts as other source)
+    Path(edited.record_path).unlink()
+    rec = json.loads(Path(tasks[0].record_path).read_text())
+    rec.pop("source_sha256")
+    write_json_atomic(Path(tasks[1].record_path.replace("source__", "nosource__")), {**rec, "route_id": "nosource"})
+    summary = write_summary(tmp_path)
+    assert summary["source"] == {"records": 8, "this_source": 6, "other_source": 2, "unknown_source": 1,
+                                 "source_sha256": source_sha256()}
+    assert json.loads((tmp_path / "summary.json").read_text())["source"]["other_source"] == 2
+    assert ("2 of 8 records were driven by other source (source_sha256 differs from this tree's; 1 of them carry "
+            "none: made before records signed their source)") in (tmp_path / "summary.md").read_text()
+
+
+def test_records_sign_their_route_scorer_and_source(tmp_path):
+    import hashlib
+
+    from fusionassurance.evaluation.records import route_sha256, source_sha256, tree_sha256
+    from fusionassurance.evaluation.scoring import SCORER_REVISION as rev
+    from fusionassurance.world.route import load_route_file, parse_route
+
+    toml = tmp_path / "r1.toml"
+    toml.write_text('id = "r1"\ntown = "town01"\nvia_edges = ["sw_s"]\n')
+    assert route_sha256(load_route_file(toml)) == hashlib.sha256(toml.read_bytes()).hexdigest()
+    # a route not from a file (generated): its canonical content, whatever its source label says
+    gen = parse_route({"id": "g", "town": "town01", "via_edges": ["sw_s"], "density": 0.5}, "<generated>")
+    assert route_sha256(gen) == route_sha256(dataclasses.replace(gen, source="<other label>"))
+    assert route_sha256(gen) != route_sha256(dataclasses.replace(gen, density=0.6))
+    # the source fingerprint: paths and bytes of the *.py files only
+    pkg = tmp_path / "pkg"
+    (pkg / "sub").mkdir(parents=True)
+    (pkg / "a.py").write_text("x = 1\n")
+    (pkg / "sub" / "b.py").write_text("y = 2\n")
+    first = tree_sha256(pkg)
+    (pkg / "notes.txt").write_text("not source")
+    assert tree_sha256(pkg) == first
+    (pkg / "sub" / "b.py").write_text("y = 3\n")
+    assert tree_sha256(pkg) != first
+    (pkg / "sub" / "b.py").write_text("y = 2\n")
+    (pkg / "sub" / "b.py").rename(pkg / "sub" / "c.py")
+    assert tree_sha256(pkg) != first
+    assert source_sha256() == source_sha256() and len(source_sha256()) == 64
+    # the failed record a batch writes signs them too
+    (task,) = batch.plan_tasks([_spec("sig")], "expert", 1, None, tmp_path)
+    rec = batch.error_record(task, "boom")
+    assert (rec["route_sha256"], rec["scorer_revision"], rec["source_sha256"]) == (task.route_sha256, rev,
+                                                                                    source_sha256())
 
 
 def test_a_stale_record_stays_until_replaced_and_a_dead_worker_still_gets_its_error_record(tmp_path):

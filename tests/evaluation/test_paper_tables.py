@@ -6,6 +6,8 @@ from __future__ import annotations
 import json
 import re
 
+import numpy as np
+
 from fusionassurance.agents.registry import available
 from fusionassurance.evaluation.paper import NOT_REIMPLEMENTED, TABLE_I, paper_rows, run_paper
 from fusionassurance.world.route import parse_route
@@ -170,3 +172,144 @@ def test_paper_figure_draws_the_fielded_rows_beside_the_papers():
     assert svg.startswith("<svg") and svg.count("<rect") == 4 + 4  # 4 bars for the one fielded row + 4 legend keys
     assert "ours DS FusionAssur(pointpillar) MPC+PF: 42.00" in svg and "paper DS FusionAssur(pointpillar) MPC+PF: 90.68" in svg
     assert "histogram" not in svg  # rows without runs are not drawn
+
+
+# ------------------------------------------------- claims: route-clustered bootstrap, Holm's correction
+def _claim(a, b="base", metric="driving_score"):
+    return {"claim": f"{a} beats {b}", "a": a, "b": b, "metric": metric, "paper": (90.0, 80.0)}
+
+
+def _pairs(agent, diffs_by_route, seeds, base="base"):
+    """records of ``agent`` scoring 50 + d and of ``base`` scoring 50, on each route's seeds"""
+    out = []
+    for route, diffs in diffs_by_route.items():
+        for seed, d in zip(seeds, diffs):
+            out += [{"agent": agent, "route_id": route, "seed": seed, "driving_score": 50.0 + d},
+                    {"agent": base, "route_id": route, "seed": seed, "driving_score": 50.0}]
+    return out
+
+
+def test_claim_intervals_resample_routes_with_all_their_seeds():
+    import math
+
+    from fusionassurance.evaluation.paper import BOOTSTRAP_RESAMPLES, check_claims, route_bootstrap
+
+    # one route carries the whole difference, on each of its five seeds; the other eleven differ by nothing on the
+    # whole (+1, -1, 0, +1, -1 over their seeds)
+    seeds = (1, 1001, 2001, 3001, 4001)
+    one_route = {"r00": [30, 31, 29, 30, 30], **{f"r{k:02d}": [1, -1, 0, 1, -1] for k in range(1, 12)}}
+    d = [x for v in one_route.values() for x in v]
+    n, mean = len(d), sum(d) / len(d)
+    half = 1.96 * math.sqrt(sum((x - mean) ** 2 for x in d) / (n - 1)) / math.sqrt(n)
+    assert mean - half > 0  # the runs taken as independent (the old normal approximation) would say 'holds'
+    (c,) = check_claims(_pairs("a", one_route, seeds), [_claim("a")])
+    assert c["runs"] == 60 and c["routes"] == 12 and c["diff"] == 2.5
+    # resampling routes: about a third of the resamples (1 - 1/12) ^ 12 lack r00 and differ by exactly 0
+    assert c["ci95"][0] == 0.0 and c["ci95"][1] > 5
+    assert 0.6 < c["p"] < 0.8 and c["p_holm"] == c["p"] and c["verdict"] == "not shown"
+    # the same difference spread over all routes holds
+    spread = {f"r{k:02d}": [2.5 + e for e in (1, -1, 0, 1, -1)] for k in range(12)}
+    (c,) = check_claims(_pairs("a", spread, seeds), [_claim("a")])
+    assert c["verdict"] == "holds" and c["p"] == 2 / (BOOTSTRAP_RESAMPLES + 1) and c["ci95"] == [2.5, 2.5]
+    (c,) = check_claims(_pairs("a", {k: [-x for x in v] for k, v in spread.items()}, seeds), [_claim("a")])
+    assert c["verdict"] == "reversed" and c["ci95"] == [-2.5, -2.5]
+    # a resample keeps a route's pairs together: its mean is over pairs (sum of the drawn routes' / their pairs)
+    boot = route_bootstrap([1.0, 1.0, 1.0, 4.0], ["x", "x", "x", "y"], resamples=2000)
+    assert set(np.round(boot, 9)) == {1.0, 7 / 4, 4.0}  # {x, x}, {x, y}, {y, y}
+    assert route_bootstrap([1.0, 2.0], ["x", "x"]) is None  # one route: nothing to resample
+    (c,) = check_claims(_pairs("a", {"r0": [5, 6, 7]}, seeds), [_claim("a")])
+    assert c["ci95"] is None and c["p"] is None and c["verdict"] == "not shown"
+    from fusionassurance.evaluation.paper import _claims_md
+
+    assert "+6.00 (one route)" in _claims_md([c])[-1]
+
+
+def test_claims_bootstrap_is_deterministic_and_independent_of_record_order():
+    from fusionassurance.evaluation.paper import check_claims
+
+    rng = np.random.default_rng(3)
+    seeds = (1, 1001, 2001)
+    diffs = {f"r{k:02d}": list(rng.normal(1.0, 4.0, size=3) + rng.normal(0, 3)) for k in range(30)}
+    recs = _pairs("a", diffs, seeds)
+    first = check_claims(recs, [_claim("a")])
+    assert check_claims(recs, [_claim("a")]) == first
+    assert check_claims(list(reversed(recs)), [_claim("a")]) == first
+    # the interval rests on the fixed seed: another seed moves it a little, not much
+    other = check_claims(recs, [_claim("a")], seed=7)[0]
+    assert other["ci95"] != first[0]["ci95"] and abs(other["ci95"][0] - first[0]["ci95"][0]) < 0.3
+
+
+def test_holm_takes_a_marginal_claim_to_not_shown():
+    from fusionassurance.evaluation.paper import ALPHA, check_claims, holm
+
+    assert holm([0.01, 0.04, 0.03, None]) == [0.03, 0.06, 0.06, None]
+    assert holm([0.5, 0.001]) == [0.5, 0.002]
+    seeds = (1, 1001, 2001)
+    pattern = [4, -3, 2, -1, 5, -4, 1, 3, -2, 0, 2, -5, 3, -1, 1, -2, 4, -3, 0, 2]
+    marginal = _pairs("m", {f"r{k:02d}": [0.75 + e + 0.1 * s for s in (1, 0, 6)] for k, e in enumerate(pattern)}, seeds)
+    null = _pairs("n", {f"r{k:02d}": [e - 0.3 for _ in seeds] for k, e in enumerate(pattern)}, seeds)
+    strong = _pairs("s", {f"r{k:02d}": [10.0 + e for _ in seeds] for k, e in enumerate(pattern)}, seeds)
+    (alone,) = check_claims(marginal, [_claim("m")])
+    assert 0.025 < alone["p"] < ALPHA and alone["ci95"][0] > 0 and alone["verdict"] == "holds"
+    m, n, s = check_claims(marginal + null + strong, [_claim("m"), _claim("n"), _claim("s")])
+    assert m["p"] == alone["p"] and m["ci95"] == alone["ci95"]  # its own test is unchanged ...
+    assert m["p_holm"] == 2 * m["p"] > ALPHA and m["verdict"] == "not shown"  # ... but not after Holm (2nd of 3)
+    assert n["verdict"] == "not shown" and n["p"] > 0.5
+    assert s["verdict"] == "holds" and s["p_holm"] == 3 * s["p"] < ALPHA
+    # a claim without shared runs is not in the family
+    m2, none = check_claims(marginal, [_claim("m"), _claim("x")])
+    assert none["verdict"] == "not measured" and m2["p_holm"] == m2["p"] and m2["verdict"] == "holds"
+
+
+def _record(agent, route, seed, ds, **extra):
+    from fusionassurance import numerics
+    from fusionassurance.evaluation.scoring import SCORER_REVISION
+    from fusionassurance.world.simulation import world_signature
+
+    return {"agent": agent, "route_id": route, "seed": seed, "repetition": seed // 1000, "town": "Town01",
+            "density": 0.5, "status": "completed", "route_completion": 100.0, "infraction_score": ds / 100.0,
+            "driving_score": ds, "route_length_m": 100.0, "infractions": [], "events": [], "metrics": {},
+            "world": world_signature(), "scorer_revision": SCORER_REVISION,
+            "numerics": numerics.fingerprint(torch=False), **extra}
+
+
+def test_paper_md_warns_of_records_of_another_world_or_scorer_and_explains_its_intervals(tmp_path):
+    from fusionassurance.evaluation import paper
+    from fusionassurance.evaluation.records import route_sha256, source_sha256, write_json_atomic
+    from fusionassurance.world.simulation import WORLD_REVISION, world_signature
+
+    specs = [parse_route({"id": f"pw_{k}", "town": "town01", "via_edges": ["sw_s"], "seed": k}, f"<pw_{k}>")
+             for k in (1, 2)]
+    recs = [_record(a, s.id, seed, 40.0 + 10 * i + seed / 1000, route_sha256=route_sha256(s),
+                    source_sha256=source_sha256())
+            for i, a in enumerate(("expert", "oracle-mpc-pf")) for s in specs for seed in (s.seed, s.seed + 1000)]
+    for r in recs:
+        write_json_atomic(tmp_path / "records" / f"{r['route_id']}__{r['agent']}__s{r['seed']}.json", r)
+    data = paper.write_paper(tmp_path, ["expert", "oracle-mpc-pf"], specs, 2)
+    md = (tmp_path / "paper.md").read_text()
+    assert "Warning" not in md and data["stale_records"] == {"records": 0, "world": {}, "scorer": {}}
+    assert data["left_to_drive"] == {}
+    assert "0 of 8 records were driven by other source" in md
+    assert "10,000 resamples" in md and "clustered by route" in md and "Holm's step-down method on the bootstrap " \
+                                                                      "p-values" in md
+    assert data["claims_method"]["family"] == 0  # no claim's rows here (expert is in none)
+    # three records of an older world, two of them (and one more) scored by an older scorer (or by none)
+    old = {0: {"world": {**world_signature(), "revision": WORLD_REVISION - 1}, "scorer_revision": None},
+           1: {"world": {**world_signature(), "revision": WORLD_REVISION - 1}, "scorer_revision": 1},
+           2: {"world": {**world_signature(), "revision": WORLD_REVISION - 1}},
+           3: {"scorer_revision": 1}, 4: {"route_sha256": "another"}, 5: {"source_sha256": "other"}}
+    for k, change in old.items():
+        r = {**recs[k], **change}
+        write_json_atomic(tmp_path / "records" / f"{r['route_id']}__{r['agent']}__s{r['seed']}.json", r)
+    data = paper.write_paper(tmp_path, ["expert", "oracle-mpc-pf"], specs, 2)
+    md = (tmp_path / "paper.md").read_text()
+    assert md.splitlines()[2].startswith("> **Warning: these tables are not of the current code.** 4 of these 8 "
+                                         "records are of another world or scorer revision")
+    assert f"3 were made in another world than this code's (world revision {WORLD_REVISION}): 3 of world revision " \
+           f"{WORLD_REVISION - 1}" in md
+    assert "3 were scored by another scorer than this code's" in md
+    assert "1 of scorer revision 1" not in md and "2 of scorer revision 1" in md
+    assert "1 of scorer revision none (made before it was recorded)" in md
+    # a resume drives those four again and the one of another route file, not the one of other source only
+    assert data["left_to_drive"]["expert"]["runs"] == 4 and data["left_to_drive"]["oracle-mpc-pf"]["runs"] == 1
+    assert "1 of 8 records were driven by other source" in md and data["source"]["other_source"] == 1

@@ -107,9 +107,9 @@ class ContactPhysics:
                 hi = mid
             else:
                 lo = mid
-        box = box_prev + hi * (box_new - box_prev)
-        d = geometry.overlap_depths(box, corners)
-        return hi, [obstacles[i] for i in np.flatnonzero((~in_contact) & (d > EPS))]
+        frac = lo if geometry.overlap_depths(box_prev + lo * (box_new - box_prev), sub).max() > EPS else hi
+        d = geometry.overlap_depths(box_prev + frac * (box_new - box_prev), corners)
+        return frac, [obstacles[i] for i in np.flatnonzero((~in_contact) & (d > EPS))]
 
     # ------------------------------------------------------------ actors
     def respond(self, t: float, ego_box: np.ndarray, actors: list[Actor], statics: list[Actor],

@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 
 from fusionassurance.world.observation import BICYCLE, PEDESTRIAN, VEHICLE, Actor
-from fusionassurance.world.yielding import BRAKE_MPS2, STOP_GAP_M, EgoYield
+from fusionassurance.world.yielding import BRAKE_MPS2, STOP_GAP_M, WALKER_REMOVE_S, EgoYield
 
 EGO = dict(ego_xy=(0.0, 0.0), ego_yaw=math.pi / 2.0, ego_length=4.8, ego_width=2.0, step_s=0.05)
 
@@ -70,6 +70,10 @@ class _Sim:
             def setSpeed(pid, v):
                 sim.calls.append(("person", pid, v))
 
+            @staticmethod
+            def remove(pid):
+                sim.calls.append(("person.remove", pid))
+
         self.vehicle, self.person = vehicle, person
 
 
@@ -83,7 +87,7 @@ def test_bicycles_are_capped_and_handed_back():
     assert sim.calls[-1] == ("vehicle", "b", -1.0) and y.capped == {}
 
 
-def test_a_pedestrian_waits_for_the_ego_then_walks_on():
+def test_a_pedestrian_waits_for_the_ego_and_never_walks_through_it():
     walker = Actor("p", PEDESTRIAN, -2.0, 0.0, 0.0, 0.5, 0.6, 1.75, 1.3)  # 1 m from the ego's side, walking at it
     beside = Actor("q", PEDESTRIAN, -2.0, 3.5, 0.0, 0.5, 0.6, 1.75, 1.3)  # passes north of the ego's box
     assert EgoYield.blocked_walkers([walker, beside], **{k: v for k, v in EGO.items() if k != "step_s"}) == ["p"]
@@ -92,13 +96,36 @@ def test_a_pedestrian_waits_for_the_ego_then_walks_on():
     y.update([walker, beside], **EGO, t=0.0)
     assert sim.calls == [("person", "p", 0.0)] and set(y.held) == {"p"}
     stopped = Actor("p", PEDESTRIAN, -2.0, 0.0, 0.0, 0.5, 0.6, 1.75, 0.0)
-    y.update([stopped], **EGO, t=5.0)
-    assert len(sim.calls) == 1  # still waiting
-    y.update([stopped], **EGO, t=10.0)  # out of patience: walks on at its own speed ...
-    assert sim.calls[-1] == ("person", "p", 1.4) and y.held == {}
-    y.update([walker], **EGO, t=12.0)  # ... and is not stopped again for a while
-    assert y.held == {}
-    y.update([walker], **EGO, t=31.0)
+    for t in (5.0, 10.0, 30.0, WALKER_REMOVE_S - 0.05):
+        y.update([stopped], **EGO, t=t)
+        assert len(sim.calls) == 1 and set(y.held) == {"p"}, t  # it waits, however long the ego stands
+    y.update([stopped], **EGO, t=WALKER_REMOVE_S)  # stuck for long: removed, as CARLA removes stuck actors
+    assert sim.calls[-1] == ("person.remove", "p") and y.held == {} and y.removed == [(WALKER_REMOVE_S, "p")]
+
+
+def test_a_waiting_pedestrian_walks_on_once_its_way_is_clear():
+    walker = Actor("p", PEDESTRIAN, -2.0, 0.0, 0.0, 0.5, 0.6, 1.75, 1.3)
+    sim = _Sim()
+    y = EgoYield(sim)
+    y.update([walker], **EGO, t=0.0)
     assert set(y.held) == {"p"}
-    y.update([], **EGO, t=32.0)  # gone out of sight: its speed is given back
+    y.update([walker], **{**EGO, "ego_xy": (0.0, 12.0)}, t=3.0)  # the ego has driven on
     assert sim.calls[-1] == ("person", "p", 1.4) and y.held == {}
+
+
+def test_a_pedestrian_touching_the_ego_may_walk_away_but_not_into_it():
+    kw = {k: v for k, v in EGO.items() if k != "step_s"}
+    away = Actor("p", PEDESTRIAN, -1.1, 0.0, math.pi, 0.5, 0.6, 1.75, 1.3)  # touching the ego's west side, facing west
+    into = Actor("p", PEDESTRIAN, -1.1, 0.0, 0.0, 0.5, 0.6, 1.75, 1.3)  # touching it, facing east (into the car)
+    assert EgoYield.blocked_walkers([away], **kw) == []
+    assert EgoYield.blocked_walkers([into], **kw) == ["p"]
+
+
+def test_a_contact_holds_a_walker_whatever_its_way():
+    beside = Actor("q", PEDESTRIAN, -2.0, 3.5, 0.0, 0.5, 0.6, 1.75, 1.3)
+    sim = _Sim()
+    y = EgoYield(sim)
+    y.update([beside], **EGO, t=0.0, hold={"q"})
+    assert sim.calls == [("person", "q", 0.0)]
+    y.update([beside], **EGO, t=10.0)  # the contact's stop time is over and its way is clear
+    assert sim.calls[-1] == ("person", "q", 1.4) and y.held == {}

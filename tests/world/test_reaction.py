@@ -11,6 +11,7 @@ import pytest
 
 from fusionassurance.control.command import Command
 from fusionassurance.world import geometry
+from fusionassurance.world.yielding import WALKER_REMOVE_S
 from fusionassurance.world.simulation import EGO_ID, World, WorldConfig
 
 
@@ -252,13 +253,14 @@ def _walker_into_ego_on_sidewalk(town01_net, town01_info, plan_town01, yields: b
     return out
 
 
-def test_a_pedestrian_stops_for_an_ego_on_the_sidewalk(town01_net, town01_info, plan_town01):
+def test_a_pedestrian_stops_for_an_ego_on_the_sidewalk_and_never_walks_through_it(town01_net, town01_info,
+                                                                                   plan_town01):
     alone = _walker_into_ego_on_sidewalk(town01_net, town01_info, plan_town01, yields=False, steps=600)
-    assert any(o for _, o, _ in alone)  # SUMO walks it through the ego
-    held = _walker_into_ego_on_sidewalk(town01_net, town01_info, plan_town01, yields=True, steps=600)
-    first_contact = next(t for t, o, _ in held if o)
+    assert any(o for _, o, _ in alone)  # SUMO alone walks it through the ego
+    steps = int((WALKER_REMOVE_S + 25.0) / 0.05)
+    held = _walker_into_ego_on_sidewalk(town01_net, town01_info, plan_town01, yields=True, steps=steps)
+    assert not any(o for _, o, _ in held)  # it never reaches the ego
     standing = [t for t, _, v in held if v < 0.01 and t > 1.0]
-    # it stops short of the ego and waits its patience out (10 s) before SUMO walks it on, through the ego
-    assert standing and standing[-1] - standing[0] >= 9.0
-    assert first_contact > standing[-1]
-    assert first_contact > next(t for t, o, _ in alone if o) + 9.0
+    # it stops short of the ego and waits, then is removed (as CARLA removes stuck actors), never walked through
+    assert standing and standing[-1] - standing[0] >= WALKER_REMOVE_S - 1.0
+    assert held[-1][0] < steps * 0.05 - 5.0, "the stuck walker was not removed"

@@ -157,7 +157,7 @@ def test_summary_counts_the_collisions_the_ego_did_not_cause():
 
 
 def test_summary_says_which_world_made_the_records(tmp_path):
-    from fusionassurance.world.simulation import world_signature
+    from fusionassurance.world.simulation import WORLD_REVISION, world_signature
 
     recs = [_rec("expert", "a", 0, "completed", 100.0, 1.0, world=world_signature()),
             _rec("expert", "b", 0, "completed", 100.0, 1.0, world=world_signature())]
@@ -165,11 +165,11 @@ def test_summary_says_which_world_made_the_records(tmp_path):
         write_json_atomic(tmp_path / "records" / f"{r['route_id']}.json", r)
     write_summary(tmp_path)
     md = (tmp_path / "summary.md").read_text()
-    assert "expert: world revision 2 (2 records)" in md and "more than one world revision" not in md
+    assert f"expert: world revision {WORLD_REVISION} (2 records)" in md and "more than one world revision" not in md
     older = {k: v for k, v in recs[1].items() if k != "world"}  # a record from before the signature
     write_json_atomic(tmp_path / "records" / "b.json", older)
     assert build_summary([recs[0], older])["agents"]["expert"]["worlds"] == {
-        "world revision 1 (SUMO's drivers only)": 1, "world revision 2": 1}
+        "world revision 1 (SUMO's drivers only)": 1, f"world revision {WORLD_REVISION}": 1}
     write_summary(tmp_path)
     assert "more than one world revision" in (tmp_path / "summary.md").read_text()
 

@@ -233,8 +233,10 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
     finally:
         try:
             events = [dict(e) for e in getattr(world, "event_log", lambda: [])()]
+            contact_log = list(world.contacts.log)
+            walkers_removed = list(world.yielding.removed) if world.yielding is not None else []
         except Exception:  # noqa: BLE001 - a broken event log must not lose the record
-            events = []
+            events, contact_log, walkers_removed = [], [], []
         world.close()
         agent.close()
     trace = np.array(rows, dtype=np.float64).reshape(-1, len(TRACE_COLUMNS))
@@ -267,6 +269,8 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
         "numerics": {**numerics.fingerprint(), "codegen": codegen.used()},
         # what the record signs: a resume drives it again when its route file or scorer revision is not the tree's
         "route_sha256": route_sha256(spec), "scorer_revision": SCORER_REVISION, "source_sha256": source_sha256(),
+        "world_log": {"contacts": contact_log,
+                      "walkers_removed": [{"t": t, "person_id": pid} for t, pid in walkers_removed]},
         "error": error,
     }
     if monitor.outcome == FAILED and not error:

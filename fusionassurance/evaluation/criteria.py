@@ -12,22 +12,39 @@ from typing import Mapping
 import numpy as np
 
 from ..world import geometry
-from ..world.observation import Actor, EgoState
+from ..world.observation import STATIC, Actor, EgoState
 from .lanes import LaneIndex
 from .metrics import box_gap
-from .scoring import COLLISION_TYPE, OUTSIDE_ROUTE_LANES, RED_LIGHT, STOP_SIGN, Infraction
+from .scoring import (ACTIVE_FRONT_COLLISION, ACTIVE_LATERAL_COLLISION, ACTIVE_REAR_COLLISION, COLLISION_PEDESTRIAN,
+                      COLLISION_STATIC, COLLISION_TYPE, COLLISION_VEHICLE, EGO_OFF_ONE_LANE, OUTSIDE_ROUTE_LANES,
+                      RED_LIGHT, STOP_SIGN, STOPPED_EGO_COLLISION, STOPPED_TRACK_COLLISION, Infraction,
+                      collision_at_fault)
 
 
 @dataclass(frozen=True)
 class CriteriaConfig:
-    """Thresholds of the infraction tests; defaults are Leaderboard 1.0's."""
+    """Thresholds of the infraction tests; defaults are Leaderboard 1.0's
+    (scenario_runner 0.9.10, srunner/scenariomanager/scenarioatomics/atomic_criteria.py)."""
 
-    collision_repeat_s: float = 5.0
-    """a contact with the same actor within this of the last counts once [s]"""
-    collision_repeat_m: float = 3.0
-    """... or with the ego within this of where that last contact was [m]"""
+    collision_min_area_m: float = 3.0
+    """CollisionTest.MIN_AREA_OF_COLLISION: a contact with the ego within this of where a remembered
+    collision was registered is not registered, whoever the actor [m]"""
+    collision_max_area_m: float = 5.0
+    """CollisionTest.MAX_AREA_OF_COLLISION: a registered location is forgotten once the ego is farther [m]"""
+    collision_id_time_s: float = 5.0
+    """CollisionTest.MAX_ID_TIME: the last registered actor is ignored until this long after it [s]"""
+    fault_stopped_mps: float = 0.05
+    """nuPlan's stopped_speed_threshold for the fault categories (ego and actor) [m/s]"""
+    fault_rear_deg: float = 150.0
+    """nuPlan's is_agent_behind angle_tolerance, seen from the ego's rear axle [deg]"""
+    rear_axle_share: float = 1.461 / 5.176
+    """rear axle this share of the ego's length behind its box centre (nuPlan's Pacifica)"""
     light_lateral_m: float = 3.5
     """a route stop line only counts when the ego is this close to the route [m]"""
+    light_tail_close: float = 0.8
+    """RunningRedLightTest: the tail segment runs from centre - this * half length ..."""
+    light_tail_far_m: float = 1.0
+    """... to centre - half length - this [m]; a red light is run when it cuts the stop line"""
     stop_speed_mps: float = 0.1
     """'stopped' at a stop sign: below this speed [m/s]"""
     stop_zone_m: float = 5.0
@@ -35,11 +52,147 @@ class CriteriaConfig:
     stop_past_m: float = 1.0
     """... or up to this far past it; the verdict falls when the bumper leaves the zone [m]"""
     lane_tolerance_m: float = 1.3
-    """outside the lanes: centre more than lane_width/2 + this from every car lane [m]"""
-    wrong_way_rad: float = math.radians(120.0)
-    """wrong way: heading differs from every lane containing the ego by more than this"""
-    wrong_way_junction_rad: float = math.radians(150.0)
-    """... the same inside junctions, where lanes cross at any angle"""
+    """OutsideRouteLanesTest.ALLOWED_OUT_DISTANCE: outside when the centre is more than lane_width/2 + this
+    from the nearest car lane's centre, sidewalk or not [m]"""
+    wrong_way_exit_deg: float = 120.0
+    """OutsideRouteLanesTest.MAX_ALLOWED_VEHICLE_ANGLE: on leaving a junction, wrong way when the ego's
+    heading differs from its new lane's by this or more [deg]"""
+    wrong_way_flip_deg: float = 150.0
+    """OutsideRouteLanesTest.MAX_ALLOWED_WAYPOINT_ANGLE: elsewhere a lane change to a lane turned by this or
+    more (the other direction's lane) flips the wrong-way state [deg]"""
+
+
+# ------------------------------------------------------------ lane ids
+@dataclass(frozen=True)
+class LanePoint:
+    """LaneLocator.locate: the car lane CARLA's map.get_waypoint(project_to_road=True) would give."""
+
+    lane: int
+    """index into LaneLocator.ids"""
+    junction: bool
+    """an internal (junction) lane"""
+    heading: float
+    """direction of the lane at the projection [rad]"""
+    gap_m: float
+    """distance from the point to the lane's edge, 0 inside"""
+    width_m: float
+
+
+class LaneLocator:
+    """Which car lane a point is on, by lane id (evaluation.lanes.LaneIndex
+    answers distances and headings only): a uniform grid over the
+    centreline segments of the network's car lanes, with each lane's
+    successors (lanes starting where it ends) for nuPlan's 'connected'
+    lanes. Pure numpy on the static geometry."""
+
+    CELL_M = 8.0
+    PAD_M = 4.0
+    """exact up to this beyond a lane's edge; farther the point is on no lane"""
+    JOIN_M = 0.3
+    """a lane starting within this of another's end follows it [m]"""
+
+    def __init__(self, lanes):
+        lanes = [l for l in lanes if len(l.shape) >= 2]
+        self.ids = [l.id for l in lanes]
+        self.internal = np.array([bool(l.internal) for l in lanes], dtype=bool)
+        a, b, hw, owner = [], [], [], []
+        for k, l in enumerate(lanes):
+            shape = np.asarray(l.shape, float)
+            a.append(shape[:-1])
+            b.append(shape[1:])
+            hw.append(np.full(len(shape) - 1, l.width_m / 2.0))
+            owner.append(np.full(len(shape) - 1, k))
+        self.a = np.concatenate(a) if a else np.zeros((0, 2))
+        self.b = np.concatenate(b) if b else np.zeros((0, 2))
+        self.hw = np.concatenate(hw) if hw else np.zeros(0)
+        self.owner = np.concatenate(owner) if owner else np.zeros(0, dtype=np.int64)
+        d = self.b - self.a
+        self.heading = np.arctan2(d[:, 1], d[:, 0])
+        by_start: dict[tuple[int, int], list[int]] = {}
+        for k, l in enumerate(lanes):
+            x, y = np.asarray(l.shape, float)[0]
+            by_start.setdefault((math.floor(x / self.JOIN_M), math.floor(y / self.JOIN_M)), []).append(k)
+        succ: list[set[int]] = [set() for _ in lanes]
+        pred: list[set[int]] = [set() for _ in lanes]
+        for k, l in enumerate(lanes):
+            x, y = np.asarray(l.shape, float)[-1]
+            gx, gy = math.floor(x / self.JOIN_M), math.floor(y / self.JOIN_M)
+            for key in ((gx + i, gy + j) for i in (-1, 0, 1) for j in (-1, 0, 1)):
+                for n in by_start.get(key, ()):
+                    if n != k and math.hypot(*(np.asarray(lanes[n].shape, float)[0] - (x, y))) <= self.JOIN_M:
+                        succ[k].add(n)
+                        pred[n].add(k)
+        self.succ = [frozenset(v) for v in succ]
+        self.pred = [frozenset(v) for v in pred]
+        cells: dict[tuple[int, int], list[int]] = {}
+        for i in range(len(self.a)):
+            r = self.hw[i] + self.PAD_M
+            x0, x1 = sorted((self.a[i, 0], self.b[i, 0]))
+            y0, y1 = sorted((self.a[i, 1], self.b[i, 1]))
+            for cx in range(math.floor((x0 - r) / self.CELL_M), math.floor((x1 + r) / self.CELL_M) + 1):
+                for cy in range(math.floor((y0 - r) / self.CELL_M), math.floor((y1 + r) / self.CELL_M) + 1):
+                    cells.setdefault((cx, cy), []).append(i)
+        self._cells = {k: np.array(v, dtype=np.int64) for k, v in cells.items()}
+
+    def _near(self, x: float, y: float):
+        idx = self._cells.get((math.floor(x / self.CELL_M), math.floor(y / self.CELL_M)))
+        if idx is None:
+            return None
+        a, ab = self.a[idx], self.b[idx] - self.a[idx]
+        px, py = x - a[:, 0], y - a[:, 1]
+        t = np.clip((px * ab[:, 0] + py * ab[:, 1]) / np.maximum(ab[:, 0] ** 2 + ab[:, 1] ** 2, 1e-12), 0.0, 1.0)
+        return idx, np.hypot(px - t * ab[:, 0], py - t * ab[:, 1]) - self.hw[idx]
+
+    def locate(self, x: float, y: float) -> LanePoint | None:
+        """The lane whose edge is nearest (the deepest one when inside several); None when no lane is
+        within PAD_M of the point."""
+        near = self._near(x, y)
+        if near is None:
+            return None
+        idx, gap = near
+        k = int(np.argmin(gap))
+        if gap[k] > self.PAD_M:
+            return None
+        i = int(idx[k])
+        lane = int(self.owner[i])
+        return LanePoint(lane, bool(self.internal[lane]), float(self.heading[i]), float(max(0.0, gap[k])),
+                         float(2.0 * self.hw[i]))
+
+    def lanes_at(self, x: float, y: float) -> frozenset[int]:
+        """The lanes containing the point."""
+        near = self._near(x, y)
+        if near is None:
+            return frozenset()
+        idx, gap = near
+        return frozenset(self.owner[idx[gap <= 0.0]].tolist())
+
+    def in_one_lane(self, corners: np.ndarray) -> bool:
+        """nuPlan's extract_common_or_connecting_route_objs for a box's corners (FL, RL, RR, FR, as
+        world.geometry.box_corners): every corner on a lane, and one lane holding all four, or the rear
+        corners in a lane (or it and its successor) that the front corners' lanes continue."""
+        fl, rl, rr, fr = (self.lanes_at(float(x), float(y)) for x, y in corners)
+        if not (fl and rl and rr and fr):
+            return False  # a corner off the lanes: not in the drivable area
+        if fl & rl & rr & fr:
+            return True
+        out = lambda s: s.union(*(self.succ[k] for k in s))  # noqa: E731
+        inc = lambda s: s.union(*(self.pred[k] for k in s))  # noqa: E731
+        rr_o, rl_o = out(rr), out(rl)
+        if not ((rl & rr_o) | (rr & rl_o)):
+            return False
+        return bool((inc(fl) & rr_o) & (inc(fr) & rl_o))
+
+
+_LOCATORS: dict[int, tuple[object, LaneLocator]] = {}
+
+
+def locator_for(network) -> LaneLocator:
+    """The LaneLocator of a RoadNetwork's car lanes (junction lanes included), built once per network
+    object in this process (the cache holds the network, so its id cannot be reused by another)."""
+    hit = _LOCATORS.get(id(network))
+    if hit is None or hit[0] is not network:
+        hit = _LOCATORS[id(network)] = (network, LaneLocator([l for l in network.lanes.values() if l.allows_cars]))
+    return hit[1]
 
 
 # ------------------------------------------------------------ collisions
@@ -52,52 +205,119 @@ class Collision:
     y: float
     ego_speed_mps: float
     actor_speed_mps: float
-    ego_at_fault: bool
-    """heuristic: the other actor was ahead of the ego's centre line of travel
-    and the ego was moving; a rear-end by a follower is not the ego's fault"""
+    category: str
+    """nuPlan's collision type (scoring.COLLISION_CATEGORIES)"""
+    ego_off_one_lane: bool | None
+    """the ego's corners were not in one lane (or connected lanes); None without lane geometry"""
+    ego_at_fault: bool | None
+    """scoring.collision_at_fault(category, ego_off_one_lane)"""
+
+
+def _segment_hits_box(p: np.ndarray, q: np.ndarray, box: np.ndarray) -> bool:
+    """Does segment p-q touch convex quad ``box`` (separating axes: the box's two edge normals and the
+    segment's normal)."""
+    seg = np.stack([p, q])
+    for edge in (box[1] - box[0], box[2] - box[1], q - p):
+        axis = np.array([-edge[1], edge[0]])
+        ps, pb = seg @ axis, box @ axis
+        if ps.max() < pb.min() or pb.max() < ps.min():
+            return False
+    return True
+
+
+EPS = 1e-6
+"""[s] or [m]: float noise of times and places summed over steps"""
 
 
 class CollisionRule:
     """Our own oriented-box overlap of the ego against every actor (never
-    SUMO's collision detection). Repeated contacts with one actor count
-    once (scoring.md): a contact within 5 s of that actor's last contact,
-    or with the ego within 3 m of where that last contact was, is the same
-    one (a lasting contact is one)."""
+    SUMO's collision detection), registered as scenario_runner 0.9.10's
+    CollisionTest registers the contacts its sensor reports:
+
+    - every step the locations of registered collisions farther than 5 m
+      from the ego are forgotten, and the last registered actor is
+      forgotten 5 s (strictly more) after its registration;
+    - a contact with the last registered actor is ignored, and so is any
+      contact while the ego is within 3 m of a remembered location,
+      whoever the actor;
+    - a registered contact remembers the ego's location and, unless the
+      actor is static (CARLA's map geometry, id 0), the actor.
+
+    Contacts starting in the same step are taken pedestrian first, then
+    vehicles, then static, each by actor id (CARLA takes the physics
+    engine's order); the first one registered hides the rest (same place).
+    Each registered contact gets nuPlan's collision category and fault."""
 
     def __init__(self, cfg: CriteriaConfig):
         self.cfg = cfg
         self.collisions: list[Collision] = []
-        self._last_contact: dict[str, tuple[float, float, float]] = {}
+        self._places: list[tuple[float, float]] = []
+        self._last_id: str | None = None
+        self._last_t = -math.inf
 
-    def update(self, t: float, ego: EgoState, actors: list[Actor]) -> list[Infraction]:
+    _ORDER = {COLLISION_PEDESTRIAN: 0, COLLISION_VEHICLE: 1, COLLISION_STATIC: 2}
+
+    def update(self, t: float, ego: EgoState, actors: list[Actor],
+               lanes: LaneLocator | None = None) -> list[Infraction]:
+        """``lanes``: the car lanes, for the lateral-contact fault (None: unknown)."""
         cfg = self.cfg
+        # CollisionTest.update(): forget far places and an old id (EPS: the comparisons are CARLA's, to the step)
+        self._places = [p for p in self._places
+                        if math.hypot(ego.cx - p[0], ego.cy - p[1]) <= cfg.collision_max_area_m + EPS]
+        if self._last_id is not None and t - self._last_t > cfg.collision_id_time_s + EPS:
+            self._last_id = None
         reach = math.hypot(ego.length, ego.width) / 2.0
         mine = None
-        out = []
+        contacts = []
         for a in actors:
             r = reach + math.hypot(a.length, a.width) / 2.0  # circumscribed circles
             if abs(a.x - ego.cx) > r or abs(a.y - ego.cy) > r:
                 continue
             if mine is None:
                 mine = geometry.box_corners(ego.cx, ego.cy, ego.yaw, ego.length, ego.width)
-            if not geometry.boxes_overlap(mine, geometry.box_corners(a.x, a.y, a.yaw, a.length, a.width)):
+            box = geometry.box_corners(a.x, a.y, a.yaw, a.length, a.width)
+            if geometry.boxes_overlap(mine, box):
+                kind = COLLISION_TYPE.get(a.cls, COLLISION_VEHICLE)
+                contacts.append((self._ORDER.get(kind, 1), a.id, kind, a, box))
+        out = []
+        for _, _, kind, a, box in sorted(contacts, key=lambda c: c[:2]):
+            # CollisionTest._count_collisions()
+            if a.id == self._last_id:
                 continue
-            last = self._last_contact.get(a.id)
-            self._last_contact[a.id] = (t, ego.cx, ego.cy)
-            if last is not None and (t - last[0] <= cfg.collision_repeat_s
-                                     or math.hypot(ego.cx - last[1], ego.cy - last[2]) <= cfg.collision_repeat_m):
-                continue  # the same contact
-            rel = np.array([a.x - ego.cx, a.y - ego.cy])
-            ahead = float(rel @ np.array([math.cos(ego.yaw), math.sin(ego.yaw)])) > ego.length / 4.0
+            if any(math.hypot(ego.cx - p[0], ego.cy - p[1]) <= cfg.collision_min_area_m + EPS for p in self._places):
+                continue
+            self._last_t = t
+            self._places.append((ego.cx, ego.cy))
+            if a.cls != STATIC:
+                self._last_id = a.id
+            category = self.category(ego, a, mine, box)
+            off = None if lanes is None else not lanes.in_one_lane(mine)  # the fault needs it for lateral contacts
             c = Collision(round(t, 3), a.id, a.cls, round(a.x, 3), round(a.y, 3), round(ego.speed, 3),
-                          round(a.speed, 3), bool(ahead and ego.speed > 0.3))
+                          round(a.speed, 3), category, off, collision_at_fault(category, off))
             self.collisions.append(c)
-            out.append(Infraction(COLLISION_TYPE.get(a.cls, COLLISION_TYPE["vehicle"]), c.t, round(ego.cx, 3),
-                                  round(ego.cy, 3), a.id, a.cls,
+            out.append(Infraction(kind, c.t, round(ego.cx, 3), round(ego.cy, 3), a.id, a.cls,
                                   {"ego_speed_mps": c.ego_speed_mps, "actor_speed_mps": c.actor_speed_mps,
-                                   "ego_at_fault": c.ego_at_fault, "actor_x": c.x, "actor_y": c.y,
-                                   "actor_type": a.type_id}))
+                                   "category": category, EGO_OFF_ONE_LANE: off, "ego_at_fault": c.ego_at_fault,
+                                   "actor_x": c.x, "actor_y": c.y, "actor_type": a.type_id}))
         return out
+
+    def category(self, ego: EgoState, a: Actor, mine: np.ndarray, box: np.ndarray) -> str:
+        """nuPlan's _get_collision_type: the ego stood; the actor stood (static obstacles always stand);
+        the actor is behind the ego; the ego's front edge touches it; else a lateral contact."""
+        cfg = self.cfg
+        if ego.speed <= cfg.fault_stopped_mps:
+            return STOPPED_EGO_COLLISION
+        if a.cls == STATIC or a.speed <= cfg.fault_stopped_mps:
+            return STOPPED_TRACK_COLLISION
+        c, s = math.cos(ego.yaw), math.sin(ego.yaw)
+        back = cfg.rear_axle_share * ego.length
+        rx, ry = a.x - (ego.cx - back * c), a.y - (ego.cy - back * s)
+        norm = math.hypot(rx, ry)
+        if norm > 1e-9 and math.acos(max(-1.0, min(1.0, (rx * c + ry * s) / norm))) > math.radians(cfg.fault_rear_deg):
+            return ACTIVE_REAR_COLLISION
+        if _segment_hits_box(mine[0], mine[3], box):
+            return ACTIVE_FRONT_COLLISION
+        return ACTIVE_LATERAL_COLLISION
 
 
 # ------------------------------------------------------ lights and stops
@@ -114,12 +334,17 @@ class StopLine:
 
 
 class RedLightRule:
-    """Crossing a route stop line with the front bumper while its signal is
-    red ('r', or red-amber 'u') is one red-light infraction per line. The
-    signal state is the latest the caller reported (the ground truth of the
-    last agent step, <= 0.1 s old). The leaderboard tests the car's tail
-    against the line; the front bumper is the moment the car commits, and
-    a car that entered on amber is not penalised for its tail."""
+    """scenario_runner 0.9.10's RunningRedLightTest on the route: the ego
+    runs a red light when, in a step where the line's signal is red ('r',
+    or SUMO's red-amber 'u'), the stop line lies on its tail segment, from
+    0.8 half-lengths behind the centre to 1 m behind the rear bumper
+    (CARLA intersects that segment with the stop line every tick: a car
+    whose rear is still over the line when the light turns red has run
+    it, one that stopped with its nose over the line has not). The light
+    last run is not counted again (CARLA's _last_red_light_id). The signal
+    state is the latest the caller reported (the ground truth of the last
+    agent step, <= 0.1 s old); the line counts only when the ego is within
+    light_lateral_m of the route (CARLA: the tail on the light's lane)."""
 
     RED = ("r", "u")
 
@@ -128,22 +353,35 @@ class RedLightRule:
         self.cfg = cfg
         self.signals: dict[tuple[str, int], str] = {}
         self.crossed: list[tuple[StopLine, str]] = []
+        """every line the tail segment reached, with its state then (the first step it did)"""
+        self._last_red: StopLine | None = None
+        self._reached: set[int] = set()
 
-    def update(self, t: float, ego: EgoState, front_prev: float, front_s: float, lateral_m: float,
+    def tail(self, ego: EgoState, route_s: float) -> tuple[float, float]:
+        """route s of the tail segment's ends (far, close)"""
+        half = ego.length / 2.0
+        return route_s - half - self.cfg.light_tail_far_m, route_s - self.cfg.light_tail_close * half
+
+    def update(self, t: float, ego: EgoState, route_s: float, lateral_m: float,
                signals: Mapping | None = None) -> list[Infraction]:
+        """``route_s``: route distance of the ego's box centre."""
         if signals:
             self.signals.update(signals)
         out = []
-        if front_s <= front_prev:
+        far, close = self.tail(ego, route_s)
+        if abs(lateral_m) > self.cfg.light_lateral_m:
             return out
-        for line in self.lines:
-            if line.s > front_s:
+        for i, line in enumerate(self.lines):
+            if line.s > close:
                 break
-            if line.s <= front_prev or abs(lateral_m) > self.cfg.light_lateral_m:
+            if line.s < far or line is self._last_red:
                 continue
             state = self.signals.get((line.control_id, line.link_index), "?")
-            self.crossed.append((line, state))
+            if i not in self._reached:
+                self._reached.add(i)
+                self.crossed.append((line, state))
             if state in self.RED:
+                self._last_red = line
                 out.append(Infraction(RED_LIGHT, round(t, 3), round(ego.cx, 3), round(ego.cy, 3), line.control_id,
                                       "traffic_light", {"link_index": line.link_index, "state": state,
                                                         "speed_mps": round(ego.speed, 3),
@@ -196,18 +434,23 @@ OFF_ROAD, SIDEWALK, WRONG_WAY = "off_road", "sidewalk", "wrong_way"
 
 @dataclass
 class OutsideLanesRule:
-    """Share of the completed route driven outside the route lanes, as the
-    leaderboard's OutsideRouteLanesTest: the distance counted is route
-    progress (metres of route newly completed), and a metre counts as
-    'outside' when the ego's centre is
+    """Share of the completed route driven outside the route lanes, as
+    scenario_runner 0.9.10's OutsideRouteLanesTest: the distance counted
+    is route progress (metres of route newly completed), and a metre
+    counts as 'outside' when, at that step, the ego's centre is
 
-    - off the lanes: more than lane_width/2 + 1.3 m from every car lane;
-    - on a sidewalk: inside a sidewalk lane and inside no car lane;
-    - the wrong way: inside car lanes none of which runs within 120 deg
-      (150 deg in junctions) of the ego's heading. Between lanes the last
-      verdict holds, as the leaderboard keeps its wrong-lane state."""
+    - outside the lanes: more than lane_width/2 + 1.3 m from the nearest
+      car lane's centreline (_is_outside_driving_lanes), on a sidewalk
+      (kind SIDEWALK) or not (OFF_ROAD);
+    - or the wrong way (_is_at_wrong_lane), a state kept between steps
+      and updated when the nearest car lane changes: inside a junction it
+      is off; on leaving a junction it is on when the ego's heading is 120
+      deg or more from its new lane's; on any other lane change it flips
+      when the new lane runs 150 deg or more from the previous one (the
+      other direction's lane) and is off otherwise (a lane of the same
+      direction)."""
 
-    cars: LaneIndex
+    lanes: LaneLocator
     walks: LaneIndex
     cfg: CriteriaConfig
     total_m: float = 0.0
@@ -215,6 +458,8 @@ class OutsideLanesRule:
     state: str = ""
     """'' inside the route lanes, else OFF_ROAD / SIDEWALK / WRONG_WAY"""
     _wrong: bool = False
+    _last_lane: int | None = None
+    _pre: LanePoint | None = None
     _open: Infraction | None = None
     stretches: list[Infraction] = field(default_factory=list)
 
@@ -223,18 +468,24 @@ class OutsideLanesRule:
         return 100.0 * self.outside_m / self.total_m if self.total_m > 0 else 0.0
 
     def classify(self, ego: EgoState) -> str:
-        q = self.cars.query(ego.cx, ego.cy)
-        if q.edge_gap_m > self.cfg.lane_tolerance_m + 1e-3:  # 1 mm: a driver held exactly at the limit is inside
-            self._wrong = False
-            return OFF_ROAD
-        if q.edge_gap_m > 0.0:
-            w = self.walks.query(ego.cx, ego.cy)
-            if w.edge_gap_m <= 0.0:
-                return SIDEWALK
-            return WRONG_WAY if self._wrong else ""  # on the shoulder / between lanes: keep the verdict
-        tol = self.cfg.wrong_way_junction_rad if q.inside_internal else self.cfg.wrong_way_rad
-        diff = np.abs((q.inside_headings - ego.yaw + np.pi) % (2 * np.pi) - np.pi)
-        self._wrong = bool(len(diff) and diff.min() > tol)
+        cfg = self.cfg
+        cur = self.lanes.locate(ego.cx, ego.cy)
+        if cur is not None:
+            if self._pre is None:
+                self._pre = cur  # CARLA: the waypoint where the ego starts
+            if cur.junction:
+                self._wrong = False  # 'lanes and roads are too chaotic at junctions'
+            elif cur.lane != self._last_lane:
+                if self._pre.junction:
+                    diff = abs(float(geometry.wrap_angle(cur.heading - ego.yaw)))
+                    self._wrong = diff >= math.radians(cfg.wrong_way_exit_deg)
+                else:
+                    turn = abs(float(geometry.wrap_angle(self._pre.heading - cur.heading)))
+                    self._wrong = (not self._wrong) if turn >= math.radians(cfg.wrong_way_flip_deg) else False
+            self._last_lane, self._pre = cur.lane, cur
+        # no car lane within LaneLocator.PAD_M: the ego is outside anyway, the wrong-way state holds
+        if cur is None or cur.gap_m > cfg.lane_tolerance_m + 1e-3:  # 1 mm: a driver held at the limit is inside
+            return SIDEWALK if self.walks.query(ego.cx, ego.cy).edge_gap_m <= 0.0 else OFF_ROAD
         return WRONG_WAY if self._wrong else ""
 
     def update(self, t: float, ego: EgoState, progress_m: float) -> list[Infraction]:

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..world.observation import Actor, EgoState
 from .criteria import (Collision, CollisionRule, CriteriaConfig, DeadlockWatch, OutsideLanesRule, RedLightRule,
-                       StopLine, StopSignRule)
+                       StopLine, StopSignRule, locator_for)
 from .lanes import indices_for
 from .metrics import MetricBounds, SafetyMetrics
 from .scoring import (BLOCKED, COMPLETED, DEADLOCK, DEVIATED, FAILED, STOPPED, TIMEOUT, Infraction, counts_by_type,
@@ -89,9 +89,11 @@ class RouteMonitor:
         self._stop = StopSignRule(stops, c)
         self._lanes = None
         self._car_lanes = None
+        self._lane_ids = None
         if self.network is not None:
             cars, walks = indices_for(self.network)
-            self._lanes = OutsideLanesRule(cars, walks, c)
+            self._lane_ids = locator_for(self.network)
+            self._lanes = OutsideLanesRule(self._lane_ids, walks, c)
             self._car_lanes = cars
         self._deadlock = DeadlockWatch(self.cfg.deadlock_corridor_m, self.cfg.blocked_speed_mps)
         self.safety = SafetyMetrics(self.cfg.bounds)
@@ -141,11 +143,11 @@ class RouteMonitor:
         progress = max(0.0, route_s - self.max_s)
         self.max_s = max(self.max_s, route_s)
         self.distance_driven_m += ego.speed * dt
-        found = self._collisions.update(t, ego, actors)
+        found = self._collisions.update(t, ego, actors, self._lane_ids)
         front_s = route_s + ego.length / 2.0
         front_prev = front_s if self._front_prev is None else self._front_prev
         self._front_prev = front_s
-        found += self._red.update(t, ego, front_prev, front_s, lateral_m, signals)
+        found += self._red.update(t, ego, route_s, lateral_m, signals)
         found += self._stop.update(t, ego, front_prev, front_s, lateral_m)
         if self._lanes is not None:
             found += self._lanes.update(t, ego, progress)

@@ -36,14 +36,57 @@ PENALTY: dict[str, float] = {
 }
 INFRACTION_TYPES: tuple[str, ...] = (*PENALTY, OUTSIDE_ROUTE_LANES)
 
-#: actor class (world.observation.ACTOR_CLASSES) -> collision infraction.
-#: Cyclists count as walker-class actors, as scoring.md states.
+#: actor class (world.observation.ACTOR_CLASSES) -> collision infraction. Bicycles are ``vehicle.*``
+#: actors in CARLA 0.9.10 (CollisionTest: 'vehicle' in type_id -> COLLISION_VEHICLE), so a cyclist costs 0.60;
+#: only ``walker.*`` actors cost 0.50. Buildings and parked cars are class "static" (map geometry in CARLA: 0.65).
 COLLISION_TYPE: dict[str, str] = {
     "pedestrian": COLLISION_PEDESTRIAN,
-    "bicycle": COLLISION_PEDESTRIAN,
+    "bicycle": COLLISION_VEHICLE,
     "vehicle": COLLISION_VEHICLE,
     "static": COLLISION_STATIC,
 }
+
+# ------------------------------------------------------ fault categories
+#: nuPlan's collision types (nuplan-devkit, metrics/utils/collision_utils.py CollisionType), one per registered
+#: contact in ``detail["category"]``; the fault follows no_ego_at_fault_collisions.classify_at_fault_collisions.
+#: They are for reading the records only: CARLA's penalty applies to every contact whatever its category.
+STOPPED_EGO_COLLISION = "stopped_ego_collision"
+"""the ego stood (<= 0.05 m/s): not the ego's fault"""
+STOPPED_TRACK_COLLISION = "stopped_track_collision"
+"""the ego moved into a standing actor or a static obstacle: the ego's fault"""
+ACTIVE_FRONT_COLLISION = "active_front_collision"
+"""both moved, the ego's front edge touches the actor: the ego's fault"""
+ACTIVE_REAR_COLLISION = "active_rear_collision"
+"""both moved, the actor is behind the ego (> 150 deg off its heading, seen from the rear axle): not its fault"""
+ACTIVE_LATERAL_COLLISION = "active_lateral_collision"
+"""both moved, a side contact: the ego's fault when it was in several lanes or off the lanes (a lane change)"""
+COLLISION_CATEGORIES: tuple[str, ...] = (STOPPED_EGO_COLLISION, STOPPED_TRACK_COLLISION, ACTIVE_FRONT_COLLISION,
+                                         ACTIVE_REAR_COLLISION, ACTIVE_LATERAL_COLLISION)
+EGO_OFF_ONE_LANE = "ego_in_multiple_lanes_or_off_lanes"
+"""detail key: at contact, the ego's four corners were not all in one lane (or a lane and its successor), as
+nuPlan's ego_lane_change timestamps_in_common_or_connected_route_objs; None where no lane geometry was known"""
+
+
+def collision_at_fault(category: str | None, ego_off_one_lane: bool | None = None) -> bool | None:
+    """nuPlan's at-fault rule for one contact: True (front, or into a standing actor), False (the ego stood,
+    or hit from behind), for a lateral contact whether the ego was in several lanes or off them; None where
+    that is not known (no category: a record scored before revision 2; lateral without lane geometry)."""
+    if category in (STOPPED_TRACK_COLLISION, ACTIVE_FRONT_COLLISION):
+        return True
+    if category in (STOPPED_EGO_COLLISION, ACTIVE_REAR_COLLISION):
+        return False
+    if category == ACTIVE_LATERAL_COLLISION and ego_off_one_lane is not None:
+        return bool(ego_off_one_lane)
+    return None
+
+
+def infraction_at_fault(inf: Mapping) -> bool | None:
+    """collision_at_fault of a recorded infraction (a dict), from its category; None for non-collisions and
+    for collisions recorded without a category."""
+    if not str(inf.get("type", "")).startswith("collision"):
+        return None
+    d = inf.get("detail") or {}
+    return collision_at_fault(d.get("category"), d.get(EGO_OFF_ONE_LANE))
 
 # ---------------------------------------------------------------- status
 COMPLETED, BLOCKED, DEADLOCK, TIMEOUT, DEVIATED, FAILED, STOPPED = (

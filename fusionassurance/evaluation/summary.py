@@ -15,7 +15,7 @@ import pandas as pd
 from ..numerics import mkl_branch_of, signature_of
 from .abilities import success_table
 from .records import read_records, source_counts, source_line
-from .scoring import INFRACTION_TYPES, STATUSES, global_scores
+from .scoring import INFRACTION_TYPES, STATUSES, global_scores, infraction_at_fault
 
 COLUMNS = ["agent", "route_id", "town", "seed", "repetition", "density", "weather", "daylight", "route_length_m",
            "status", "route_completion", "infraction_score", "driving_score", "infractions",
@@ -35,9 +35,9 @@ def records_frame(records: list[dict]) -> pd.DataFrame:
                                      "infraction_score", "driving_score", "outside_lanes_pct",
                                      "sim_time_s", "wall_time_s")}
         row.update({"infractions": len(infs), **{k: sum(1 for i in infs if i.get("type") == k) for k in INFRACTION_TYPES},
-                    # contacts the fault heuristic puts on the other road user (the leaderboard counts them all)
-                    "collisions_not_at_fault": sum(1 for i in infs if str(i.get("type", "")).startswith("collision")
-                                                   and (i.get("detail") or {}).get("ego_at_fault") is False),
+                    # contacts whose nuPlan category puts them on the other road user (the leaderboard counts
+                    # them all); a record without categories (before scorer revision 2) has none
+                    "collisions_not_at_fault": sum(1 for i in infs if infraction_at_fault(i) is False),
                     "completed_km": rc / 100.0 * float(length) / 1000.0,
                     "min_ttc_s": m.get("min_ttc_s"), "min_distance_m": m.get("min_distance_m"),
                     "drivable_area_compliant": m.get("drivable_area_compliant"), "comfortable": m.get("comfortable"),
@@ -205,8 +205,11 @@ def summary_markdown(summary: dict, title: str) -> str:
                          [[a, g["completed_km"], *[f"{g['infractions'][k]} ({g['infractions_per_km'][k] or 0:.3f})"
                                                    for k in INFRACTION_TYPES], g["collisions_not_at_fault"]]
                           for a, g in agents.items()]) + "\n"
-    md += ("The last column counts the collisions whose record says `ego_at_fault: false` (another road user ran "
-           "into the ego); they are in the collision columns too, as the leaderboard counts them.\n\n")
+    md += ("The last column counts the collisions whose nuPlan category (`detail.category`) puts them on the other "
+           "road user: the ego stood (`stopped_ego_collision`), was hit from behind (`active_rear_collision`), or was "
+           "touched from the side while it kept to one lane (`active_lateral_collision`); they are in the collision "
+           "columns too, as the leaderboard counts them all. Collisions recorded without a category are not "
+           "counted there.\n\n")
     md += "## Outcomes\n\n" + markdown_table(["agent", *STATUSES],
                                              [[a, *[g["outcomes"].get(s, 0) for s in STATUSES]] for a, g in agents.items()]) + "\n"
     md += "## Safety and comfort (nuPlan-style)\n\n" + markdown_table(

@@ -41,15 +41,19 @@ def test_crossing_on_green_scores_nothing(town01_net):
     assert rec["status"] == "completed" and rec["infractions"] == [] and rec["driving_score"] == 100.0
 
 
-def test_driving_into_a_parked_van_scores_0_60_and_fails_the_event(town01_net):
+def test_driving_into_a_parked_van_scores_0_65_and_fails_the_event(town01_net):
+    """A parked vehicle is a static obstacle (world revision 3; CARLA's parked cars are map geometry:
+    collision_static, 0.65); moving into it is the ego's fault (nuPlan: stopped track)."""
     setup = _setup(town01_net, "van", events=[{"type": "blocked_lane", "at_m": 80.0}])
     rec = run_episode(setup, "test_cruiser", seed=3, density=0.0, agent_kwargs={"speed_mps": 8.0})
-    assert [i["type"] for i in rec["infractions"]] == ["collision_vehicle"], rec["infractions"]
-    assert rec["infraction_score"] == pytest.approx(0.60)
-    assert rec["infractions"][0]["actor_class"] == "vehicle"
+    assert [i["type"] for i in rec["infractions"]] == ["collision_static"], rec["infractions"]
+    assert rec["infraction_score"] == pytest.approx(0.65)
+    inf = rec["infractions"][0]
+    assert inf["actor_class"] == "static"
+    assert inf["detail"]["category"] == "stopped_track_collision" and inf["detail"]["ego_at_fault"] is True
     (ev,) = rec["events"]
     assert ev["type"] == "blocked_lane" and ev["ability"] == "overtaking" and ev["triggered_t"] is not None
-    assert ev["success"] is False and ev["why"] == "infraction: collision_vehicle"
+    assert ev["success"] is False and ev["why"] == "infraction: collision_static"
     assert ev["actors"] == [rec["infractions"][0]["actor_id"]]
 
 

@@ -98,37 +98,49 @@ def test_contacts_within_5_s_but_far_apart_count_once():
     assert len(m.collisions) == 1
 
 
-def test_two_actors_count_separately_and_fault_heuristic():
+def test_two_actors_at_one_place_count_once_apart_twice():
+    """CollisionTest: a contact within 3 m of the last registered one is not registered, whoever the actor
+    (this test encoded per-actor bookkeeping before: two actors touched in one step counted twice)."""
     m = RouteMonitor(1000.0)
     ahead = car("lead", 4.0, v=0.0)  # overlaps our nose
     behind = car("follower", -4.0, v=6.0)  # runs into our back
     m.update(1.0, ego(0.0, v=3.0), 0.0, 0.0, [ahead, behind])
-    assert sorted(c.actor_id for c in m.collisions) == ["follower", "lead"]
-    fault = {c.actor_id: c.ego_at_fault for c in m.collisions}
-    assert fault == {"lead": True, "follower": False}
+    assert [c.actor_id for c in m.collisions] == ["follower"]  # the same place: one (vehicles by id)
+    # the ego 4 m on, 1 s later: another actor there is a second collision
+    m.update(2.0, ego(4.0, v=3.0), 4.0, 0.0, [car("other", 8.0, v=0.0)])
+    assert [c.actor_id for c in m.collisions] == ["follower", "other"]
+    # the fault categories (nuPlan)
+    assert [(c.category, c.ego_at_fault) for c in m.collisions] == [("active_rear_collision", False),
+                                                                   ("stopped_track_collision", True)]
     # a standing ego is not at fault even for something ahead
     m2 = RouteMonitor(1000.0)
     m2.update(1.0, ego(0.0, v=0.0), 0.0, 0.0, [car("lead", 4.0)])
-    assert len(m2.collisions) == 1 and not m2.collisions[0].ego_at_fault
+    assert len(m2.collisions) == 1 and m2.collisions[0].category == "stopped_ego_collision"
+    assert m2.collisions[0].ego_at_fault is False
+
+
+def _hits(*actors) -> list[str]:
+    """actor ids the ego (standing at the origin, fresh monitor per actor) collides with"""
+    out = []
+    for a in actors:
+        m = RouteMonitor(1000.0)
+        m.update(1.0, ego(0.0), 0.0, 0.0, [a])
+        out += [c.actor_id for c in m.collisions]
+    return out
 
 
 def test_overlap_is_oriented_box_not_distance():
-    m = RouteMonitor(1000.0)
-    # 10 cm clear of the nose: no collision
-    m.update(1.0, ego(0.0), 0.0, 0.0, [car("a", (L_EGO + 4.6) / 2 + 0.1)])
-    # beside us in the next lane, 0.2 m clear
-    m.update(1.05, ego(0.0), 0.0, 0.0, [car("b", 0.0, y=(W_EGO + 1.8) / 2 + 0.2)])
+    # 10 cm clear of the nose: no collision; beside us in the next lane, 0.2 m clear: none
+    assert _hits(car("a", (L_EGO + 4.6) / 2 + 0.1), car("b", 0.0, y=(W_EGO + 1.8) / 2 + 0.2)) == []
     # a 1.8 m square turned 45 deg off our front-left corner: its axis-aligned
     # bounds overlap our box (offset 0.95 < half-diagonal 1.27) but the box
     # itself is 0.44 m clear (offset > half-diagonal / 2)
-    m.update(1.1, ego(0.0), 0.0, 0.0, [car("c", L_EGO / 2 + 0.95, W_EGO / 2 + 0.95, yaw=math.pi / 4, length=1.8, width=1.8)])
-    assert m.collisions == []
-    m.update(1.12, ego(0.0), 0.0, 0.0, [car("c2", L_EGO / 2 + 0.5, W_EGO / 2 + 0.5, yaw=math.pi / 4, length=1.8, width=1.8)])
-    assert [c.actor_id for c in m.collisions] == ["c2"]
+    assert _hits(car("c", L_EGO / 2 + 0.95, W_EGO / 2 + 0.95, yaw=math.pi / 4, length=1.8, width=1.8)) == []
+    assert _hits(car("c2", L_EGO / 2 + 0.5, W_EGO / 2 + 0.5, yaw=math.pi / 4, length=1.8, width=1.8)) == ["c2"]
     # rotated 90 deg across our nose, 0.1 m into it: a collision
-    m.update(1.15, ego(0.0), 0.0, 0.0, [car("d", L_EGO / 2 + 0.9 - 0.1, yaw=math.pi / 2)])
-    assert [c.actor_id for c in m.collisions] == ["c2", "d"]
+    assert _hits(car("d", L_EGO / 2 + 0.9 - 0.1, yaw=math.pi / 2)) == ["d"]
     # pedestrian class passes through
+    m = RouteMonitor(1000.0)
     m.update(1.2, ego(0.0), 0.0, 0.0, [Actor("ped1", "pedestrian", 2.6, 0.0, 0.0, 0.5, 0.6, 1.75, 1.0)])
     assert m.collisions[-1].actor_class == "pedestrian"
 

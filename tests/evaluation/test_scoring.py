@@ -78,18 +78,21 @@ def test_global_score_is_mean_of_route_scores_not_product_of_means():
 
 
 # ------------------------------------------------------------ collisions
-@pytest.mark.parametrize("cls, factor", [("vehicle", 0.60), ("pedestrian", 0.50), ("bicycle", 0.50),
-                                         ("static", 0.65)])
-def test_driving_into_a_standing_actor(cls, factor):
+@pytest.mark.parametrize("cls, kind, factor", [("vehicle", "vehicle", 0.60), ("pedestrian", "pedestrian", 0.50),
+                                               ("bicycle", "vehicle", 0.60), ("static", "static", 0.65)])
+def test_driving_into_a_standing_actor(cls, kind, factor):
+    """Bicycles are vehicle.* actors in CARLA (0.60, this test had 0.50 before); a static obstacle 0.65."""
     m = RouteMonitor(200.0)
     # a standing actor whose tail is at x = 52: the ego's nose (x + 2.45) reaches it at x = 49.55
-    standing = lambda t, x: [actor("it", 52.0 + 2.3, cls=cls, length=4.6 if cls != "pedestrian" else 0.5)]
-    drive(m, np.arange(0.0, 60.0, 0.25), y=0.0, actors=standing)
-    assert [i.type for i in m.infractions] == [f"collision_{ {'bicycle': 'pedestrian'}.get(cls, cls) }"]
+    ln = 4.6 if cls != "pedestrian" else 0.5
+    standing = lambda t, x: [actor("it", 52.0 + ln / 2.0, cls=cls, length=ln)]
+    drive(m, np.arange(0.0, 50.0, 0.25), y=0.0, actors=standing)  # into it, then held there (the world's contact)
+    drive(m, [50.0] * 100, y=0.0, v=0.0, t0=20.0, actors=standing)
+    assert [i.type for i in m.infractions] == [f"collision_{kind}"]
     assert m.infraction_score == pytest.approx(factor)
     inf = m.as_dict()["infractions"][0]
     assert inf["actor_id"] == "it" and inf["actor_class"] == cls and inf["penalty"] == factor
-    assert inf["detail"]["ego_at_fault"]
+    assert inf["detail"]["category"] == "stopped_track_collision" and inf["detail"]["ego_at_fault"] is True
     assert m.driving_score == pytest.approx(m.route_completion * factor)
 
 
@@ -114,8 +117,8 @@ def test_crossing_a_stop_line(state, n):
     if n:
         inf = m.infractions[0]
         assert inf.type == "red_light" and inf.actor_id == "J" and inf.detail["state"] == state
-        # the front bumper (centre + 2.45 m) crossed the line at x = 80
-        assert 80.0 - 2.45 <= inf.x <= 80.0 - 2.45 + 0.4
+        # RunningRedLightTest: the tail segment's front end (centre - 0.8 * 2.45 m) reached the line at x = 80
+        assert 80.0 + 0.8 * 2.45 <= inf.x <= 80.0 + 0.8 * 2.45 + 0.4
 
 
 def test_red_light_counted_once_and_standing_before_the_line_is_fine():
@@ -130,11 +133,27 @@ def test_red_light_counted_once_and_standing_before_the_line_is_fine():
     assert [i.type for i in m.infractions] == ["red_light"]
 
 
-def test_green_then_red_after_the_line_is_not_an_infraction():
+@pytest.mark.parametrize("green_until, n", [(6.0, 1), (6.65, 1), (6.75, 0)])
+def test_red_while_the_tail_is_over_the_line_is_an_infraction(green_until, n):
+    """CARLA tests the tail segment (centre - 0.8 * half length back to 1 m behind the rear bumper) against
+    the stop line every tick: at 8 m/s the nose crosses x = 50 at t = 5.94 s, the segment reaches the line
+    at t = 6.5 s and leaves it after t = 6.68 s. (This test said before that a car whose nose crossed on
+    green is never penalised: the front-bumper rule.)"""
     light = RouteLight(50.0, "J", 0, (50.0, 0.0))
     m = RouteMonitor(200.0, route=route(lights=[light]))
-    drive(m, np.arange(0.0, 150.0, 0.4), y=0.0, signals=lambda t: {("J", 0): "G" if t < 6.0 else "r"})
+    drive(m, np.arange(0.0, 150.0, 0.4), y=0.0, signals=lambda t: {("J", 0): "G" if t < green_until else "r"})
+    assert [i.type for i in m.infractions] == ["red_light"] * n
+
+
+def test_nose_over_the_line_at_red_is_not_running_it():
+    light = RouteLight(50.0, "J", 0, (50.0, 0.0))
+    m = RouteMonitor(200.0, route=route(lights=[light]))
+    red = lambda t: {("J", 0): "r"}
+    drive(m, np.arange(0.0, 50.0, 0.2), y=0.0, signals=red)  # stops with the nose 2.25 m past the line
+    drive(m, [49.8] * 100, y=0.0, v=0.0, t0=20.0, signals=red)
     assert m.infractions == []
+    drive(m, np.arange(49.8, 52.0, 0.2), y=0.0, t0=30.0, signals=red)  # the tail's close end reaches it at 51.96
+    assert [i.type for i in m.infractions] == ["red_light"]
 
 
 # ----------------------------------------------------------- stop signs
@@ -189,8 +208,13 @@ def test_wrong_way_for_half_the_completed_distance():
 
 
 def test_sidewalk_and_off_road_count_but_the_1_3_m_tolerance_does_not():
+    """OutsideRouteLanesTest: the 1.3 m beyond the lane edge hold on a sidewalk too (this test had a centre
+    1 m onto the sidewalk count before)."""
+    near = RouteMonitor(300.0, network=two_way_road())
+    drive(near, np.arange(0.0, 100.0, 0.5), y=-4.5)  # centre on the sidewalk, 1.0 m past the lane edge
+    assert near.infractions == [] and near.outside_lanes_pct == 0.0
     side = RouteMonitor(300.0, network=two_way_road())
-    drive(side, np.arange(0.0, 100.0, 0.5), y=-4.5)  # centre on the sidewalk
+    drive(side, np.arange(0.0, 100.0, 0.5), y=-5.0)  # 1.5 m past the lane edge, on the sidewalk
     assert [i.detail["kind"] for i in side.infractions] == ["sidewalk"]
     assert side.outside_lanes_pct == pytest.approx(100.0, abs=1.0)
     road = two_way_road()

@@ -144,16 +144,20 @@ def test_summary_tables(tmp_path):
 
 
 def test_summary_counts_the_collisions_the_ego_did_not_cause():
-    hit = lambda at_fault: {"type": "collision_vehicle", "t": 1.0, "detail": {"ego_at_fault": at_fault}}
+    cat = {False: {"category": "active_rear_collision"}, True: {"category": "active_front_collision"}, None: {}}
+    hit = lambda at_fault: {"type": "collision_vehicle", "t": 1.0, "detail": {"ego_at_fault": at_fault, **cat[at_fault]}}
     recs = [_rec("expert", "a", 0, "completed", 100.0, 0.36, infractions=()),
             _rec("expert", "b", 0, "completed", 100.0, 0.6)]
     recs[0]["infractions"] = [hit(False), hit(True), hit(None),
-                              {"type": "collision_pedestrian", "t": 2.0, "detail": {"ego_at_fault": False}},
+                              {"type": "collision_pedestrian", "t": 2.0,
+                               "detail": {"ego_at_fault": False, "category": "stopped_ego_collision"}},
+                              {"type": "collision_vehicle", "t": 2.5, "detail": {"ego_at_fault": False}},
                               {"type": "red_light", "t": 3.0, "detail": {"ego_at_fault": False}}]
     df = records_frame(recs)
-    assert list(df["collisions_not_at_fault"]) == [2, 0]  # unknown fault (None) and a red light do not count
+    # unknown fault (None), a contact without nuPlan's category (a world revision 1-2 record) and a red light do not count
+    assert list(df["collisions_not_at_fault"]) == [2, 0]
     e = build_summary(recs)["agents"]["expert"]
-    assert e["collisions_not_at_fault"] == 2 and e["infractions"]["collision_vehicle"] == 3  # all still count
+    assert e["collisions_not_at_fault"] == 2 and e["infractions"]["collision_vehicle"] == 4  # all still count
 
 
 def test_summary_says_which_world_made_the_records(tmp_path):

@@ -107,3 +107,225 @@ def indices_for(network) -> tuple[LaneIndex, LaneIndex]:
         hit = _CACHE[id(network)] = (network, LaneIndex([l for l in lanes if l.allows_cars]),
                                      LaneIndex([l for l in lanes if l.sidewalk and not l.id.startswith(":")]))
     return hit[1], hit[2]
+
+
+# ------------------------------------------------------- drivable area
+JUNCTION_PAD_M = PAD_M
+"""junction polygons are listed in every cell within this distance of their bounding box"""
+CONNECT_TOL_M = 0.5
+"""two lanes are connected (one continues the other) when one's end lies this close to the other's start [m]"""
+
+
+def _in_polygon(x: float, y: float, poly: np.ndarray) -> bool:
+    """Even-odd ray casting; poly (N, 2), closed or not, convex or not."""
+    px, py = poly[:, 0], poly[:, 1]
+    qx, qy = np.roll(px, -1), np.roll(py, -1)
+    cross = (py > y) != (qy > y)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        xs = px + (y - py) * (qx - px) / (qy - py)
+    return bool(np.count_nonzero(cross & (x < xs)) % 2)
+
+
+def _polygon_gap(x: float, y: float, poly: np.ndarray) -> float:
+    """Distance from a point to a polygon's area (0 inside)."""
+    if _in_polygon(x, y, poly):
+        return 0.0
+    a, b = poly, np.roll(poly, -1, axis=0)
+    ab = b - a
+    px, py = x - a[:, 0], y - a[:, 1]
+    t = np.clip((px * ab[:, 0] + py * ab[:, 1]) / np.maximum(ab[:, 0] ** 2 + ab[:, 1] ** 2, 1e-12), 0.0, 1.0)
+    return float(np.hypot(px - t * ab[:, 0], py - t * ab[:, 1]).min())
+
+
+class DrivableIndex:
+    """The drivable area of a network as nuPlan's drivable_area_compliance
+    and ego_lane_change see it: the car lanes (normal and junction lanes,
+    each its centreline +- half its width) and the junction polygons (the
+    area of an intersection counts as drivable, nuPlan's INTERSECTION
+    layer is part of its DRIVABLE_AREA). Besides the distance to that area
+    it answers which lanes contain a point, whether a point is in a
+    junction, and whether the four corners of a box lie in common or
+    connected lanes (nuPlan's route_extractor.extract_common_or_connecting_
+    route_objs: False while straddling two side-by-side lanes or with a
+    corner off every lane).
+
+    ``lanes``: objects with id, shape (N, 2), width_m, internal (LaneInfo);
+    ``junctions``: (id, (N, 2) polygon) pairs."""
+
+    def __init__(self, lanes, junctions=()):
+        lanes = [l for l in lanes if len(l.shape) >= 2]
+        self.lanes = LaneIndex(lanes)
+        self.lane_ids = [l.id for l in lanes]
+        self.lane_internal = np.array([bool(l.internal) for l in lanes], dtype=bool)
+        # segment -> lane number, in LaneIndex's segment order
+        self.seg_lane = (np.concatenate([np.full(len(l.shape) - 1, i) for i, l in enumerate(lanes)])
+                         if lanes else np.zeros(0, dtype=np.int64))
+        self.junction_ids: list[str] = []
+        self.polygons: list[np.ndarray] = []
+        for jid, poly in junctions:
+            poly = np.asarray(poly, dtype=np.float64).reshape(-1, 2)
+            if len(poly) >= 3:
+                self.junction_ids.append(str(jid))
+                self.polygons.append(poly)
+        self._poly_cells: dict[tuple[int, int], list[int]] = {}
+        for k, poly in enumerate(self.polygons):
+            (x0, y0), (x1, y1) = poly.min(axis=0) - JUNCTION_PAD_M, poly.max(axis=0) + JUNCTION_PAD_M
+            for cx in range(math.floor(x0 / CELL_M), math.floor(x1 / CELL_M) + 1):
+                for cy in range(math.floor(y0 / CELL_M), math.floor(y1 / CELL_M) + 1):
+                    self._poly_cells.setdefault((cx, cy), []).append(k)
+        self.neighbours = self._connect(lanes)
+
+    @staticmethod
+    def _connect(lanes) -> list[frozenset[int]]:
+        """lane number -> itself and the lanes that continue it or that it continues"""
+        starts: dict[tuple[int, int], list[int]] = {}
+        for i, l in enumerate(lanes):
+            starts.setdefault((math.floor(l.shape[0][0]), math.floor(l.shape[0][1])), []).append(i)
+        nb = [{i} for i in range(len(lanes))]
+        for i, l in enumerate(lanes):
+            ex, ey = float(l.shape[-1][0]), float(l.shape[-1][1])
+            for cx in (math.floor(ex) - 1, math.floor(ex), math.floor(ex) + 1):
+                for cy in (math.floor(ey) - 1, math.floor(ey), math.floor(ey) + 1):
+                    for j in starts.get((cx, cy), ()):
+                        if j != i and math.hypot(lanes[j].shape[0][0] - ex, lanes[j].shape[0][1] - ey) <= CONNECT_TOL_M:
+                            nb[i].add(j)
+                            nb[j].add(i)
+        return [frozenset(s) for s in nb]
+
+    def _junctions_near(self, x: float, y: float) -> list[int]:
+        return self._poly_cells.get((math.floor(x / CELL_M), math.floor(y / CELL_M)), [])
+
+    def junction_at(self, x: float, y: float) -> str | None:
+        """id of the junction polygon containing the point, or None"""
+        for k in self._junctions_near(x, y):
+            if _in_polygon(x, y, self.polygons[k]):
+                return self.junction_ids[k]
+        return None
+
+    def gap(self, x: float, y: float) -> float:
+        """Distance from the point to the drivable area: 0 inside a car lane
+        or a junction polygon; inf when nothing drivable is within PAD_M."""
+        g = self.lanes.edge_gap(x, y)
+        if g > 0.0:
+            for k in self._junctions_near(x, y):
+                g = min(g, _polygon_gap(x, y, self.polygons[k]))
+                if g == 0.0:
+                    break
+        return g
+
+    def lanes_at(self, x: float, y: float) -> frozenset[int]:
+        """numbers of the lanes whose area contains the point"""
+        idx, d = self.lanes._near(x, y)
+        if not len(idx):
+            return frozenset()
+        return frozenset(self.seg_lane[idx[d <= self.lanes.hw[idx]]].tolist())
+
+    def in_junction(self, x: float, y: float) -> bool:
+        """the point is in a junction polygon or on a junction (internal) lane"""
+        if self.junction_at(x, y) is not None:
+            return True
+        on = self.lanes_at(x, y)
+        return bool(on) and bool(self.lane_internal[list(on)].any())
+
+    def box_query(self, corners: np.ndarray, centre) -> tuple[float, bool, bool]:
+        """For a box (corners (4, 2), centre (x, y)) in one pass: (the largest
+        distance of a corner from the drivable area (gap), whether the corners
+        lie in common or connected lanes (in_common_or_connected_lanes),
+        whether the centre is in a junction (in_junction))."""
+        pts = np.vstack([np.asarray(corners, dtype=np.float64).reshape(-1, 2), np.asarray(centre, dtype=np.float64)])
+        li = self.lanes
+        cells = [li._cells.get((math.floor(x / CELL_M), math.floor(y / CELL_M))) for x, y in pts]
+        sizes = [0 if c is None else len(c) for c in cells]
+        ends = np.cumsum(sizes)
+        sets: list[frozenset[int]] = []
+        gaps: list[float] = []
+        if ends[-1]:
+            idx = np.concatenate([c for c in cells if c is not None])
+            owner = np.repeat(np.arange(len(pts)), sizes)
+            a, ab = li.a[idx], li.b[idx] - li.a[idx]
+            px, py = pts[owner, 0] - a[:, 0], pts[owner, 1] - a[:, 1]
+            t = np.clip((px * ab[:, 0] + py * ab[:, 1]) / np.maximum(ab[:, 0] ** 2 + ab[:, 1] ** 2, 1e-12), 0.0, 1.0)
+            over = np.hypot(px - t * ab[:, 0], py - t * ab[:, 1]) - li.hw[idx]
+        for k in range(len(pts)):
+            lo, hi = ends[k] - sizes[k], ends[k]
+            if lo == hi:
+                sets.append(frozenset())
+                gaps.append(math.inf)
+                continue
+            o = over[lo:hi]
+            sets.append(frozenset(self.seg_lane[idx[lo:hi][o <= 0.0]].tolist()))
+            gaps.append(max(0.0, float(o.min())))
+        for k in range(len(pts) - 1):  # a corner off the lanes may still be in a junction
+            if gaps[k] > 0.0:
+                x, y = float(pts[k, 0]), float(pts[k, 1])
+                for j in self._junctions_near(x, y):
+                    gaps[k] = min(gaps[k], _polygon_gap(x, y, self.polygons[j]))
+                    if gaps[k] == 0.0:
+                        break
+        corner_sets = sets[:-1]
+        if not all(corner_sets):
+            one = False
+        elif frozenset.intersection(*corner_sets):
+            one = True
+        else:
+            one = any(all(s & self.neighbours[l] for s in corner_sets) for l in frozenset.union(*corner_sets))
+        cx, cy = float(pts[-1, 0]), float(pts[-1, 1])
+        centre_lanes = sets[-1]
+        junction = ((bool(centre_lanes) and bool(self.lane_internal[list(centre_lanes)].any()))
+                    or self.junction_at(cx, cy) is not None)
+        return max(gaps[:-1]), one, junction
+
+    def in_common_or_connected_lanes(self, corners: np.ndarray) -> bool:
+        """All corners (4, 2) lie in one lane, or in lanes one of which
+        continues (or is continued by) all the others' lanes: False while
+        the box straddles two side-by-side lanes or a corner is off every
+        lane (nuPlan: the ego is "in multiple lanes or a non-drivable area")."""
+        sets = [self.lanes_at(float(x), float(y)) for x, y in corners]
+        if not all(sets):
+            return False
+        if frozenset.intersection(*sets):
+            return True
+        return any(all(s & self.neighbours[l] for s in sets) for l in frozenset.union(*sets))
+
+
+_DRIVABLE: dict[int, tuple[object, DrivableIndex]] = {}
+
+
+def _junction_polygons(network) -> list[tuple[str, np.ndarray]]:
+    """(id, shape) of the junctions of a RoadNetwork that a car lane enters or leaves"""
+    net = getattr(network, "net", None)
+    if net is None:
+        return []
+    out = []
+    for node in net.getNodes():
+        shape = node.getShape()
+        if len(shape) < 3:
+            continue
+        edges = list(node.getIncoming()) + list(node.getOutgoing())
+        if edges and not any(e.allows("passenger") for e in edges):
+            continue  # a junction of walkways only
+        out.append((node.getID(), np.asarray(shape, dtype=np.float64)[:, :2]))
+    return out
+
+
+def drivable_index_for(network) -> DrivableIndex:
+    """The DrivableIndex of a RoadNetwork (its car lanes, junction lanes
+    included, and its junction polygons), built once per network object in
+    this process."""
+    hit = _DRIVABLE.get(id(network))
+    if hit is None or hit[0] is not network:
+        lanes = [l for l in network.lanes.values() if l.allows_cars]
+        hit = _DRIVABLE[id(network)] = (network, DrivableIndex(lanes, _junction_polygons(network)))
+    return hit[1]
+
+
+def drivable_index_of(car_lanes) -> DrivableIndex | None:
+    """The DrivableIndex of the network whose car-lane index (the first
+    LaneIndex of indices_for) is ``car_lanes``; None when car_lanes did
+    not come from indices_for."""
+    if isinstance(car_lanes, DrivableIndex):
+        return car_lanes
+    for net, cars, _ in list(_CACHE.values()):
+        if cars is car_lanes:
+            return drivable_index_for(net)
+    return None

@@ -325,6 +325,18 @@ def cmd_paper(args) -> int:
     return 0
 
 
+def cmd_audit_fcd(args) -> int:
+    from fusionassurance.evaluation.fcd_audit import audit_fcd, format_audit
+
+    results = [audit_fcd(f) for f in args.files]
+    if args.json:
+        print(json.dumps(results, indent=1))
+    else:
+        for r in results:
+            print(format_audit(r))
+    return 0 if all(r["complete"] for r in results) else 1
+
+
 def parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="runner.py", description=__doc__)
     sub = p.add_subparsers(dest="command", required=True)
@@ -493,6 +505,11 @@ def parser() -> argparse.ArgumentParser:
     sp.add_argument("--no-replays", action="store_true", help="with --html: no GIF replays")
     sp.add_argument("--replay-frames", type=int, default=40, help="with --html: frames per replay")
     sp.set_defaults(func=cmd_report)
+
+    sp = sub.add_parser("audit-fcd", help="contacts and pass-throughs of the ego, from SUMO's FCD output (--fcd)")
+    sp.add_argument("files", nargs="+", metavar="FILE", help="FCD files (.xml or .xml.gz)")
+    sp.add_argument("--json", action="store_true", help="print the audits as JSON")
+    sp.set_defaults(func=cmd_audit_fcd)
     return p
 
 

@@ -80,7 +80,14 @@ class _EvalWorld(World):
 
 def fcd_args(path: Path) -> tuple[str, ...]:
     """SUMO's own floating-car-data output of every vehicle and person at
-    every step (the ego's id is 'ego'); a name ending in .gz is compressed."""
+    every step (the ego's id is 'ego'); a name ending in .gz is compressed.
+
+    No FCD option can make this output survive a SUMO vehicle without a lane (issue 26): SUMO 1.28's
+    MSFCDExport::write reads veh->getLane() of every vehicle it shows (on the road, parked, or moved by
+    moveToXY), for the lane attribute and, whatever --fcd-output.attributes says, for the persons it may
+    carry (also with --person-fcd-output), so a vehicle that moveToXY puts off every lane before it was ever
+    on one (myLane is then null) crashes SUMO (SIGSEGV) in the next step's output. The world must never
+    leave one so: scripted event vehicles are first inserted on a lane (world/events.py)."""
     return ("--fcd-output", str(path), "--fcd-output.geo", "false")
 
 

@@ -253,7 +253,7 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
     speeds = np.hypot(trace[:, 4], trace[:, 5]) if len(trace) else np.zeros(1)
     metrics = {
         **m.pop("safety"),
-        **comfort(trace[:, 0], trace[:, 4], trace[:, 5], trace[:, 6], monitor.cfg.bounds),
+        **comfort(trace[:, 0], trace[:, 4], trace[:, 5], trace[:, 6], monitor.cfg.bounds, yaw=trace[:, 3]),
         "progress_m": m.pop("progress_m"), "progress_ratio": round(monitor.max_s / max(route.length_m, 1e-9), 4),
         "distance_driven_m": m.pop("distance_driven_m"), "mean_speed_mps": round(float(np.mean(speeds)), 4),
     }

@@ -20,7 +20,7 @@ from .scoring import INFRACTION_TYPES, STATUSES, global_scores, infraction_at_fa
 COLUMNS = ["agent", "route_id", "town", "seed", "repetition", "density", "weather", "daylight", "route_length_m",
            "status", "route_completion", "infraction_score", "driving_score", "infractions",
            *INFRACTION_TYPES, "collisions_not_at_fault", "outside_lanes_pct", "completed_km", "min_ttc_s", "min_distance_m",
-           "drivable_area_compliant", "comfortable", "events", "events_passed", "sim_time_s", "wall_time_s"]
+           "ttc_within_bound", "nuplan_at_fault_collisions", "drivable_area_compliant", "comfortable", "events", "events_passed", "sim_time_s", "wall_time_s"]
 
 
 def records_frame(records: list[dict]) -> pd.DataFrame:
@@ -40,6 +40,8 @@ def records_frame(records: list[dict]) -> pd.DataFrame:
                     "collisions_not_at_fault": sum(1 for i in infs if infraction_at_fault(i) is False),
                     "completed_km": rc / 100.0 * float(length) / 1000.0,
                     "min_ttc_s": m.get("min_ttc_s"), "min_distance_m": m.get("min_distance_m"),
+                    "ttc_within_bound": m.get("ttc_within_bound"),
+                    "nuplan_at_fault_collisions": m.get("nuplan_at_fault_collisions"),
                     "drivable_area_compliant": m.get("drivable_area_compliant"), "comfortable": m.get("comfortable"),
                     "events": len(r.get("events") or []),
                     "events_passed": sum(1 for e in r.get("events") or [] if e.get("success"))})
@@ -54,6 +56,14 @@ def _spread(df: pd.DataFrame, col: str) -> float:
     """Standard deviation over repetitions of the per-repetition mean (0 with one repetition)."""
     per_rep = df.groupby("repetition")[col].mean()
     return float(per_rep.std(ddof=1)) if len(per_rep) > 1 else 0.0
+
+
+def _share(flags: pd.Series, known: pd.Series | None = None) -> float | None:
+    """Share of the routes where ``flags`` holds, among those that report it (None when none does)."""
+    known = flags.notna() if known is None else known
+    if not known.any():
+        return None
+    return round(float(flags[known].astype(bool).mean()), 4)
 
 
 def group_summary(df: pd.DataFrame) -> dict:
@@ -77,8 +87,13 @@ def group_summary(df: pd.DataFrame) -> dict:
         "collisions_not_at_fault": int(df["collisions_not_at_fault"].sum()),
         "infractions_per_km": {k: (round(v / km, 4) if km > 0 else None) for k, v in counts.items()},
         "outcomes": {k: int(v) for k, v in df["status"].value_counts().sort_index().items()},
-        "min_ttc_s": None if ttc.isna().all() else round(float(ttc.min()), 3),
-        "min_distance_m": None if dist.isna().all() else round(float(dist.min()), 3),
+        # as nuPlan aggregates over scenarios: per-route statistics, then their share or median (a minimum over
+        # all routes would be 0 as soon as one route has a contact, and say nothing)
+        "median_min_ttc_s": None if ttc.isna().all() else round(float(ttc.median()), 3),
+        "ttc_within_bound_rate": _share(df["ttc_within_bound"]),
+        "median_min_distance_m": None if dist.isna().all() else round(float(dist.median()), 3),
+        "no_at_fault_collision_rate": _share(pd.to_numeric(df["nuplan_at_fault_collisions"], errors="coerce") == 0,
+                                             df["nuplan_at_fault_collisions"].notna()),
         "drivable_area_compliance": round(float(df["drivable_area_compliant"].fillna(False).astype(bool).mean()), 4),
         "comfort_rate": round(float(df["comfortable"].fillna(False).astype(bool).mean()), 4),
         "sim_time_s_total": round(float(pd.to_numeric(df["sim_time_s"], errors="coerce").fillna(0).sum()), 1),
@@ -212,10 +227,18 @@ def summary_markdown(summary: dict, title: str) -> str:
            "counted there.\n\n")
     md += "## Outcomes\n\n" + markdown_table(["agent", *STATUSES],
                                              [[a, *[g["outcomes"].get(s, 0) for s in STATUSES]] for a, g in agents.items()]) + "\n"
+    pct = lambda v: "n/a" if v is None else f"{100 * v:.1f}%"
     md += "## Safety and comfort (nuPlan-style)\n\n" + markdown_table(
-        ["agent", "min TTC [s]", "min distance [m]", "drivable-area compliance", "comfortable routes"],
-        [[a, g["min_ttc_s"], g["min_distance_m"], f"{100 * g['drivable_area_compliance']:.1f}%",
-          f"{100 * g['comfort_rate']:.1f}%"] for a, g in agents.items()]) + "\n"
+        ["agent", "no at-fault collision", "TTC within bound", "median min TTC [s]", "median min distance [m]",
+         "drivable-area compliance", "comfortable routes"],
+        [[a, pct(g.get("no_at_fault_collision_rate")), pct(g.get("ttc_within_bound_rate")), g.get("median_min_ttc_s"),
+          g.get("median_min_distance_m"), pct(g["drivable_area_compliance"]), pct(g["comfort_rate"])]
+         for a, g in agents.items()]) + "\n"
+    md += ("Per route, as nuPlan scores a scenario (`evaluation/metrics.py`): no collision nuPlan puts on the ego; "
+           "min TTC (towards actors in the ego's projected path, while it moves) above 0.95 s; no box corner 0.3 m "
+           "or more off the car lanes and junction areas; every comfort signal within nuPlan's bounds all route "
+           "long. The medians are over the routes' own minima (TTC to actors the ego never touched, distance "
+           "likewise).\n\n")
     for key, name in (("abilities", "ability"), ("event_types", "event type")):
         rows = [[a, k, v["events"], v["triggered"], v["passed"], f"{100 * v['success_rate']:.1f}%"]
                 for a, g in agents.items() for k, v in g[key].items()]

@@ -143,6 +143,8 @@ class ScriptedActor:
     speed: float = 0.0
     """current speed along its path [m/s] (SUMO reports 0 for a moved person)"""
     gone: bool = False
+    inserting: bool = False
+    """a vehicle SUMO inserts on a lane this step (``_spawn``): its script moves it from the next step on"""
 
 
 @dataclass
@@ -324,10 +326,46 @@ class EventRunner:
             sim.vehicle.add(a.sumo_id, rid, typeID=vtype, depart="now", departPos="0")
             sim.vehicle.setSpeedMode(a.sumo_id, 0)
             sim.vehicle.setLaneChangeMode(a.sumo_id, 0)
+            # SUMO (1.28) keeps a vehicle that moveToXY puts off every lane before it was ever on one
+            # remote-controlled with no lane at all, and its FCD output (MSFCDExport::write) and
+            # vehicle.getRoadID read that lane: SIGSEGV (issue 26). So SUMO first inserts it on a lane of its
+            # class near its pose and clear of the ego, in this step; its script places it from the next step
+            # on (moved off the lanes later, it keeps its last lane, which is harmless)
+            if pose is not None and self._insert_on_lane(world, a, x, y, vclass, length):
+                a.last_xy, a.last_yaw, a.speed = (x, y), yaw, speed  # observed where its script has it
+                a.inserting = True
+                return
         self._move(world, a)
+
+    @staticmethod
+    def _insert_on_lane(world, a: ScriptedActor, x: float, y: float, vclass: str, length: float) -> bool:
+        """moveToXY the vehicle ``a`` (not yet on any lane) onto the lane of ``vclass`` nearest (x, y), at the
+        nearest spot along it whose box keeps clear of the ego's (SUMO inserts it there this step); False
+        where there is none."""
+        sim = world.sim
+        try:
+            edge, pos0, idx = sim.simulation.convertRoad(x, y, False, vclass)
+        except sim.TraCIException:
+            return False
+        lane = f"{edge}_{idx}"
+        lane_len = sim.lane.getLength(lane)
+        ex, ey = world.plant.box_centre()
+        p = world.cfg.vehicle
+        clear = 0.5 * (math.hypot(p.length_m, p.width_m) + math.hypot(length, 2.0)) + 2.0
+        for shift in (0.0, 10.0, -10.0, 20.0, -20.0, 30.0, -30.0, 45.0, -45.0, 60.0, -60.0):
+            pos = min(max(pos0 + shift, length), lane_len)  # the front bumper; the body on the lane
+            fx, fy = sim.simulation.convert2D(edge, pos, idx)
+            cx, cy = sim.simulation.convert2D(edge, max(pos - length / 2.0, 0.0), idx)
+            if math.hypot(cx - ex, cy - ey) >= clear:
+                sim.vehicle.moveToXY(a.sumo_id, "", -1, fx, fy, sim.lane.getAngle(lane, pos), keepRoute=2)
+                return True
+        return False
 
     def _move(self, world, a: ScriptedActor) -> None:
         if a.gone:
+            return
+        if a.inserting:  # SUMO inserts it on a lane in this step (_spawn)
+            a.inserting = False
             return
         pose = self._pose(world, a)
         sim = world.sim

@@ -18,7 +18,7 @@ from fusionassurance.evaluation.episode import fcd_args
 from fusionassurance.evaluation.fcd_audit import (BICYCLE, PASS_THROUGH_M, PEDESTRIAN, VEHICLE, audit_fcd,
                                                   default_sizes)
 
-from conftest import REPO_ROOT
+from fusionassurance.paths import REPO_ROOT
 
 EGO_L = VehicleParams().length_m  # 4.9
 EGO_W = VehicleParams().width_m  # 2.0

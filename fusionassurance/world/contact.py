@@ -42,6 +42,12 @@ SEPARATE_RATIO = 0.5
 """while in contact, a move of the ego must reduce the overlap by at least this share of its length"""
 PRESS_M = 0.02
 """a party let go that presses this much deeper into the ego in one step is stopped again [m]"""
+LEAVE_MPS = 1.5
+"""speed at which a released SUMO vehicle that SUMO's lane model holds behind the ego is driven off it [m/s]"""
+LEAVE_MAX_S = 4.0
+"""... for at most this long [s]"""
+CLEAR_M = 0.5
+"""... until its box is this far clear of the ego's [m]"""
 PROBE_M = 0.3
 """how far forward an actor's next motion is probed when deciding whether it may go on [m]"""
 EPS = 1e-6
@@ -70,6 +76,9 @@ class ContactPhysics:
     """the ego stands until this time [s]"""
     log: list[dict] = field(default_factory=list)
     """one entry per contact the world responded to: t, actor id and class, who moved into whom"""
+    ego_id: str = "ego"
+    leaving: dict[str, tuple[int, float]] = field(default_factory=dict)
+    """vehicle id -> (speed mode to give back, until when) of the released vehicles being driven off the ego"""
     _touching: dict[str, float] = field(default_factory=dict)
     """actor id -> overlap depth with the ego after the last step [m]"""
 
@@ -143,8 +152,9 @@ class ContactPhysics:
                     and depth[i] > self._touching.get(aid, 0.0) + PRESS_M):
                 self._hold(aid, a, t, scripted, 0.0)
         self._touching = {aid: float(depth[i]) for aid, i in touching.items()}
-        # release the held ones whose time is up and whose next motion does not press further into the ego
         by_id = {a.id: a for a in actors}
+        self._drive_off(t, ego_box, by_id)
+        # release the held ones whose time is up and whose next motion does not press further into the ego
         for aid, h in list(self.holds.items()):
             if t < h.until - EPS:
                 continue
@@ -154,15 +164,31 @@ class ContactPhysics:
                 ahead = geometry.box_corners(a.x + PROBE_M * c, a.y + PROBE_M * s, a.yaw, a.length, a.width)
                 if geometry.overlap_depths(ego_box, ahead[None])[0] > depth[touching[aid]] + EPS:
                     continue  # going on would press further into the ego: it waits
-            self._release(aid, h)
+            self._release(aid, h, t, pressed=a is not None and aid in touching)
         return new
+
+    def _drive_off(self, t: float, ego_box: np.ndarray, by_id: dict[str, Actor]) -> None:
+        """Hand the vehicles being driven off the ego back to SUMO once clear of it (or after LEAVE_MAX_S)."""
+        for aid, (mode, until) in list(self.leaving.items()):
+            a = by_id.get(aid)
+            clear = a is None or geometry.overlap_depths(
+                ego_box, geometry.box_corners(a.x, a.y, a.yaw, a.length + 2 * CLEAR_M, a.width + 2 * CLEAR_M)[None])[0] <= 0
+            if clear or t >= until - EPS:
+                del self.leaving[aid]
+                try:
+                    self.sim.vehicle.setSpeed(aid, -1.0)
+                    self.sim.vehicle.setSpeedMode(aid, mode)
+                except self.sim.TraCIException:
+                    pass  # it has left
 
     def frozen(self) -> set[str]:
         """Scripted actors that stand this step."""
         return {aid for aid, h in self.holds.items() if h.kind == "scripted"}
 
     def held_ids(self, kind: str | None = None) -> set[str]:
-        return {aid for aid, h in self.holds.items() if kind is None or h.kind == kind}
+        """The parties this module controls now (of one kind); vehicles include those being driven off the ego."""
+        out = {aid for aid, h in self.holds.items() if kind is None or h.kind == kind}
+        return out | set(self.leaving) if kind in (None, "vehicle") else out
 
     def _hold(self, aid: str, a: Actor, t: float, scripted: set[str], stop_s: float | None = None) -> None:
         sim = self.sim
@@ -175,18 +201,30 @@ class ContactPhysics:
                 self.holds[aid] = Hold(until, "person", -1)
             else:
                 mode = int(sim.vehicle.getSpeedMode(aid))
-                sim.vehicle.setSpeedMode(aid, 0)  # stop at once, whatever its deceleration limits
+                sim.vehicle.setSpeedMode(aid, 0)  # stop at once, whatever its deceleration limits:
+                sim.vehicle.setPreviousSpeed(aid, 0.0)  # (setSpeed alone still brakes at most at emergencyDecel)
                 sim.vehicle.setSpeed(aid, 0.0)
                 self.holds[aid] = Hold(until, "vehicle", mode)
         except sim.TraCIException:
             pass  # it left the simulation
 
-    def _release(self, aid: str, h: Hold) -> None:
+    def _release(self, aid: str, h: Hold, t: float = 0.0, pressed: bool = False) -> None:
+        """Give a held party back. A SUMO vehicle still touching the ego whose
+        lane model has the ego as its leader (moveToXY maps the ego onto lanes
+        by its front bumper, so SUMO can see it ahead of a car it stands
+        behind) would wait for the ego for ever, while the ego cannot move
+        into it: it is driven off the ego at LEAVE_MPS until clear."""
         del self.holds[aid]
         sim = self.sim
+        mode = h.speed_mode if h.speed_mode >= 0 else 31
         try:
             if h.kind == "vehicle":
+                leader = sim.vehicle.getLeader(aid, 5.0) if pressed else None
+                if leader and leader[0] == self.ego_id:
+                    sim.vehicle.setSpeed(aid, LEAVE_MPS)  # speed mode 0 still: its lane model would not let it go
+                    self.leaving[aid] = (mode, t + LEAVE_MAX_S)
+                    return
                 sim.vehicle.setSpeed(aid, -1.0)
-                sim.vehicle.setSpeedMode(aid, h.speed_mode if h.speed_mode >= 0 else 31)
+                sim.vehicle.setSpeedMode(aid, mode)
         except sim.TraCIException:
             pass  # it has left

@@ -282,7 +282,7 @@ class EventRunner:
             new.append(ScriptedActor(f"ev{i}_cutin", "car", np.array(keys), hold=False))
         for a in new:
             a.keys[:, 0] += world.t  # absolute times
-            self._spawn(world, a)
+            self._spawn(world, a, entry)
             entry["actors"].append(a.sumo_id)
         self.actors.extend(new)
 
@@ -308,11 +308,15 @@ class EventRunner:
             yaw = a.last_yaw if a.last_xy is not None else yaw_route
         return x, y, yaw, speed
 
-    def _spawn(self, world, a: ScriptedActor) -> None:
+    def _spawn(self, world, a: ScriptedActor, entry: dict | None = None) -> None:
         pose = self._pose(world, a)
         sim = world.sim
         x, y, yaw, speed = pose if pose else (0.0, 0.0, 0.0, 0.0)
         vtype, length, _ = _KINDS[a.kind]
+        if pose is not None:
+            cleared = self._clear_spot(world, a, x, y, yaw)
+            if entry is not None and cleared:
+                entry.setdefault("cleared", []).extend(cleared)
         if a.kind == "walker":
             edge = world.route.edges[0]
             sim.person.add(a.sumo_id, edge, 0.0, depart=-3, typeID=vtype)
@@ -336,6 +340,43 @@ class EventRunner:
                 a.inserting = True
                 return
         self._move(world, a)
+
+    def _clear_spot(self, world, a: ScriptedActor, x: float, y: float, yaw: float) -> list[str]:
+        """Remove the background road users where a scripted actor appears, as
+        a scenario spawns its actors on free ground: those inside its box and
+        0.5 m around it, and the vehicles that could not stop short of it (the
+        straight path of their reaction and braking distance, world.yielding's,
+        reaches the box). An actor put on top of a SUMO car, or just in front
+        of one, would hold that car overlapping it (its leader) for ever.
+        Returns the removed ids."""
+        from .geometry import box_corners, boxes_corners, overlap_depths
+        from .yielding import BRAKE_MPS2, REACTION_S
+
+        _, length, width = _KINDS[a.kind]
+        mine = {s.sumo_id for s in self.actors} | {a.sumo_id}
+        others = [o for o in world.actors if o.id not in mine]
+        if not others:
+            return []
+        box = box_corners(x, y, yaw, length + 1.0, width + 1.0)
+        hit = overlap_depths(box, boxes_corners([o.x for o in others], [o.y for o in others], [o.yaw for o in others],
+                                                [o.length for o in others], [o.width for o in others])) > 0
+        for i, o in enumerate(others):
+            if hit[i] or o.cls == "pedestrian" or o.speed <= 0.1:
+                continue
+            reach = o.speed * REACTION_S + o.speed ** 2 / (2.0 * BRAKE_MPS2) + 2.0  # ahead of its front bumper
+            c, sn = math.cos(o.yaw), math.sin(o.yaw)
+            mid = o.length / 2.0 + reach / 2.0
+            path = box_corners(o.x + mid * c, o.y + mid * sn, o.yaw, reach, o.width)
+            hit[i] = overlap_depths(box, path[None])[0] > 0
+        sim = world.sim
+        out = []
+        for o in (others[i] for i in np.flatnonzero(hit)):
+            try:
+                (sim.person.remove if o.cls == "pedestrian" else sim.vehicle.remove)(o.id)
+                out.append(o.id)
+            except sim.TraCIException:
+                pass  # it has just left
+        return out
 
     @staticmethod
     def _insert_on_lane(world, a: ScriptedActor, x: float, y: float, vclass: str, length: float) -> bool:

@@ -72,6 +72,14 @@ class _Sim:
             def setSpeed(vid, v):
                 sim.calls.append(("speed", vid, v))
 
+            @staticmethod
+            def setPreviousSpeed(vid, v):
+                sim.calls.append(("previous", vid, v))
+
+            @staticmethod
+            def getLeader(vid, dist):
+                return None
+
         self.vehicle = vehicle
 
 
@@ -81,7 +89,7 @@ def test_both_parties_stand_for_the_stop_time_then_the_other_goes_on_when_clear(
     ego = _box(0.0)
     ahead = Actor("veh1", VEHICLE, 4.65, 0.0, 0.0, 4.6, 1.8, 1.5, 0.0)  # rear-ended by the ego (0.05 m overlap)
     assert cp.respond(1.0, ego, [ahead], [], set(), {"veh1"}) == ["veh1"]
-    assert sim.calls == [("mode", "veh1", 0), ("speed", "veh1", 0.0)]  # stopped at once
+    assert sim.calls == [("mode", "veh1", 0), ("previous", "veh1", 0.0), ("speed", "veh1", 0.0)]  # stopped at once
     assert cp.ego_held(1.0) and cp.ego_held(10.9) and not cp.ego_held(11.0)
     assert cp.log[0]["moved_in"] == "ego"
     cp.respond(5.0, ego, [ahead], [], set())

@@ -141,7 +141,8 @@ def test_evaluate_reuse_adopts_the_same_agents_records_instead_of_driving(batch_
     proc = cli("evaluate", "--agent", "expert", "--routes", "town01_01", "--out", out, "--density", "0.5",
                "--workers", "1", "--reuse", src)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert f"adopted 1 finished record(s) of the same agent configuration and world from {src}" in proc.stdout
+    assert "adopted 1 finished record(s) of the same agent configuration, world, scorer revision and" in proc.stdout
+    assert str(src) in proc.stdout
     assert "record(s) finished already; running 0" in proc.stdout  # nothing was driven
     name = "town01_01__expert__s1.json"
     rec = json.loads((out / "records" / name).read_text())

@@ -239,7 +239,7 @@ class CaseEventRunner(EventRunner):
         """(t, id, x, y, yaw, speed, length, width, waiting)"""
         self._n = 0
 
-    def update(self, world) -> None:
+    def update(self, world, frozen: set[str] = frozenset()) -> None:
         for i in list(self._waiting):
             spec = self.case_actors[i]
             if world.route_s >= spec.at_m:
@@ -257,7 +257,7 @@ class CaseEventRunner(EventRunner):
                 a.waiting = math.hypot(dx, dy) <= a.spec.yield_m and ang <= a.spec.yield_cone_rad
                 if a.waiting:
                     a.paused_s += world.cfg.step_s
-        super().update(world)
+        super().update(world, frozen)
         if self._n % 2 == 0:
             for a in self.actors:
                 if isinstance(a, _LiveActor) and a.last_xy is not None and not a.gone:

@@ -185,6 +185,11 @@ class ContactPhysics:
         """Scripted actors that stand this step."""
         return {aid for aid, h in self.holds.items() if h.kind == "scripted"}
 
+    def touching_ids(self) -> set[str]:
+        """The road users overlapping the ego after the last step: this
+        module decides whether they may move (world.yielding leaves them)."""
+        return set(self._touching)
+
     def held_ids(self, kind: str | None = None) -> set[str]:
         """The parties this module controls now (of one kind); vehicles include those being driven off the ego."""
         out = {aid for aid, h in self.holds.items() if kind is None or h.kind == kind}

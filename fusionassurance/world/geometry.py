@@ -111,3 +111,22 @@ def overlap_depths(a: np.ndarray, bs: np.ndarray) -> np.ndarray:
     pb = np.einsum("nkd,nad->nak", bs, axes)
     ov = np.minimum(pa.max(-1), pb.max(-1)) - np.maximum(pa.min(-1), pb.min(-1))  # (N, 4)
     return np.maximum(ov.min(axis=1), 0.0)
+
+
+def separation(a: np.ndarray, b: np.ndarray) -> tuple[float, np.ndarray]:
+    """The smallest translation that takes convex quad ``a`` (4, 2) out of
+    quad ``b``: its length (the penetration depth, 0 when they do not
+    overlap) and unit direction (a push on ``a``, away from ``b``)."""
+    best, axis_best = math.inf, np.zeros(2)
+    for poly in (a, b):
+        for i in range(2):
+            e = poly[i + 1] - poly[i]
+            n = np.array([-e[1], e[0]])
+            n = n / max(float(np.hypot(*n)), 1e-12)
+            pa, pb = a @ n, b @ n
+            ov = min(pa.max(), pb.max()) - max(pa.min(), pb.min())
+            if ov <= 0.0:
+                return 0.0, np.zeros(2)
+            if ov < best:
+                best, axis_best = ov, (n if (a.mean(0) - b.mean(0)) @ n >= 0.0 else -n)
+    return float(best), axis_best

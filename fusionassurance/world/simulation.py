@@ -38,6 +38,10 @@ LOOKAHEAD_M = 100.0
 """route, lights, stops and junctions reported this far ahead"""
 
 
+SEPARATION_GAP_M = 0.02
+"""after a contact the ego is pushed this far clear of what it touched [m]"""
+
+
 class SumoError(RuntimeError):
     """SUMO failed mid-route; the route ends with this error recorded."""
 
@@ -235,6 +239,7 @@ class World:
         """One SUMO step (0.05 s): plant (cut short by contacts), moveToXY,
         events, traffic, SUMO, then the response to new contacts."""
         accel, steer = self.events.perturb(self, cmd.accel, cmd.steer)
+        self._separate()
         prev = self.plant.state.x.copy()
         if self.contacts.ego_held(self.t):
             self._stand()  # a contact: it stands for the contact's stop time
@@ -247,7 +252,10 @@ class World:
         x0, y0 = self.plant.box_centre()
         if self.yielding is not None:
             p = self.cfg.vehicle
-            skip = {a.sumo_id for a in self.events.actors} | self.contacts.held_ids("vehicle")
+            # the parties of a contact are the contact's (world.contact): yielding's brake would hold one that
+            # touches the ego's side for ever, though driving on takes it away
+            skip = ({a.sumo_id for a in self.events.actors} | self.contacts.held_ids("vehicle")
+                    | self.contacts.touching_ids())
             self.yielding.update(self.actors, (x0, y0), float(self.plant.state.x[S.PHI]), p.length_m, p.width_m,
                                  self.cfg.step_s, skip=skip, t=self.t, hold=self.contacts.held_ids("person"))
         self.traffic.topup(self.t, np.array([x0, y0]))
@@ -261,6 +269,34 @@ class World:
         d = p.cog_to_centre_m
         return geometry.box_corners(x[S.PX] + d * math.cos(x[S.PHI]), x[S.PY] + d * math.sin(x[S.PHI]), x[S.PHI],
                                     p.length_m, p.width_m)
+
+    def _separate(self) -> None:
+        """Push the ego out of what it overlaps (the scorer has seen the
+        contact on the last step), as a physics engine resolves penetration:
+        along the shortest way out, just clear, unless that pushes it into
+        something else. A road user that drove into the ego's side, or that the
+        ego ran into, then touches it no more, and either may drive away."""
+        touching = self.contacts.touching_ids()
+        if not touching:
+            return
+        obstacles = self.actors + self.static_obstacles()
+        mine = [a for a in obstacles if a.id in touching]
+        if not mine:
+            return
+        box = self._ego_box()
+        push = np.zeros(2)
+        for a in mine:
+            depth, n = geometry.separation(box + push, geometry.box_corners(a.x, a.y, a.yaw, a.length, a.width))
+            if depth > 0.0:
+                push = push + n * (depth + SEPARATION_GAP_M)
+        if not push.any():
+            return
+        corners = geometry.boxes_corners([a.x for a in obstacles], [a.y for a in obstacles], [a.yaw for a in obstacles],
+                                         [a.length for a in obstacles], [a.width for a in obstacles])
+        if (geometry.overlap_depths(box + push, corners) > geometry.overlap_depths(box, corners) + 1e-9).any():
+            return  # wedged between two: it stays
+        self.plant.state.x[S.PX] += push[0]
+        self.plant.state.x[S.PY] += push[1]
 
     def _stand(self) -> None:
         st = self.plant.state

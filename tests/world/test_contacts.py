@@ -129,10 +129,10 @@ def route_and_net():
     return spec, plan_route(spec, net), net
 
 
-def test_the_ego_driven_flat_out_into_a_parked_van_stops_at_it_and_stays(route_and_net):
+def test_the_ego_driven_flat_out_into_a_parked_van_stops_at_it_and_never_gets_through(route_and_net):
     spec, route, net = route_and_net
     cfg = WorldConfig(contact_stop_s=4.0)
-    depths, speeds, van_xy = [], [], []
+    depths, speeds, van_xy, progress = [], [], [], []
     with World(route, net, load_town("town01"), 3, 0.0, cfg) as w:
         w.start()
         t_contact = None
@@ -149,6 +149,7 @@ def test_the_ego_driven_flat_out_into_a_parked_van_stops_at_it_and_stays(route_a
             depths.append(d)
             speeds.append(w.ego_state().speed)
             van_xy.append((van.x, van.y))
+            progress.append(w.route_s)
             if d > 0 and t_contact is None:
                 t_contact = w.t
         assert t_contact is not None, "the ego never reached the van"
@@ -156,8 +157,17 @@ def test_the_ego_driven_flat_out_into_a_parked_van_stops_at_it_and_stays(route_a
         k = depths.index(next(d for d in depths if d > 0))
         held = speeds[k + 1:k + 1 + int(4.0 / 0.05) - 2]
         assert max(held) == 0.0  # at rest for the stop time
-        assert max(speeds[k + 1:]) < 0.05  # and wedged after it: it cannot push on into the van
+        # after it, pushed just clear, it bumps into the van again and again but never gets on: no pass-through
+        assert max(progress[k:]) - progress[k] < TOUCH_M + 0.05
         assert np.ptp(np.array(van_xy), axis=0).max() < 1e-6  # the parked van never moved
-        assert [c["actor_id"] for c in w.contacts.log] == [a for a in w.event_log()[0]["actors"]]
+        assert {c["actor_id"] for c in w.contacts.log} == set(w.event_log()[0]["actors"])  # the van, every bump
         # the scorer sees the parked van as a static obstacle
         assert any(a.cls == STATIC and a.id.endswith("_blocker") for a in w.scored_actors())
+
+
+def test_the_shortest_way_out_of_an_overlap():
+    depth, n = geometry.separation(_box(0.0), _box(4.7))  # 0.1 m into a box ahead: out backwards
+    assert depth == pytest.approx(0.1) and np.allclose(n, [-1.0, 0.0])
+    depth, n = geometry.separation(_box(0.0, 1.9), _box(0.0))  # 0.1 m into the one beside: out sideways
+    assert depth == pytest.approx(0.1) and np.allclose(n, [0.0, 1.0])
+    assert geometry.separation(_box(0.0), _box(10.0))[0] == 0.0

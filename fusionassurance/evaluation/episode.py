@@ -22,6 +22,7 @@ from ..agents.registry import make_agent
 from ..control import codegen
 from ..control.command import Command
 from ..world.network import RoadNetwork
+from ..world.observation import Observation
 from ..world.route import PlannedRoute, RouteSpec, plan_route
 from ..world.simulation import SumoError, World, WorldConfig, world_signature
 from ..world.town import TownInfo, load_town, town_for_net
@@ -153,6 +154,182 @@ def _actors_json(actors) -> str:
 
 
 # ---------------------------------------------------------------- episode
+class Episode:
+    """One route driven step by step: the world, the scorer and the trace,
+    with the agent left to the caller (``run_episode`` is this loop with an
+    agent; ``api.make_world`` and the gymnasium environment hand it to a
+    user's own loop).
+
+    ``start()`` starts SUMO and runs the world to its first agent step (one
+    0.05 s step with a zero command, as every evaluated route begins);
+    ``observe()`` gives that step's ``Observation``; ``step(cmd)`` applies
+    ``cmd`` for one agent period (``WorldConfig.agent_period_steps`` SUMO
+    steps, 0.1 s), scoring every SUMO step, and returns the route's outcome
+    once it has ended (None before). A SUMO failure ends the route as
+    'failed' (``error`` says why) instead of raising. ``score()`` is the
+    score so far; ``close()`` (or the ``with`` block) ends SUMO.
+
+    ``max_sim_s`` cuts the route short (status 'stopped'); ``monitor_config``,
+    ``fcd_path``, ``gui`` and ``world_hook(world)`` (called once before SUMO
+    starts) are as for ``run_episode``."""
+
+    def __init__(self, setup: EpisodeSetup, seed: int, density: float | None = None, *, gui: bool = False,
+                 max_sim_s: float | None = None, fcd_path: Path | None = None,
+                 monitor_config: MonitorConfig | None = None, world_hook=None):
+        self.setup = setup
+        route = setup.route
+        self.seed = int(seed)
+        self.density = setup.spec.density if density is None else float(density)
+        self.max_sim_s = max_sim_s
+        self.monitor = RouteMonitor(route.length_m, monitor_config or MonitorConfig(), route=route,
+                                    network=setup.network)
+        if fcd_path is not None:
+            Path(fcd_path).parent.mkdir(parents=True, exist_ok=True)
+        self.world = _EvalWorld(route, setup.network, setup.town, self.seed, self.density, WorldConfig(gui=gui),
+                                extra_sumo_args=fcd_args(Path(fcd_path)) if fcd_path is not None else ())
+        if world_hook is not None:
+            world_hook(self.world)
+        self.limit_s = self.monitor.timeout_s if max_sim_s is None else min(max_sim_s, self.monitor.timeout_s)
+        """the simulated time at which the route ends at the latest [s]"""
+        self.rows: list[tuple] = []
+        """one ``TRACE_COLUMNS`` row per agent step"""
+        self.split = {"sumo_s": 0.0, "scoring_s": 0.0}
+        """wall time spent in SUMO (world.step) and in the scorer [s]"""
+        self.error: str | None = None
+        """why SUMO failed, when it did"""
+        self.event_log: list[dict] = []
+        self.contact_log: list = []
+        self.walkers_removed: list = []
+        self._obs: Observation | None = None
+        self._ended = False
+        self._started = False
+        self._closed = False
+
+    # ------------------------------------------------------------ views
+    @property
+    def done(self) -> bool:
+        """The route has ended (any outcome), or the episode is closed."""
+        return self._ended or self._closed
+
+    @property
+    def outcome(self) -> str | None:
+        """The route's status once it ended ('completed', 'blocked', ...), else None."""
+        return self.monitor.outcome
+
+    @property
+    def t(self) -> float:
+        """simulation time [s]"""
+        return self.world.t
+
+    def trace(self) -> np.ndarray:
+        """The trace so far: (agent steps, ``len(TRACE_COLUMNS)``) float64."""
+        return np.array(self.rows, dtype=np.float64).reshape(-1, len(TRACE_COLUMNS))
+
+    def score(self) -> dict:
+        """The score so far: status (None while running), reason, t, route_s,
+        route_completion [%], infraction_score, driving_score, infractions
+        (dicts, with their penalties), outside_lanes_pct."""
+        m = self.monitor
+        return {"status": m.outcome, "reason": m.reason, "t": float(self.world.t), "route_s": float(m.max_s),
+                "route_completion": float(m.route_completion), "infraction_score": float(m.infraction_score),
+                "driving_score": float(m.driving_score), "infractions": [i.as_dict() for i in m.infractions],
+                "outside_lanes_pct": float(m.outside_lanes_pct)}
+
+    # ------------------------------------------------------------ steps
+    def start(self) -> Observation | None:
+        """Start SUMO and run to the first agent step; its observation (None
+        when the route ended at once)."""
+        if self._started:
+            raise RuntimeError("the episode has started already")
+        self._started = True
+        try:
+            self.world.start()
+        except SumoError as exc:
+            self.fail(str(exc))
+            return None
+        if self.world.step_count % self.world.cfg.agent_period_steps != 0:
+            self._advance(Command(0.0, 0.0), None)  # every route begins so (the world starts with one step)
+        return None if self.done else self.observe()
+
+    def observe(self) -> Observation:
+        """The ground truth of the current agent step (made once per step)."""
+        if self._obs is None:
+            self._obs = self.world.observe()
+        return self._obs
+
+    def step(self, cmd: Command) -> str | None:
+        """Apply ``cmd`` until the next agent step (or the route's end);
+        returns the outcome once the route has ended, else None."""
+        if not self._started or self.done:
+            raise RuntimeError("the episode is not running (start it; a route that has ended takes no steps)")
+        obs = self.observe()
+        signals = {(l.tls_id, l.link_index): l.state for l in obs.lights}
+        e = obs.ego
+        self.rows.append((obs.t, e.x, e.y, e.yaw, e.vx, e.vy, e.omega, e.accel, e.steer, cmd.accel, cmd.steer,
+                          obs.route_s, obs.lateral_offset_m, float(len(obs.actors))))
+        self._obs = None
+        return self._advance(cmd, signals)
+
+    def _advance(self, cmd: Command, signals) -> str | None:
+        """SUMO steps with ``cmd`` (the scorer after each; ``signals`` only
+        for the first) until the next agent step or the route's end."""
+        world, monitor, pc = self.world, self.monitor, time.perf_counter
+        try:
+            while True:
+                t0 = pc()
+                world.step(cmd)
+                t1 = pc()
+                out = monitor.update(world.t, world.ego_state(), world.route_s, world.lateral_m,
+                                     world.scored_actors(), signals)
+                self.split["sumo_s"] += t1 - t0
+                self.split["scoring_s"] += pc() - t1
+                signals = None
+                if out:
+                    self._ended = True
+                    return out
+                if world.t >= self.limit_s - 1e-9:
+                    if self.max_sim_s is not None and world.t < monitor.timeout_s:
+                        monitor.stop(f"stopped at max_sim_s={self.max_sim_s}", world.t)
+                    self._ended = True
+                    return monitor.outcome
+                if world.step_count % world.cfg.agent_period_steps == 0:
+                    return None
+        except SumoError as exc:
+            return self.fail(str(exc))
+
+    def fail(self, reason: str) -> str:
+        """End the route as failed (an agent or SUMO error)."""
+        if self.error is None:
+            self.error = reason
+        self._ended = True
+        return self.monitor.fail(reason, self.world.t)
+
+    def close(self) -> None:
+        """End SUMO (idempotent); keeps the event log, the contacts and the
+        walkers removed for the record."""
+        if self._closed:
+            return
+        self._closed = True
+        try:
+            self.event_log = [dict(e) for e in getattr(self.world, "event_log", lambda: [])()]
+            self.contact_log = list(self.world.contacts.log)
+            self.walkers_removed = list(self.world.yielding.removed) if self.world.yielding is not None else []
+        except Exception:  # noqa: BLE001 - a broken event log must not lose the record
+            self.event_log, self.contact_log, self.walkers_removed = [], [], []
+        self.world.close()
+
+    def __enter__(self) -> "Episode":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+
+def _error_line(exc: BaseException) -> str:
+    """The last line of ``exc``'s traceback: 'Type: message'."""
+    return f"{type(exc).__name__}: {exc}"
+
+
 def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float | None = None,
                 gui: bool = False, trace_path: Path | None = None, agent_kwargs: dict | None = None,
                 max_sim_s: float | None = None, fcd_path: Path | None = None,
@@ -163,7 +340,8 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
     wall-time split (sumo, observation, agent, scoring) [s] and the
     real-time factor; it is kept out of the record so that the same seed
     gives the same record. ``world_hook(world)``, if given, is called once
-    on the world before it starts (a corner case adds its actors there)."""
+    on the world before it starts (a corner case adds its actors there).
+    The loop is ``Episode``'s: observe, ``agent.act``, ``Episode.step``."""
     spec, route = setup.spec, setup.route
     density = spec.density if density is None else float(density)
     wall0 = time.perf_counter()
@@ -171,82 +349,53 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
     numerics.forget_torch()
     agent = make_agent(agent_name, **(agent_kwargs or {}))
     a_cfg = agent_config(agent, agent_kwargs)
-    monitor = RouteMonitor(route.length_m, monitor_config or MonitorConfig(), route=route, network=setup.network)
-    rows: list[tuple] = []
+    ep = Episode(setup, seed, density, gui=gui, max_sim_s=max_sim_s, fcd_path=fcd_path,
+                 monitor_config=monitor_config, world_hook=world_hook)
+    monitor, world = ep.monitor, ep.world
     extra: list[dict] = []
     debug_reasons: dict[str, int] = {}
-    split = {"sumo_s": 0.0, "observation_s": 0.0, "agent_s": 0.0, "scoring_s": 0.0}
-    if fcd_path is not None:
-        Path(fcd_path).parent.mkdir(parents=True, exist_ok=True)
-    world = _EvalWorld(route, setup.network, setup.town, seed, density, WorldConfig(gui=gui),
-                       extra_sumo_args=fcd_args(Path(fcd_path)) if fcd_path is not None else ())
-    if world_hook is not None:
-        world_hook(world)
+    split = {"observation_s": 0.0, "agent_s": 0.0}
     error = None
-    events: list[dict] = []
     pc = time.perf_counter
     try:
         agent.reset(route, seed)
-        world.start()
-        cmd = Command(0.0, 0.0)
-        limit = monitor.timeout_s if max_sim_s is None else min(max_sim_s, monitor.timeout_s)
-        signals = None
-        while True:
-            if world.step_count % world.cfg.agent_period_steps == 0:
-                t0 = pc()
-                obs = world.observe()
-                t1 = pc()
-                cmd = agent.act(obs)
-                info = agent.debug_info() or {}
-                t2 = pc()
-                split["observation_s"] += t1 - t0
-                split["agent_s"] += t2 - t1
-                signals = {(l.tls_id, l.link_index): l.state for l in obs.lights}
-                reason = str(info.get("reason", "")).split(":")[0]
-                if reason:
-                    debug_reasons[reason] = debug_reasons.get(reason, 0) + 1
-                e = obs.ego
-                rows.append((obs.t, e.x, e.y, e.yaw, e.vx, e.vy, e.omega, e.accel, e.steer, cmd.accel, cmd.steer,
-                             obs.route_s, obs.lateral_offset_m, float(len(obs.actors))))
-                row = {"speed_limit_mps": obs.speed_limit_mps, "lane_id": obs.lane_id,
-                       "wall_observe_ms": 1e3 * (t1 - t0), "wall_agent_ms": 1e3 * (t2 - t1),
-                       "actors_json": _actors_json(obs.actors)}
-                for k, v in info.items():
-                    sv = _scalar(v)
-                    if sv is not None:
-                        row[f"dbg_{k}"] = sv
-                extra.append(row)
+        ep.start()
+        while not ep.done:
             t0 = pc()
-            world.step(cmd)
+            obs = ep.observe()
             t1 = pc()
-            out = monitor.update(world.t, world.ego_state(), world.route_s, world.lateral_m, world.scored_actors(),
-                                 signals)
-            split["sumo_s"] += t1 - t0
-            split["scoring_s"] += pc() - t1
-            signals = None
-            if out:
-                break
-            if world.t >= limit - 1e-9:
-                if max_sim_s is not None and world.t < monitor.timeout_s:
-                    monitor.stop(f"stopped at max_sim_s={max_sim_s}", world.t)
-                break
+            cmd = agent.act(obs)
+            info = agent.debug_info() or {}
+            t2 = pc()
+            split["observation_s"] += t1 - t0
+            split["agent_s"] += t2 - t1
+            reason = str(info.get("reason", "")).split(":")[0]
+            if reason:
+                debug_reasons[reason] = debug_reasons.get(reason, 0) + 1
+            row = {"speed_limit_mps": obs.speed_limit_mps, "lane_id": obs.lane_id,
+                   "wall_observe_ms": 1e3 * (t1 - t0), "wall_agent_ms": 1e3 * (t2 - t1),
+                   "actors_json": _actors_json(obs.actors)}
+            for k, v in info.items():
+                sv = _scalar(v)
+                if sv is not None:
+                    row[f"dbg_{k}"] = sv
+            extra.append(row)
+            ep.step(cmd)
+        error = ep.error
     except SumoError as exc:
         error = str(exc)
-        monitor.fail(error, world.t)
+        ep.fail(error)
     except Exception as exc:  # an agent bug must not lose the batch
-        error = f"{type(exc).__name__}: {exc}"
-        monitor.fail(error, world.t)
+        error = _error_line(exc)
+        ep.fail(error)
         error += "\n" + traceback.format_exc(limit=8)
     finally:
-        try:
-            events = [dict(e) for e in getattr(world, "event_log", lambda: [])()]
-            contact_log = list(world.contacts.log)
-            walkers_removed = list(world.yielding.removed) if world.yielding is not None else []
-        except Exception:  # noqa: BLE001 - a broken event log must not lose the record
-            events, contact_log, walkers_removed = [], [], []
-        world.close()
+        ep.close()
         agent.close()
-    trace = np.array(rows, dtype=np.float64).reshape(-1, len(TRACE_COLUMNS))
+    split = {"sumo_s": ep.split["sumo_s"], **split, "scoring_s": ep.split["scoring_s"]}
+    events, contact_log, walkers_removed = ep.event_log, ep.contact_log, ep.walkers_removed
+    trace = ep.trace()
+    rows = ep.rows
     if trace_path is not None and len(trace):
         _write_trace(Path(trace_path), trace, extra)
     m = monitor.as_dict()

@@ -379,6 +379,8 @@ class OracleAgent(Agent):
         e = obs.ego
         self._speed = e.vx
         cmd = self.controller.step(plan, EgoMeasurement(e.x, e.y, e.yaw, e.vx, e.vy, e.omega))
+        if not isinstance(cmd, Command):  # a user's controller (plug-in) with the wrong interface
+            raise TypeError(f"{type(self.controller).__name__}.step returned {type(cmd).__name__}, not a Command")
         if not (math.isfinite(cmd.accel) and math.isfinite(cmd.steer)):  # never pass a NaN on
             self._nan_guard += 1
             return Command(-3.0, 0.0)

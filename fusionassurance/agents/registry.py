@@ -1,9 +1,18 @@
 """One registry of agents by name; ``runner.py agents`` prints it and
-``runner.py evaluate --agent NAME`` accepts every name in it."""
+``runner.py evaluate --agent NAME`` accepts every name in it, and plug-ins
+(``fusionassurance.plugins``): ``--agent FILE.py:Class`` or
+``--agent package.module:Class`` (a user's Agent), and ``--agent BASE
+--controller FILE.toml|FILE.py:Class|package.module:Class`` (a user's
+controller behind ``oracle``, ``network`` or any registered oracle or network
+agent). ``resolve`` turns what the command line names into the name a record
+carries and the keyword arguments ``make_agent`` builds it with; both travel
+to a batch's worker processes as plain strings."""
 
 from __future__ import annotations
 
 import importlib
+from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Callable
 
 from ..errors import ConfigError
@@ -37,15 +46,128 @@ _AGENTS: dict[str, tuple[str, str, str]] = {
                          "ablation: planner network (2-D histogram lidar) + MPC with potential fields"),
 }
 
+#: the bases a user's controller can go behind besides the registered oracle / network agents:
+#: name -> (module, class, one-line description)
+CONTROLLER_BASES: dict[str, tuple[str, str, str]] = {
+    "oracle": ("fusionassurance.agents.oracle", "OracleAgent", "oracle perception (ground truth -> PlannerOutput)"),
+    "network": ("fusionassurance.agents.network", "NetworkAgent",
+                "the planner network (cameras + PointPillars lidar; --checkpoint applies)"),
+}
+
+
+def _entry(name: str) -> tuple[str, str]:
+    """(module, attribute) of a registered name, a controller base, or 'BASE+LABEL' (a base with a
+    user's controller)."""
+    if name in _AGENTS:
+        return _AGENTS[name][:2]
+    if name in CONTROLLER_BASES:
+        return CONTROLLER_BASES[name][:2]
+    base = name.split("+", 1)[0] if "+" in name else None
+    if base is not None and (base in _AGENTS or base in CONTROLLER_BASES):
+        return (_AGENTS.get(base) or CONTROLLER_BASES[base])[:2]
+    check_name(name)
+    raise AssertionError  # pragma: no cover - check_name raised
+
+
+def _factory(name: str) -> Callable[..., Agent]:
+    module, attr = _entry(name)
+    return getattr(importlib.import_module(module), attr)
+
+
 def lidar_encoder_of(name: str) -> str | None:
     """The lidar encoder a registered agent's planner network needs (its
     class's ``lidar_encoder``), or None for an agent without one: the network
     agents, which take a ``checkpoint``. Imports the agent's module."""
-    check_name(name)
-    module, attr, _ = _AGENTS[name]
-    factory = getattr(importlib.import_module(module), attr)
-    enc = getattr(factory, "lidar_encoder", None)
+    enc = getattr(_factory(name), "lidar_encoder", None)
     return enc if isinstance(enc, str) else None
+
+
+def controller_kwarg(name: str) -> str | None:
+    """The keyword argument by which agent ``name`` takes its controller: 'preset' for the oracle
+    agents, 'controller' for the network agents, None for an agent without a replaceable controller."""
+    from .oracle import OracleAgent
+
+    factory = _factory(name)
+    if isinstance(factory, type) and issubclass(factory, OracleAgent):
+        return "preset"
+    if lidar_encoder_of(name):
+        return "controller"
+    return None
+
+
+def controller_label(controller: str) -> str:
+    """How a record names a user's controller: 'stem.Class' / 'module.Class' for a plug-in, the
+    file's stem for a TOML preset, the name of a shipped preset."""
+    from .. import plugins
+
+    if plugins.is_spec(controller):
+        return plugins.label_of(controller)
+    return plugins._UNSAFE.sub("_", Path(str(controller)).stem)
+
+
+@dataclass(frozen=True)
+class AgentChoice:
+    """One agent of a batch: the name its records carry and how it is made."""
+
+    label: str
+    """the record's ``agent``: a registered name, 'stem.Class' (a plug-in agent) or
+    'BASE+CONTROLLER' (a base agent with a user's controller)"""
+    kwargs: dict = field(default_factory=dict)
+    """``make_agent(label, **kwargs)``: a plug-in's ``plugin`` spec, a controller's ``preset`` /
+    ``controller``, a network agent's ``checkpoint``"""
+    plugin: str | None = None
+    """the agent's plug-in spec, if it is one"""
+    controller: str | None = None
+    """the user's controller (preset name, TOML path or plug-in spec), if any"""
+
+
+def resolve(text: str, checkpoint: str | None = None, controller: str | None = None) -> AgentChoice:
+    """What ``--agent TEXT [--controller C] [--checkpoint F]`` drives (no file is loaded here;
+    ``check_choice`` loads them): a plug-in spec, a registered name, or with ``controller`` a base
+    (``oracle``, ``network``, or a registered oracle / network agent) whose controller it replaces."""
+    from .. import plugins
+
+    text = str(text).strip()
+    if plugins.is_spec(text):
+        if controller:
+            raise ConfigError("--controller", None, f"'{text}' is a plug-in agent: it brings its own controller "
+                                                    "(--controller goes with oracle, network or an oracle / network agent)")
+        return AgentChoice(plugins.label_of(text), {"plugin": text}, plugin=text)
+    if not controller:
+        check_name(text)
+        return AgentChoice(text, agent_kwargs_for(text, checkpoint))
+    if text not in _AGENTS and text not in CONTROLLER_BASES:
+        check_name(text)
+    kw = controller_kwarg(text)
+    if kw is None:
+        raise ConfigError("--controller", None, f"agent '{text}' has no controller to replace; --controller goes "
+                                                f"with {', '.join(CONTROLLER_BASES)} or an oracle / network agent")
+    kwargs = {kw: str(controller)}
+    if checkpoint and lidar_encoder_of(text):
+        kwargs["checkpoint"] = str(checkpoint)
+    return AgentChoice(f"{text}+{controller_label(controller)}", kwargs, controller=str(controller))
+
+
+def check_choice(choice: AgentChoice) -> None:
+    """Load what an agent choice needs, once, before any simulation: a plug-in agent (imported, its
+    class checked and made), a user's controller (a preset validated, a plug-in made), a network
+    agent's checkpoint. ConfigError / CheckpointError name the file."""
+    from .. import plugins
+    from ..control.config import load_preset
+
+    if choice.plugin is not None:
+        agent = make_agent(choice.label, **choice.kwargs)
+        agent.close()
+        return
+    base = choice.label.split("+", 1)[0] if choice.controller else choice.label
+    check_agent(base, choice.kwargs.get("checkpoint"))
+    if choice.controller is not None:
+        if plugins.is_spec(choice.controller):
+            from ..control.vehicle_model import VehicleParams
+
+            plugins.make_controller(choice.controller, VehicleParams())
+        else:
+            load_preset(choice.controller)
 
 
 def register(name: str, module: str, attr: str, description: str) -> None:
@@ -80,7 +202,11 @@ def check_agent(name: str, checkpoint: str | None = None) -> None:
 
 
 def make_agent(name: str, **kwargs) -> Agent:
-    check_name(name)
-    module, attr, _ = _AGENTS[name]
-    factory: Callable[..., Agent] = getattr(importlib.import_module(module), attr)
-    return factory(**kwargs)
+    """The agent ``name`` made with ``kwargs``: a registered name, 'BASE+LABEL' (a base agent with a
+    user's controller in ``kwargs``), or any name with ``plugin=SPEC`` (a user's Agent class)."""
+    if "plugin" in kwargs:
+        from .. import plugins
+
+        rest = dict(kwargs)
+        return plugins.make_agent(rest.pop("plugin"), **rest)
+    return _factory(name)(**kwargs)

@@ -1,4 +1,6 @@
-"""Controllers by preset: ``make_controller('mpc_pf')`` or a path to a TOML file."""
+"""Controllers by preset: ``make_controller('mpc_pf')``, a path to a TOML file,
+or a user's Controller class (``'file.py:Class'`` / ``'package.module:Class'``,
+``fusionassurance.plugins``)."""
 
 from __future__ import annotations
 
@@ -10,7 +12,12 @@ from .vehicle_model import VehicleParams
 
 
 def make_controller(preset: str | Path, vehicle: VehicleParams | None = None) -> Controller:
-    """Load a preset (validated) and build its controller."""
+    """Load a preset (validated) and build its controller; a plug-in spec
+    makes the user's class (``plugins.make_controller``)."""
+    from .. import plugins
+
+    if plugins.is_spec(preset):
+        return plugins.make_controller(str(preset), vehicle or VehicleParams())
     cfg = load_preset(preset)
     if isinstance(cfg, PidConfig):
         from .pid import PidController

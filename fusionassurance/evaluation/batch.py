@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import Callable, Iterable
 
 from .. import numerics
+from ..errors import ConfigError
 from ..world.route import RouteSpec
 from ..world.town import net_name
 from ..world.simulation import world_signature
@@ -112,13 +113,20 @@ def seeds_for(spec: RouteSpec, n: int) -> list[int]:
 
 
 def plan_tasks(specs: list[RouteSpec], agent: str | Iterable[str], n_seeds: int, density: float | None,
-               out_dir: Path, traces: bool = True, fcd: bool = False, checkpoint: str | None = None) -> list[Task]:
-    from ..agents.registry import agent_kwargs_for
+               out_dir: Path, traces: bool = True, fcd: bool = False, checkpoint: str | None = None,
+               controller: str | None = None) -> list[Task]:
+    """One task per (agent, route, seed). ``agent``: names or plug-in specs
+    ('a,b' or a list; ``agents.registry.resolve``: each task carries the name
+    its record gets and the keyword arguments its agent is made with);
+    ``controller``: a user's controller behind each of them."""
+    from ..agents.registry import resolve
 
     out_dir = Path(out_dir)
     tasks = []
     hashes = {id(spec): route_sha256(spec) for spec in specs}
-    for name in agent_list(agent):
+    for text in agent_list(agent):
+        choice = resolve(text, checkpoint, controller)
+        name = choice.label
         for spec in specs:
             for k, seed in enumerate(seeds_for(spec, n_seeds)):
                 rec = record_name(spec.id, name, seed)
@@ -126,18 +134,20 @@ def plan_tasks(specs: list[RouteSpec], agent: str | Iterable[str], n_seeds: int,
                 tasks.append(Task(spec, name, seed, k, density, str(out_dir / "records" / rec),
                                   str(out_dir / "traces" / f"{stem}.parquet") if traces else None,
                                   str(out_dir / "fcd" / f"{stem}.fcd.xml.gz") if fcd else None,
-                                  agent_kwargs_for(name, checkpoint) or None, hashes[id(spec)]))
+                                  dict(choice.kwargs) or None, hashes[id(spec)]))
     return tasks
 
 
-def validate(specs: list[RouteSpec], agent: str | Iterable[str], checkpoint: str | None = None) -> None:
+def validate(specs: list[RouteSpec], agent: str | Iterable[str], checkpoint: str | None = None,
+             controller: str | None = None) -> None:
     """Everything that can be checked before a simulation starts: the agent
-    names, a network agent's checkpoint, each network and each route on it
-    (ConfigError / CheckpointError name file and field)."""
-    from ..agents.registry import check_agent
+    names, plug-ins (imported, checked and made once) and a user's
+    controller, a network agent's checkpoint, each network and each route on
+    it (ConfigError / CheckpointError name file and field)."""
+    from ..agents.registry import check_choice, resolve
 
-    for name in agent_list(agent) or [""]:
-        check_agent(name, checkpoint)
+    for text in agent_list(agent) or [""]:
+        check_choice(resolve(text, checkpoint, controller))
     nets: dict = {}
     for spec in specs:
         key = str(spec.net_path)
@@ -356,8 +366,9 @@ def adopt(tasks: list[Task], sources: Iterable[Path], progress: Callable[[str], 
 
 def _line(task: Task, rec: dict, wall_s: float) -> str:
     n_inf = len(rec.get("infractions") or [])
+    why = f": {rec.get('reason')}" if rec.get("status") == FAILED and rec.get("reason") else ""
     return (f"{task.label}: {rec.get('status')} RC {rec.get('route_completion', 0.0):.1f}% "
-            f"DS {rec.get('driving_score', 0.0):.1f} infractions {n_inf} ({wall_s:.1f} s)")
+            f"DS {rec.get('driving_score', 0.0):.1f} infractions {n_inf} ({wall_s:.1f} s){why}")
 
 
 def _reporter(tasks: list[Task], progress) -> Progress:
@@ -550,8 +561,12 @@ def _write_bytes_atomic(path: Path, data: bytes) -> None:
 
 
 # -------------------------------------------------------------- bookkeeping
-def run_config(argv: list[str], tasks: list[Task], workers: int, backend: str = "local") -> dict:
-    return {"command": ["runner.py", *argv], "versions": software_versions(), "python": sys.version.split()[0],
+def run_config(argv: list[str], tasks: list[Task], workers: int, backend: str = "local",
+               command: list[str] | None = None) -> dict:
+    """A batch folder's ``config.json``: the command (``command``, else
+    ``runner.py ARGV``), versions, machine, workers and every task."""
+    return {"command": list(command) if command is not None else ["runner.py", *argv],
+            "versions": software_versions(), "python": sys.version.split()[0],
             "platform": platform.platform(), "workers": workers, "cpu_count": os.cpu_count(), "backend": backend,
             "tasks": [{"route_id": t.spec.id, "seed": t.seed, "agent": t.agent, "density": t.density,
                        "repetition": t.repetition, "source": t.spec.source, "route_sha256": t.route_sha256}
@@ -562,5 +577,84 @@ def expected_complete(tasks: list[Task]) -> bool:
     return all(Path(t.record_path).exists() for t in tasks)
 
 
+def _log_run(out: Path, entry: dict) -> None:
+    with open(out / "runs.jsonl", "a") as fh:
+        fh.write(json.dumps(entry) + "\n")
+
+
+@contextmanager
+def audit(out: Path, command: list[str], backend: str, workers):
+    """The audit trail of a folder (``runs.jsonl``): a line when a command
+    that writes it starts, one more when it ends or is stopped (SIGTERM,
+    Ctrl-C: a ``stopped`` line naming the signal; a killed one leaves the
+    first only). The body may add fields to the end line."""
+    started, t0 = time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), time.monotonic()
+    _log_run(out, {"event": "start", "command": command, "versions": software_versions(), "backend": backend,
+                   "workers": workers, "numerics": numerics.fingerprint(), "started_utc": started})
+    end: dict = {}
+    try:
+        yield end
+    except KeyboardInterrupt as exc:
+        _log_run(out, {"event": "stopped", "command": command, "started_utc": started,
+                       "wall_s": round(time.monotonic() - t0, 1), "signal": getattr(exc, "signame", "SIGINT"),
+                       "why": str(exc) or "stopped by SIGINT"})
+        raise
+    _log_run(out, {"event": "end", "command": command, "started_utc": started,
+                   "wall_s": round(time.monotonic() - t0, 1), **end})
+
+
+# ------------------------------------------------------- one whole batch
+def plan_batch(specs: list[RouteSpec], agent: str | Iterable[str], out: Path, seeds: int = 1,
+               density: float | None = None, checkpoint: str | None = None, controller: str | None = None,
+               traces: bool = True, fcd: bool = False) -> list[Task]:
+    """``runner.py evaluate``'s plan (and ``fusionassurance.evaluate``'s):
+    everything checked before any simulation (``validate``: ConfigError /
+    CheckpointError naming file and field), then the tasks (``plan_tasks``)."""
+    validate(specs, agent, checkpoint, controller)  # bad input stops here, before any simulation
+    return plan_tasks(specs, agent, seeds, density, Path(out), traces=traces, fcd=fcd, checkpoint=checkpoint,
+                      controller=controller)
+
+
+def run_batch(tasks: list[Task], out: Path, command: list[str], workers: int | None = None,
+              backend: str = "local", address: str | None = None, resume: bool = False, overwrite: bool = False,
+              reuse: Iterable[Path] = (), same_kernels: bool = False, route_wall_s: float = DEFAULT_ROUTE_WALL_S,
+              progress: Callable[[str], None] | None = None, title: str | None = None) -> dict:
+    """Drive planned tasks into the batch folder ``out`` as ``runner.py
+    evaluate`` does (and ``fusionassurance.evaluate``): refuse a folder that
+    holds records of this batch unless ``resume`` or ``overwrite``, write
+    ``config.json`` (with ``command``) and the ``runs.jsonl`` audit lines,
+    adopt the records ``reuse`` folders hold, drive the rest (this machine's
+    processes, or Ray with ``backend='ray'``), write the summary tables and
+    return the summary (``summary.write_summary``). ``progress`` gets the
+    lines the command line prints (default: stdout)."""
+    from .summary import write_summary
+
+    out = Path(out)
+    say = progress or (lambda line: print(line, flush=True))
+    existing = [t for t in tasks if Path(t.record_path).exists()]
+    if existing and not (resume or overwrite):
+        raise ConfigError("--out", None, f"{out} already holds {len(existing)} record(s) of this batch; pass --resume "
+                                         "to finish it (failed and missing routes rerun) or --overwrite to rerun all")
+    agents = agent_list(t.agent for t in tasks)
+    local_workers = workers or os.cpu_count() or 1
+    out.mkdir(parents=True, exist_ok=True)
+    cfg = run_config([], tasks, local_workers, backend, command=command)
+    write_json_atomic(out / "config.json", cfg)
+    n_routes = len({t.spec.id for t in tasks})
+    n_seeds = len({t.repetition for t in tasks})
+    say(f"evaluating {n_routes} route(s) x {n_seeds} seed(s) with {', '.join(agents)} -> {out}")
+    run = dict(overwrite=overwrite, route_wall_s=route_wall_s, same_kernels=same_kernels, progress=progress)
+    with audit(out, cfg["command"], cfg["backend"], cfg["workers"]) as end:
+        if reuse and not overwrite:
+            adopt(tasks, list(reuse), progress=say, same_kernels=same_kernels)
+        if backend == "ray":
+            ran = run_ray(tasks, workers, address=address, **run)
+        else:
+            ran = run_local(tasks, local_workers, **run)
+        end.update(tasks=len(tasks), ran=len(ran))
+    return write_summary(out, title=title or f"{', '.join(agents)} ({out.name})")
+
+
 __all__ = ["Task", "plan_tasks", "run_local", "run_ray", "validate", "read_records", "run_config", "asdict",
-           "execute", "finished", "record_state", "to_run", "error_record", "agent_list"]
+           "execute", "finished", "record_state", "to_run", "error_record", "agent_list", "plan_batch", "run_batch",
+           "audit"]

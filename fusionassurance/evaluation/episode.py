@@ -108,12 +108,21 @@ def _config_of(obj, depth: int = 0) -> dict:
 def agent_config(agent, kwargs: dict | None = None) -> dict:
     """What defines an agent's behaviour: its class, the keyword arguments it
     was made with, and the dataclass settings it (or its parts) hold; an agent
-    may define config() to say it exactly."""
+    may define config() to say it exactly. An agent made of plug-ins
+    (``fusionassurance.plugins``) lists them under ``plugins``, each with
+    the SHA-256 of its file, so a changed plug-in is another configuration."""
+    from .. import plugins
+
     cfg = {"class": f"{type(agent).__module__}.{type(agent).__qualname__}", "kwargs": kwargs or {}}
     if callable(getattr(agent, "config", None)):
         cfg["config"] = agent.config()
     else:
         cfg["config"] = _config_of(agent)
+    prints = plugins.fingerprint(agent)
+    if prints:  # a user's code (plug-in agent or controller): its file's content hash is part of the configuration
+        cfg["plugins"] = prints
+        if prints[0]["role"] == "agent":  # its module's name is made up (plugins._load_module): name the file
+            cfg["class"] = f"{prints[0]['file']}:{type(agent).__qualname__}"
     return json.loads(json.dumps(cfg, sort_keys=True, default=str))
 
 
@@ -133,6 +142,18 @@ def resume_key(cfg: dict) -> str:
     for part in ("config", "kwargs"):
         if isinstance(cfg.get(part), dict):
             cfg[part].pop("checkpoint", None)
+    if cfg.get("plugins"):  # a plug-in is its class and its file's content, wherever the file lies
+        from .. import plugins
+
+        for p in cfg["plugins"]:
+            p.pop("file", None)
+            p["spec"] = plugins.portable(p.get("spec"))
+        cfg.pop("class", None)
+        for part, keys in (("kwargs", ("plugin", "preset", "controller")), ("config", ("controller_preset",))):
+            if isinstance(cfg.get(part), dict):
+                for key in keys:
+                    if key in cfg[part]:
+                        cfg[part][key] = plugins.portable(cfg[part][key])
     return config_hash(cfg)
 
 
@@ -325,9 +346,12 @@ class Episode:
         self.close()
 
 
-def _error_line(exc: BaseException) -> str:
-    """The last line of ``exc``'s traceback: 'Type: message'."""
-    return f"{type(exc).__name__}: {exc}"
+def _error_line(exc: BaseException, agent=None) -> str:
+    """The last line of ``exc``'s traceback, 'Type: message', and for a
+    plug-in (``fusionassurance.plugins``) the file and line it raised in."""
+    from .. import plugins
+
+    return plugins.describe_error(exc, agent)
 
 
 def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float | None = None,
@@ -365,6 +389,8 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
             obs = ep.observe()
             t1 = pc()
             cmd = agent.act(obs)
+            if not isinstance(cmd, Command):  # a user's agent (plug-in) with the wrong interface
+                raise TypeError(f"{type(agent).__name__}.act returned {type(cmd).__name__}, not a Command")
             info = agent.debug_info() or {}
             t2 = pc()
             split["observation_s"] += t1 - t0
@@ -386,7 +412,7 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
         error = str(exc)
         ep.fail(error)
     except Exception as exc:  # an agent bug must not lose the batch
-        error = _error_line(exc)
+        error = _error_line(exc, agent)
         ep.fail(error)
         error += "\n" + traceback.format_exc(limit=8)
     finally:

@@ -7,6 +7,12 @@ end-to-end driving planners. Each sub-package is one role:
 - ``control``    vehicle model, controllers (MPC + potential fields, PID, InterFuser)
 - ``agents``     named compositions of the above, looked up in one registry
 - ``evaluation`` scoring, route records and the batch evaluator
+
+The Python API (``api``; imported when first used, so that ``import
+fusionassurance`` stays cheap): ``evaluate``, ``make_world``, ``load_routes``.
+Plug-ins: ``plugins``; the command line: ``cli`` (``fusionassurance ...``,
+``python -m fusionassurance ...``, ``runner.py ...``). Interfaces:
+``docs/plugins.md``.
 """
 
 __version__ = "0.1.0"
@@ -14,3 +20,17 @@ __version__ = "0.1.0"
 from . import numerics as _numerics
 
 _numerics.pin()  # before numpy or torch loads: the same kernels on every machine (numerics.py)
+
+_API = {"evaluate": "api", "make_world": "api", "load_routes": "api"}
+__all__ = ["evaluate", "make_world", "load_routes", "__version__"]
+
+
+def __getattr__(name):  # PEP 562: the API's modules load on first use
+    if name in _API:
+        from importlib import import_module
+
+        value = getattr(import_module(f"{__name__}.{_API[name]}"), name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+

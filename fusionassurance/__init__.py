@@ -11,8 +11,11 @@ end-to-end driving planners. Each sub-package is one role:
 The Python API (``api``; imported when first used, so that ``import
 fusionassurance`` stays cheap): ``evaluate``, ``make_world``, ``load_routes``.
 Plug-ins: ``plugins``; the command line: ``cli`` (``fusionassurance ...``,
-``python -m fusionassurance ...``, ``runner.py ...``). Interfaces:
-``docs/plugins.md``.
+``python -m fusionassurance ...``, ``runner.py ...``). With gymnasium
+installed, importing the package registers the environment
+``fusionassurance/Route-v0`` (``gym_env``) with it: at once when gymnasium is
+imported already, else when it is (nothing is imported here for it).
+Interfaces: ``docs/plugins.md``, ``docs/gym.md``.
 """
 
 __version__ = "0.1.0"
@@ -34,3 +37,7 @@ def __getattr__(name):  # PEP 562: the API's modules load on first use
         return value
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
+
+from . import _gym_hook as _gym_hook  # noqa: E402
+
+_gym_hook.install()

@@ -122,6 +122,11 @@ class RouteMonitor:
         return self._lanes.pct if self._lanes is not None else 0.0
 
     @property
+    def outside_lanes_m(self) -> float:
+        """route metres gained while outside the route lanes (what ``outside_lanes_pct`` is the share of) [m]"""
+        return self._lanes.outside_m if self._lanes is not None else 0.0
+
+    @property
     def infraction_score(self) -> float:
         return infraction_score(self.infractions, self.outside_lanes_pct)
 

@@ -101,7 +101,8 @@ def _gui(task) -> int:
 
     if not os.environ.get("DISPLAY"):
         raise ConfigError("--gui", None, "no display ($DISPLAY is not set); sumo-gui needs one")
-    rec = run_episode(setup_route(task.spec), task.agent, task.seed, task.density, gui=True)
+    rec = run_episode(setup_route(task.spec), task.agent, task.seed, task.density, gui=True,
+                      agent_kwargs=task.agent_kwargs)
     print(json.dumps({k: rec[k] for k in ("route_id", "status", "route_completion", "infraction_score",
                                           "driving_score", "reason")}, indent=1))
     return 1 if rec["status"] == "failed" else 0

@@ -285,3 +285,20 @@ def test_shipped_agents_keep_their_configuration(short_setup):
     cfg = agent_config(agent, {})
     assert "plugins" not in cfg and plugins.fingerprint(agent) == []
     assert cfg["class"] == "fusionassurance.agents.oracle.OraclePidAgent"
+
+
+def test_the_documented_examples_are_the_tested_ones():
+    """docs/plugins.md names every example and each spec it names loads as what it says it is."""
+    import re
+
+    text = (REPO_ROOT / "docs" / "plugins.md").read_text()
+    specs = set(re.findall(r"docs/examples/[a-z_]+\.py:[A-Za-z]+", text))
+    assert specs == {"docs/examples/cautious_agent.py:CautiousAgent",
+                     "docs/examples/waypoint_controller.py:WaypointController"}
+    assert {p.name for p in EXAMPLES.iterdir() if p.suffix in (".py", ".toml")} == {
+        "cautious_agent.py", "waypoint_controller.py", "gentle_pid.toml"}
+    assert "docs/examples/gentle_pid.toml" in text
+    for spec in specs:
+        role = "controller" if "controller" in spec else "agent"
+        cls, info = plugins.load_class(str(REPO_ROOT / spec), role)
+        assert cls.__doc__ and info.sha256 == _sha(REPO_ROOT / spec.split(":")[0])

@@ -5,7 +5,6 @@ Real SUMO; short episodes (density 0, or seconds at density 1)."""
 
 from __future__ import annotations
 
-import json
 import subprocess
 import sys
 import tomllib

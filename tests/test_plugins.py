@@ -6,11 +6,9 @@ Real SUMO, on a short route at density 0."""
 
 from __future__ import annotations
 
-import dataclasses
 import hashlib
 import json
 import shutil
-import sys
 import textwrap
 from pathlib import Path
 

@@ -301,6 +301,15 @@ def cmd_audit_fcd(args) -> int:
     return 0 if all(r["complete"] for r in results) else 1
 
 
+def cmd_analyse(args) -> int:
+    from .evaluation.analyse import run
+
+    data, md = run(args.analysis, args.dirs, agent=args.agent, seed=args.seed, old=args.old,
+                   include_completed=args.all)
+    print(json.dumps(data, indent=1) if args.json else md)
+    return 0
+
+
 def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
     """The command line's parser (``prog`` names it in usage and help)."""
     p = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0])
@@ -474,6 +483,21 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
     sp.add_argument("--no-replays", action="store_true", help="with --html: no GIF replays")
     sp.add_argument("--replay-frames", type=int, default=40, help="with --html: frames per replay")
     sp.set_defaults(func=cmd_report)
+
+    sp = sub.add_parser("analyse", help="analyses of a batch folder: speed, standstill, lateral, failures, kernels",
+                        description="speed: wall s per simulated s per agent and CPU; standstill: time standing while "
+                        "the planner sees no reason to (needs traces); lateral: distance from the route's centre while "
+                        "moving (needs traces; several folders); failures: per route, why it did not complete and its "
+                        "first infraction (the last 30 s of planner state from traces where kept); kernels: outcome "
+                        "changes when only the numerical kernels changed (records at --old against today's)")
+    sp.add_argument("analysis", choices=("speed", "standstill", "lateral", "failures", "kernels"))
+    sp.add_argument("dirs", nargs="+", metavar="DIR", help="batch folder(s) (records/, traces/)")
+    sp.add_argument("--agent", help="only this agent's records")
+    sp.add_argument("--seed", type=int, help="only the runs of paper seed K (traffic seeds route index + 1000 (K - 1))")
+    sp.add_argument("--old", default="1c82a3f", help="kernels: the commit holding the records without a fingerprint")
+    sp.add_argument("--all", action="store_true", help="failures: list completed routes too (their first infraction)")
+    sp.add_argument("--json", action="store_true", help="print the data as JSON instead of Markdown")
+    sp.set_defaults(func=cmd_analyse)
 
     sp = sub.add_parser("audit-fcd", help="contacts and pass-throughs of the ego, from SUMO's FCD output (--fcd)")
     sp.add_argument("files", nargs="+", metavar="FILE", help="FCD files (.xml or .xml.gz)")

@@ -31,6 +31,9 @@ td:first-child,th:first-child{text-align:left}
 figure{display:inline-block;margin:6px}figure img{max-width:1150px;border:1px solid #eee}
 .note{color:#666;font-size:12px}
 .warn{color:#a40}
+details.commands{font-size:12px;color:#666;margin:6px 0}details.commands summary{cursor:pointer}
+details.commands ol{margin:4px 0;padding-left:22px}
+.filters{font-size:12px;margin:6px 0}.filters label{margin-right:10px}#route-count{color:#666}
 """
 
 
@@ -79,11 +82,44 @@ def summary_section(summary: dict) -> str:
     return html
 
 
+FILTER_KEYS = ("agent", "town", "status")
+
+# filters the per-route table: the rows whose data-agent / data-town / data-status match
+# every select not at "all"; the state is kept in the URL hash (#agent=..&town=..&status=..),
+# so a filtered view can be linked to and a page opened with such a hash starts filtered
+FILTER_JS = """(function(){var t=document.getElementById('route-table');if(!t)return;
+var sels=[].slice.call(document.querySelectorAll('#route-filters select')),
+rows=[].slice.call(t.querySelectorAll('tr.route-row')),count=document.getElementById('route-count');
+function apply(keep){var n=0,h=[];sels.forEach(function(s){if(s.value!=='all')h.push(s.getAttribute('data-key')+'='+
+encodeURIComponent(s.value))});rows.forEach(function(r){var ok=sels.every(function(s){return s.value==='all'||
+r.getAttribute('data-'+s.getAttribute('data-key'))===s.value});r.hidden=!ok;if(ok)n++});
+count.textContent=n+' of '+rows.length+' rows shown';if(keep)return;
+try{history.replaceState(null,'',h.length?'#'+h.join('&'):location.pathname+location.search)}catch(e){location.hash=h.join('&')}}
+function fromHash(){var q={};location.hash.replace(/^#/,'').split('&').forEach(function(p){var i=p.indexOf('=');
+if(i>0)try{q[p.slice(0,i)]=decodeURIComponent(p.slice(i+1))}catch(e){}});sels.forEach(function(s){
+var v=q[s.getAttribute('data-key')];s.value=v!==undefined&&[].some.call(s.options,function(o){return o.value===v})?v:'all'});
+apply(true)}
+sels.forEach(function(s){s.addEventListener('change',function(){apply(false)})});
+window.addEventListener('hashchange',fromHash);fromHash()})();"""
+
+
+def _filters(records: list[dict]) -> str:
+    """A select per FILTER_KEYS ("all" and each value the records hold) and the count of rows shown."""
+    out = ['<div class="filters" id="route-filters">filter:']
+    for key in FILTER_KEYS:
+        values = sorted({str(r.get(key)) for r in records})
+        opts = "".join(f'<option value="{escape(v)}">{escape(v)}</option>' for v in values)
+        out.append(f'<label>{key} <select id="filter-{key}" data-key="{key}"><option value="all">all</option>'
+                   f"{opts}</select></label>")
+    out.append(f'<span id="route-count">{len(records)} of {len(records)} rows shown</span></div>')
+    return "".join(out)
+
+
 def outcome_bars(records: list[dict]) -> str:
     """One row per (route, agent, seed): a bar as long as RC, coloured by the
-    outcome, with the DS drawn inside it."""
-    rows = ['<table class="bars">', "<tr><th>route</th><th>agent</th><th>seed</th><th>status</th>"
-            "<th>RC / DS (bar 0..100)</th><th>infractions</th></tr>"]
+    outcome, with the DS drawn inside it; filtered by agent, town and status."""
+    rows = ['<table class="bars" id="route-table">', "<tr><th>route</th><th>town</th><th>agent</th><th>seed</th>"
+            "<th>status</th><th>RC / DS (bar 0..100)</th><th>infractions</th></tr>"]
     for r in sorted(records, key=lambda r: (r.get("route_id"), r.get("agent"), r.get("seed"))):
         rc, ds = float(r.get("route_completion") or 0.0), float(r.get("driving_score") or 0.0)
         colour = STATUS_COLOURS.get(r.get("status"), "#999")
@@ -93,14 +129,17 @@ def outcome_bars(records: list[dict]) -> str:
         bar = (f'<span class="bar" style="width:{2.4 * rc:.0f}px;background:{colour}" title="RC {rc:.1f}">'
                f'<span class="bar" style="width:{2.4 * ds:.0f}px;background:rgba(0,0,0,.35)" title="DS {ds:.1f}">'
                f"</span></span> {rc:.1f} / {ds:.1f}")
-        rows.append(f'<tr class="route-row" data-route="{escape(str(r.get("route_id")))}"><td>{escape(str(r.get("route_id")))}</td>'
+        data = "".join(f' data-{k}="{escape(str(r.get(k)))}"' for k in FILTER_KEYS)
+        rows.append(f'<tr class="route-row" data-route="{escape(str(r.get("route_id")))}"{data}>'
+                    f"<td>{escape(str(r.get('route_id')))}</td><td>{escape(str(r.get('town')))}</td>"
                     f"<td>{escape(str(r.get('agent')))}</td><td>{r.get('seed')}</td>"
                     f'<td style="color:{colour}">{escape(str(r.get("status")))}</td><td style="text-align:left">{bar}</td>'
                     f"<td>{escape(', '.join(f'{k} {v}' for k, v in sorted(kinds.items())) or '-')}</td></tr>")
     rows.append("</table>")
+    rows.append(f"<script>{FILTER_JS}</script>")
     legend = " ".join(f'<span class="bar" style="width:10px;background:{c}"></span> {s}' for s, c in STATUS_COLOURS.items())
-    return "<h2>Per-route outcomes</h2>\n<p class='note'>bar length: RC; dark part: DS; colour: " + legend + "</p>\n" + \
-        "\n".join(rows)
+    return ("<h2>Per-route outcomes</h2>\n<p class='note'>bar length: RC; dark part: DS; colour: " + legend + "</p>\n"
+            + _filters(records) + "\n" + "\n".join(rows))
 
 
 def paper_section(run_dir: Path, page_dir: Path) -> str:
@@ -227,8 +266,10 @@ def write_html(run_dir: Path, out: Path | None = None, cases: list[Path] | None 
     parts = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>{escape(title or run_dir.name)}</title>"
              f"<style>{CSS}</style></head><body>", f"<h1>{escape(title or f'Run: {run_dir}')}</h1>"]
     commands = _commands(run_dir)
-    if commands:
-        parts.append("<p class='note'>made by: " + "; ".join(f"<code>{escape(c)}</code>" for c in commands) + "</p>")
+    if commands:  # folded: a folder resumed many times has a long log
+        parts.append(f"<details class='commands'><summary>made by {len(commands)} command"
+                     f"{'' if len(commands) == 1 else 's'}</summary><ol>"
+                     + "".join(f"<li><code>{escape(c)}</code></li>" for c in commands) + "</ol></details>")
     records = read_records(run_dir) if (run_dir / "records").is_dir() else []
     if records and not (run_dir / "case.json").is_file():
         summary = write_summary(run_dir)

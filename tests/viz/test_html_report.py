@@ -1,5 +1,6 @@
 """runner.py report DIR --html: the page opens from disk in headless
-Chromium with its tables, outcome bars, case figures and GIF replays."""
+Chromium with its tables, outcome bars, case figures and GIF replays; its
+command log is folded and its per-route table filters by agent, town, status."""
 
 from __future__ import annotations
 
@@ -8,6 +9,7 @@ import os
 import re
 import shutil
 import subprocess
+from html import unescape
 
 import pytest
 
@@ -27,9 +29,9 @@ def _chromium() -> str:
     pytest.skip("chromium is not installed (apt-get install chromium)")
 
 
-def _dom(page) -> str:
+def _dom(page, hash_: str = "") -> str:
     proc = subprocess.run([_chromium(), "--headless", "--no-sandbox", "--disable-gpu", "--allow-file-access-from-files",
-                           "--virtual-time-budget=10000", "--dump-dom", page.resolve().as_uri()],
+                           "--virtual-time-budget=10000", "--dump-dom", page.resolve().as_uri() + hash_],
                           capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr[-2000:]
     return proc.stdout
@@ -128,3 +130,111 @@ def test_the_summary_warns_when_records_come_from_several_kernel_sets(run_dir):
     html = summary_section(build_summary(recs))
     assert "unknown kernels (before numerics fingerprints) (1)" in html
     assert "more than one set of numerical kernels" in html
+
+
+# a page under test gets this script appended: after load it sets the filters named in
+# ACTIONS the way a reader does (select a value, a change event), then marks on each
+# route row, and on the body for the command log, whether Chromium renders it
+PROBE = """<script>window.addEventListener('load',function(){
+ACTIONS.forEach(function(a){var s=document.getElementById('filter-'+a[0]);s.value=a[1];
+s.dispatchEvent(new Event('change'))});
+function vis(e){return e.checkVisibility?e.checkVisibility():e.getClientRects().length>0}
+[].forEach.call(document.querySelectorAll('tr.route-row'),function(r){r.setAttribute('data-probe',vis(r)?'shown':'gone')});
+var codes=[].slice.call(document.querySelectorAll('details.commands code'));
+var det=document.querySelector('details.commands');document.body.setAttribute('data-probe-commands-open',det.open);
+document.body.setAttribute('data-probe-commands-rendered',codes.filter(vis).length);det.open=true;
+document.body.setAttribute('data-probe-commands-rendered-open',codes.filter(vis).length);
+document.body.setAttribute('data-probe-hash',location.hash)});</script>"""
+
+MIXED = [("html_1", "expert", "town01", "completed"), ("html_1", "oracle-mpc", "town01", "blocked"),
+         ("html_1", "oracle-pid", "town01", "completed"), ("html_2", "expert", "town02", "completed"),
+         ("html_2", "oracle-mpc", "town02", "blocked"), ("html_2", "oracle-pid", "town02", "timeout")]
+
+
+@pytest.fixture
+def mixed_page(run_dir, tmp_path):
+    """A folder of six records (the driven ones relabelled: 3 agents x 2 towns, 3 statuses)
+    and a command log of three commands; its report.html without replays."""
+    out, _ = run_dir
+    d = tmp_path / "mixed"
+    (d / "records").mkdir(parents=True)
+    base = {json.loads(p.read_text())["route_id"]: json.loads(p.read_text()) for p in (out / "records").glob("*.json")}
+    for route, agent, town, status in MIXED:
+        r = {**base[route], "agent": agent, "town": town, "status": status}
+        (d / "records" / f"{route}__{agent}__s{r['seed']}.json").write_text(json.dumps(r))
+    cmds = [["runner.py", "evaluate", "--agent", "expert", "--out", str(d)],
+            ["runner.py", "evaluate", "--agent", "oracle-mpc", "--resume"], ["runner.py", "summarize", str(d)]]
+    lines = [{"event": "start", "command": cmds[0]}, {"event": "end", "command": cmds[0]},
+             {"event": "start", "command": cmds[1]}, {"event": "start", "command": cmds[0]},  # a rerun: listed once
+             {"event": "start", "command": cmds[2]}]
+    (d / "runs.jsonl").write_text("".join(json.dumps(x) + "\n" for x in lines))
+    return write_html(d, replays=False), [" ".join(c) for c in cmds]
+
+
+def _probe(page, actions=(), hash_=""):
+    """The DOM of page after PROBE ran with these filter actions, opened at page#hash_:
+    {(route, agent): 'shown'|'gone'} per route row, the count text, the body's attributes."""
+    probe = page.with_name("probe.html")
+    probe.write_text(page.read_text().replace("</body>", PROBE.replace("ACTIONS", json.dumps(list(actions)))
+                                              + "</body>"))
+    dom = _dom(probe, hash_)
+    rows = {}
+    for tr in re.findall(r'<tr class="route-row"[^>]*>', dom):
+        a = {k: unescape(v) for k, v in re.findall(r'([\w-]+)="([^"]*)"', tr)}
+        rows[(a["data-route"], a["data-agent"], a["data-town"], a["data-status"])] = \
+            (a["data-probe"], "hidden" in re.sub(r'"[^"]*"', "", tr))
+    body = {k: unescape(v) for k, v in re.findall(r'([\w-]+)="([^"]*)"', re.search(r"<body[^>]*>", dom).group(0))}
+    return rows, re.search(r'<span id="route-count">([^<]*)</span>', dom).group(1), body, dom
+
+
+def _shown(rows):
+    shown = {k for k, (state, hidden) in rows.items() if state == "shown"}
+    assert all(hidden == (state == "gone") for state, hidden in rows.values()), "a row hidden iff not rendered"
+    return shown
+
+
+def test_the_command_log_is_folded_in_a_closed_details_with_its_count(mixed_page):
+    page, cmds = mixed_page
+    m = re.search(r"<details class='commands'><summary>made by 3 commands</summary>(.*?)</details>", page.read_text())
+    assert m, "the command log folds away, closed, its summary line counting the distinct commands"
+    assert re.findall(r"<code>([^<]*)</code>", m.group(1)) == cmds, "each distinct started command once, in order"
+    rows, count, body, dom = _probe(page)
+    assert len(re.findall(r"<code>", dom)) == 3 and len(re.findall(r"<details", dom)) == 1
+    assert body["data-probe-commands-open"] == "false", "closed when the page opens"
+    assert body["data-probe-commands-rendered"] == "0", "folded: none of the commands is rendered"
+    assert body["data-probe-commands-rendered-open"] == "3", "unfolded: all three are"
+    assert len(rows) == 6 and _shown(rows) == set(rows) and count == "6 of 6 rows shown", "no filter: every row"
+
+
+def test_the_route_table_filters_by_agent_town_and_status_from_the_url_hash(mixed_page):
+    page, _ = mixed_page
+    dom = page.read_text()
+    for key, i in (("agent", 1), ("town", 2), ("status", 3)):
+        sel = re.search(rf'<select id="filter-{key}"[^>]*>(.*?)</select>', dom).group(1)
+        assert re.findall(r'<option value="([^"]*)"', sel) == ["all", *sorted({m[i] for m in MIXED})]
+    everything = {m for m in MIXED}
+    for hash_, want in (("#agent=oracle-mpc", {m for m in MIXED if m[1] == "oracle-mpc"}),
+                        ("#town=town02&status=blocked", {m for m in MIXED if m[2] == "town02" and m[3] == "blocked"}),
+                        ("#agent=oracle-pid&town=town01&status=completed",
+                         {m for m in MIXED if m[1:] == ("oracle-pid", "town01", "completed")}),
+                        ("#status=deadlock", set()),  # a value no row has: not offered, so "all"
+                        ("#agent=expert&town=town03", {m for m in MIXED if m[1] == "expert"})):
+        rows, count, _, _ = _probe(page, hash_=hash_)
+        assert set(rows) == everything
+        if hash_ == "#status=deadlock":
+            want = everything
+        assert _shown(rows) == want, hash_
+        assert count == f"{len(want)} of 6 rows shown", hash_
+
+
+def test_the_route_table_filters_as_the_reader_picks_in_the_selects_and_keeps_it_in_the_hash(mixed_page):
+    page, _ = mixed_page
+    rows, count, body, _ = _probe(page, actions=[("town", "town02"), ("status", "completed")])
+    assert _shown(rows) == {("html_2", "expert", "town02", "completed")} and count == "1 of 6 rows shown"
+    assert body["data-probe-hash"] == "#town=town02&status=completed", "the filtered view can be linked to"
+    rows, count, body, _ = _probe(page, actions=[("town", "town02"), ("status", "completed"), ("town", "all"),
+                                                 ("agent", "oracle-pid")], hash_="#agent=expert")
+    assert _shown(rows) == {("html_1", "oracle-pid", "town01", "completed")} and count == "1 of 6 rows shown"
+    assert body["data-probe-hash"] == "#agent=oracle-pid&status=completed"
+    rows, count, body, _ = _probe(page, actions=[("agent", "oracle-mpc"), ("agent", "all")], hash_="#agent=expert")
+    assert _shown(rows) == set(rows) and count == "6 of 6 rows shown" and body["data-probe-hash"] == ""

@@ -105,7 +105,7 @@ window.addEventListener('hashchange',fromHash);fromHash()})();"""
 
 def _filters(records: list[dict]) -> str:
     """A select per FILTER_KEYS ("all" and each value the records hold) and the count of rows shown."""
-    out = ['<div class="filters" id="route-filters">filter:']
+    out = ['<div class="filters" id="route-filters">filter: ']
     for key in FILTER_KEYS:
         values = sorted({str(r.get(key)) for r in records})
         opts = "".join(f'<option value="{escape(v)}">{escape(v)}</option>' for v in values)

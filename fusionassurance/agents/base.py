@@ -28,5 +28,11 @@ class Agent(ABC):
         """Optional per-step diagnostics recorded in the trace."""
         return {}
 
+    def timings_ms(self) -> dict[str, float]:
+        """Wall time of the parts of the last ``act`` [ms] (e.g. ``sensor_lidar``,
+        ``inference``, ``controller``): summed over a drive by ``bench sim``,
+        never recorded (a record holds what the seed decides, not the machine)."""
+        return {}
+
     def close(self) -> None:
         """Release resources at the end of a route."""

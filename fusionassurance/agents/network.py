@@ -93,6 +93,7 @@ class NetworkAgent(Agent):
         self._last_plan: PlannerOutput | None = None
         self._infer_ms = 0.0
         self._nan_guard = 0
+        self._timings: dict[str, float] = {}
 
     def config(self) -> dict:
         """What defines this agent (its record's agent_config_hash): the
@@ -112,16 +113,25 @@ class NetworkAgent(Agent):
     def perceive(self, obs: "Observation") -> PlannerOutput:
         """1. render the sensors, 2. run the network -> PlannerOutput (ego frame)."""
         from ..model.collect import crop_lidar
-        from ..model.network import make_batch
+        from ..model.network import decode_outputs, make_batch
 
+        pc = time.perf_counter
         frame = self.sensors.render(obs)
+        t0 = pc()
         # the same crop (and float16 rounding) as the training frames, so the point density matches
         sample = {"cameras": np.stack([frame.cameras[k] for k in CAMERA_ORDER]), "lidar": crop_lidar(frame.lidar),
                   "speed_mps": obs.ego.vx, "target_point_m": target_point(obs, self.sensors.config.labels.target_point_m)}
-        t0 = time.perf_counter()
         batch = make_batch([sample], self.model.cfg.max_points, device=self.device)
-        plan = self.model.planner_outputs(batch)[0]
-        self._infer_ms = (time.perf_counter() - t0) * 1e3
+        t1 = pc()
+        with torch.inference_mode():
+            raw = self.model(batch)
+        t2 = pc()
+        plan = decode_outputs(raw)[0]
+        t3 = pc()
+        self._infer_ms = (t3 - t1) * 1e3
+        timings = {f"sensor_{k}": v for k, v in frame.timings_ms.items() if k not in ("cameras", "total")}
+        timings.update({"preprocess": (t1 - t0) * 1e3, "inference": (t2 - t1) * 1e3, "decode": (t3 - t2) * 1e3})
+        self._timings = timings
         return plan
 
     def act(self, obs: "Observation") -> Command:
@@ -129,13 +139,18 @@ class NetworkAgent(Agent):
         self._last_plan = plan
         e = obs.ego
         # 3. the controller sees only the plan and the measured ego state
+        t0 = time.perf_counter()
         cmd = self.controller.step(plan, EgoMeasurement(e.x, e.y, e.yaw, e.vx, e.vy, e.omega))
+        self._timings["controller"] = (time.perf_counter() - t0) * 1e3
         if not isinstance(cmd, Command):  # a user's controller (plug-in) with the wrong interface
             raise TypeError(f"{type(self.controller).__name__}.step returned {type(cmd).__name__}, not a Command")
         if not (math.isfinite(cmd.accel) and math.isfinite(cmd.steer)):  # never pass a NaN on
             self._nan_guard += 1
             return Command(-3.0, 0.0)
         return cmd
+
+    def timings_ms(self) -> dict[str, float]:
+        return self._timings
 
     def debug_info(self) -> dict:
         ctrl = self.controller.debug_info()

@@ -16,6 +16,7 @@ ahead, the trajectory skewed towards the nearest vehicle)."""
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -366,6 +367,7 @@ class OracleAgent(Agent):
         self._last_plan: PlannerOutput | None = None
         self._speed = 0.0
         self._nan_guard = 0
+        self._timings: dict[str, float] = {}
 
     def reset(self, route: "PlannedRoute | None" = None, seed: int = 0) -> None:
         self.controller.reset()
@@ -374,17 +376,23 @@ class OracleAgent(Agent):
 
     def act(self, obs: "Observation") -> Command:
         # 1. ground truth -> planner output (ego frame), 2. controller -> command
+        t0 = time.perf_counter()
         plan = self.adapter.plan(obs)
         self._last_plan = plan
         e = obs.ego
         self._speed = e.vx
+        t1 = time.perf_counter()
         cmd = self.controller.step(plan, EgoMeasurement(e.x, e.y, e.yaw, e.vx, e.vy, e.omega))
+        self._timings = {"planner": (t1 - t0) * 1e3, "controller": (time.perf_counter() - t1) * 1e3}
         if not isinstance(cmd, Command):  # a user's controller (plug-in) with the wrong interface
             raise TypeError(f"{type(self.controller).__name__}.step returned {type(cmd).__name__}, not a Command")
         if not (math.isfinite(cmd.accel) and math.isfinite(cmd.steer)):  # never pass a NaN on
             self._nan_guard += 1
             return Command(-3.0, 0.0)
         return cmd
+
+    def timings_ms(self) -> dict[str, float]:
+        return self._timings
 
     def debug_info(self) -> dict:
         """The controller's diagnostics (``ctrl_*``), the MPC solver's

@@ -1,5 +1,8 @@
 """`runner.py bench sim`: how fast the closed loop runs on one fixed route,
-and where a step's wall time goes (SUMO, observation, agent, scoring)."""
+and where a step's wall time goes: SUMO, observation, agent, scoring, and
+inside the agent each sensor (cameras, lidar, BEV), preprocessing, network
+inference, decoding and the controller (``Agent.timings_ms``), plus the
+route's start-up (agent construction, SUMO's start)."""
 
 from __future__ import annotations
 
@@ -31,4 +34,15 @@ def bench_sim(route_id: str = "town01_01", agent: str = "expert", density: float
         "per_step_ms": {k[:-2]: round(1e3 * prof[k] / steps, 4) for k in parts},
         "per_agent_step_ms": {k[:-2]: round(1e3 * prof[k] / max(prof["agent_steps"], 1), 4)
                               for k in ("observation_s", "agent_s")},
+        # inside the agent: its own parts per agent step, and what they leave out
+        "agent_split_ms": _agent_split(prof),
+        "startup_s": {"agent": prof["agent_setup_s"], "world": prof["world_start_s"]},
     }
+
+
+def _agent_split(prof: dict) -> dict:
+    n = max(prof["agent_steps"], 1)
+    parts = {k: round(1e3 * v / n, 4) for k, v in prof.get("agent_parts_s", {}).items()}
+    if parts:
+        parts["other"] = round(1e3 * prof["agent_s"] / n - sum(parts.values()), 4)
+    return parts

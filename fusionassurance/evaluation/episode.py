@@ -373,17 +373,21 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
     numerics.forget_torch()
     agent = make_agent(agent_name, **(agent_kwargs or {}))
     a_cfg = agent_config(agent, agent_kwargs)
+    wall_agent = time.perf_counter()
     ep = Episode(setup, seed, density, gui=gui, max_sim_s=max_sim_s, fcd_path=fcd_path,
                  monitor_config=monitor_config, world_hook=world_hook)
     monitor, world = ep.monitor, ep.world
     extra: list[dict] = []
     debug_reasons: dict[str, int] = {}
     split = {"observation_s": 0.0, "agent_s": 0.0}
+    parts: dict[str, float] = {}  # the agent's own split (``Agent.timings_ms``) [ms], for the profile
     error = None
     pc = time.perf_counter
+    wall_start = None
     try:
         agent.reset(route, seed)
         ep.start()
+        wall_start = pc()
         while not ep.done:
             t0 = pc()
             obs = ep.observe()
@@ -395,6 +399,9 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
             t2 = pc()
             split["observation_s"] += t1 - t0
             split["agent_s"] += t2 - t1
+            if profile is not None:
+                for k, v in agent.timings_ms().items():
+                    parts[k] = parts.get(k, 0.0) + v
             reason = str(info.get("reason", "")).split(":")[0]
             if reason:
                 debug_reasons[reason] = debug_reasons.get(reason, 0) + 1
@@ -461,6 +468,10 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
         profile.update({k: round(v, 4) for k, v in split.items()})
         profile.update({"wall_s": round(wall, 4), "sim_s": round(world.t, 3), "steps": world.step_count,
                         "agent_steps": len(rows),
+                        # start-up: the agent (model load, controller code generation), then SUMO's start
+                        "agent_setup_s": round(wall_agent - wall0, 4),
+                        "world_start_s": round((wall_start or wall_agent) - wall_agent, 4),
+                        "agent_parts_s": {k: round(v / 1e3, 4) for k, v in parts.items()},
                         "real_time_factor": round(world.t / wall, 3) if wall > 0 else math.inf})
     return rec
 

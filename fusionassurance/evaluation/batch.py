@@ -371,8 +371,16 @@ def _line(task: Task, rec: dict, wall_s: float) -> str:
             f"DS {rec.get('driving_score', 0.0):.1f} infractions {n_inf} ({wall_s:.1f} s){why}")
 
 
-def _reporter(tasks: list[Task], progress) -> Progress:
-    return Progress(len(tasks), line=progress)
+def _reporter(tasks: list[Task], progress, workers: int = 1) -> Progress:
+    """The progress display of ``tasks``, its ETA seeded by each task's
+    expected wall time (``cost``); ``.expected`` is the line that says the
+    batch's expected cost."""
+    from . import cost
+
+    costs = cost.estimates(tasks, cost.cached_table()) if tasks else []
+    rep = Progress(len(tasks), line=progress, costs={t.record_path: c for t, c in zip(tasks, costs)}, workers=workers)
+    rep.expected = f"expected: {cost.describe(costs, workers)}" if tasks else ""
+    return rep
 
 
 # ---------------------------------------------------------------- local
@@ -385,9 +393,11 @@ def run_local(tasks: list[Task], workers: int, overwrite: bool = False, route_wa
     ``STOP_SIGNALS``) or KeyboardInterrupt after ending the other workers;
     the routes they were driving get no record."""
     todo = to_run(tasks, overwrite, progress or print, same_kernels)
-    rep = _reporter(todo, progress)
+    rep = _reporter(todo, progress, workers)
     if len(todo) < len(tasks):
         rep.message(f"{len(tasks) - len(todo)} record(s) finished already; running {len(todo)}")
+    if rep.expected:
+        rep.message(rep.expected)
     ctx = mp.get_context("spawn")
     running: list[tuple[Task, mp.Process, float, tuple[int, int] | None]] = []
     queue = list(todo)
@@ -492,9 +502,11 @@ def run_ray(tasks: list[Task], workers: int | None = None, address: str | None =
         local = {"_node_ip_address": "127.0.0.1"} if address is None else {}
         ray.init(address=address, include_dashboard=False, log_to_driver=False, configure_logging=False, **local)
     todo = to_run(tasks, overwrite, progress or print, same_kernels)
-    rep = _reporter(todo, progress)
+    rep = _reporter(todo, progress, workers)
     if len(todo) < len(tasks):
         rep.message(f"{len(tasks) - len(todo)} record(s) finished already; running {len(todo)}")
+    if rep.expected:
+        rep.message(rep.expected)
     limit = workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
     # the kernel caps (numerics.pin) reach a worker before it imports numpy: as its process environment
     remote = ray.remote(num_cpus=1, max_calls=1, max_retries=0,
@@ -644,6 +656,10 @@ def run_batch(tasks: list[Task], out: Path, command: list[str], workers: int | N
     n_seeds = len({t.repetition for t in tasks})
     say(f"evaluating {n_routes} route(s) x {n_seeds} seed(s) with {', '.join(agents)} -> {out}")
     run = dict(overwrite=overwrite, route_wall_s=route_wall_s, same_kernels=same_kernels, progress=progress)
+    from . import cost
+
+    # the longest routes first: the batch then ends on short ones instead of one worker left with a long one
+    tasks, _ = cost.longest_first(tasks, cost.estimates(tasks, cost.cached_table()))
     with audit(out, cfg["command"], cfg["backend"], cfg["workers"]) as end:
         if reuse and not overwrite:
             adopt(tasks, list(reuse), progress=say, same_kernels=same_kernels)

@@ -273,7 +273,9 @@ def run_paper(specs: list, agents: list[str], seeds: int, out: Path, workers: in
     ``drive``: the rows to drive in this call (default: all of ``agents``);
     the tables always show every row of ``agents`` with the runs it has.
     Tasks run seed by seed (every row's first seed before any second one), so
-    a run stopped half way leaves whole seeds to tabulate. ``tables_only``:
+    a run stopped half way leaves whole seeds to tabulate; within a seed the
+    cheapest rows (by ``cost.estimates``) run first. The batch prints its
+    expected cost (runs, worker-hours, wall time) before it starts. ``tables_only``:
     adopt (with ``reuse``) but drive nothing, then write the tables.
     ``backend``: 'local' (``workers`` processes here) or 'ray' (a Ray cluster
     at ``address``, as ``batch.run_ray``; ``workers`` caps the tasks at once,
@@ -281,7 +283,14 @@ def run_paper(specs: list, agents: list[str], seeds: int, out: Path, workers: in
     kernels than this machine's are driven again, not kept (``batch.finished``)."""
     out = Path(out)
     tasks = plan_tasks(specs, agents if drive is None else drive, seeds, None, out, traces=True)
-    tasks.sort(key=lambda t: t.repetition)  # stable: row and route order within a seed
+    # seed by seed; within a seed the cheapest rows first (their expected wall time, ``cost``), so that a run
+    # stopped half way leaves whole seeds of whole rows, and the most rows early; route order within a row
+    from . import cost
+
+    row_cost: dict[str, float] = {}
+    for t, c in zip(tasks, cost.estimates(tasks, cost.cached_table())):
+        row_cost[t.agent] = row_cost.get(t.agent, 0.0) + c
+    tasks.sort(key=lambda t: (t.repetition, row_cost[t.agent]))
     if resume and reuse:
         adopt(tasks, reuse, progress=progress or print, same_kernels=same_kernels)
     if not tables_only and backend == "ray":

@@ -1,6 +1,9 @@
-"""Batch progress: one line per finished route, and on a terminal a live
-status line with the routes running, how long each has run, and the ETA
-(from the batch's throughput so far)."""
+"""Batch progress: one line per finished route (with the ETA), and on a
+terminal a live status line with the routes running, how long each has run,
+and the ETA. With ``costs`` (each task's expected wall seconds,
+``cost.estimates``) the ETA exists from the start and is the expected work
+left, scaled by how the finished routes compared with their estimates;
+without, it is the batch's throughput so far."""
 
 from __future__ import annotations
 
@@ -24,8 +27,16 @@ class Progress:
     BAR = 24
 
     def __init__(self, total: int, line: Callable[[str], None] | None = None, stream: TextIO | None = None,
-                 tty: bool | None = None, min_redraw_s: float = 0.5):
+                 tty: bool | None = None, min_redraw_s: float = 0.5, costs: dict[str, float] | None = None,
+                 workers: int = 1):
         self.total = total
+        self.costs = dict(costs or {})
+        """task key -> expected wall seconds"""
+        self.workers = max(1, int(workers))
+        self.expected = ""
+        """the line saying what the batch is expected to cost (``batch._reporter``)"""
+        self._est_done = 0.0
+        self._wall_done = 0.0
         self.line = line
         self.stream = stream or sys.stdout
         self.tty = (line is None and bool(getattr(self.stream, "isatty", lambda: False)())) if tty is None else tty
@@ -50,9 +61,14 @@ class Progress:
         self._draw(force=True)
 
     def finished(self, key: str, text: str) -> None:
-        self.running.pop(key, None)
+        run = self.running.pop(key, None)
         self.done += 1
-        self.message(f"[{self.done}/{self.total}] {text}")
+        if key in self.costs:
+            self._est_done += self.costs.pop(key)
+            self._wall_done += time.monotonic() - run[1] if run else 0.0
+        eta = self.eta_s()
+        left = f" | ETA {fmt_s(eta)}" if eta is not None and self.done < self.total else ""
+        self.message(f"[{self.done}/{self.total}] {text}{left}")
 
     def tick(self) -> None:
         self._draw()
@@ -62,7 +78,18 @@ class Progress:
             self._clear()
 
     # -------------------------------------------------------------- view
+    def scale(self) -> float:
+        """How long the finished routes took against their estimates (1 before any)."""
+        return self._wall_done / self._est_done if self._est_done > 0 and self._wall_done > 0 else 1.0
+
     def eta_s(self) -> float | None:
+        if self.costs:
+            now, r = time.monotonic(), self.scale()
+            left = 0.0
+            for key, cost in self.costs.items():  # the queued and the running ones
+                ran = now - self.running[key][1] if key in self.running else 0.0
+                left += max(cost * r - ran, 0.05 * cost * r)
+            return left / self.workers
         if not self.done:
             return None
         return (time.monotonic() - self.t0) / self.done * (self.total - self.done)

@@ -80,7 +80,8 @@ def test_crash_and_hang_are_recorded_and_other_routes_kept(tmp_path):
     assert recs["hang"]["status"] == "failed"
     assert recs["hang"]["error"] == "killed after 20 s wall time"
     assert 20.0 <= wall < 90.0
-    assert len(lines) == 3 and any("crash test_crasher seed 4: failed" in l for l in lines)
+    assert lines[0].startswith("expected: 3 run(s), about ")  # the cost estimate comes first
+    assert len(lines) == 4 and any("crash test_crasher seed 4: failed" in l for l in lines)
 
 
 def test_error_record_town_matches_episode_record_town(tmp_path):

@@ -1,5 +1,7 @@
 # Two commands for a fresh machine (only Python 3.11, pip and gcc needed):
-#   make evaluate   set up .venv and run the main job (the fusionassurance agent on the 42 benchmark routes)
+#   make evaluate   set up .venv and run the main job: the fusionassurance agent drives the 42 benchmark routes
+#                   into results/runs/evaluate (not in git; resumes if stopped), then compares with the committed row
+#   make results    print the committed tables (results/network, results/expert, results/oracle) without driving
 #   make expert     the privileged expert on the same routes (the reference row)
 #   make test       set up .venv and run the test suite
 #   make paper      the paper's tables: every row, 3 seeds, resumable (results/paper; many hours on 2 cores)
@@ -8,7 +10,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
 
-.PHONY: setup evaluate expert paper test nets clean
+.PHONY: setup evaluate results expert paper test nets clean
 
 setup: $(STAMP)
 
@@ -18,8 +20,15 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet -e '.[test]'
 	touch $(STAMP)
 
+EVAL_OUT ?= results/runs/evaluate
+
 evaluate: $(STAMP)
-	$(PY) runner.py evaluate --agent fusionassurance --routes all --out results/network --workers 2 --resume --reuse results/paper
+	$(PY) runner.py evaluate --agent fusionassurance --routes all --out $(EVAL_OUT) --workers 2 --resume
+	@echo; echo "your run ($(EVAL_OUT)) beside the committed one (results/network):"; echo
+	@$(PY) runner.py report $(EVAL_OUT) results/network --keep-summaries --out $(EVAL_OUT)/compare | sed -n '3,9p'
+
+results:
+	@for d in results/network results/expert results/oracle; do sed -n '1,12p' $$d/summary.md; echo; done
 
 expert: $(STAMP)
 	$(PY) runner.py evaluate --agent expert --routes all --out results/expert --resume --reuse results/paper

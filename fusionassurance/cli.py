@@ -223,7 +223,7 @@ def cmd_report(args) -> int:
             print(f"html: {page}")
         if not all((d / "records").is_dir() and not (d / "case.json").is_file() for d in dirs):
             return 0
-    md, _ = report(dirs, Path(args.out) if args.out else None)
+    md, _ = report(dirs, Path(args.out) if args.out else None, rewrite=not args.keep_summaries)
     print(md)
     return 0
 
@@ -473,6 +473,8 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
     sp.add_argument("--cases", default=None, help="with --html: corner-case folders to show too (comma-separated)")
     sp.add_argument("--no-replays", action="store_true", help="with --html: no GIF replays")
     sp.add_argument("--replay-frames", type=int, default=40, help="with --html: frames per replay")
+    sp.add_argument("--keep-summaries", action="store_true",
+                    help="compare from the records without writing each folder's summary files again")
     sp.set_defaults(func=cmd_report)
 
     sp = sub.add_parser("audit-fcd", help="contacts and pass-throughs of the ego, from SUMO's FCD output (--fcd)")

@@ -380,6 +380,12 @@ def test_report_compares_runs(batch_dir, tmp_path, cli):
     assert set(data) == {"expert", "cruise"} and set(data["cruise"]["agents"]) == {"expert", "oracle-pid"}
     assert (rep / "ds.svg").read_text().startswith("<svg") and (rep / "ds_per_town.svg").is_file()
     assert cli("report", tmp_path / "nope").returncode == 2
+    # --keep-summaries: the same comparison, and the folders' summary files are not written
+    (other / "summary.md").write_text("kept\n")
+    proc2 = cli("report", out, other, "--out", tmp_path / "rep2", "--keep-summaries")
+    assert proc2.returncode == 0, proc2.stderr
+    assert (other / "summary.md").read_text() == "kept\n"
+    assert json.loads((tmp_path / "rep2" / "report.json").read_text()) == data
 
 
 def test_bench_sim_json(cli):
@@ -394,6 +400,22 @@ def test_bench_sim_json(cli):
     again = json.loads(cli("bench", "sim", "--sim-s", "5", "--density", "0.5", "--json", timeout=120).stdout)
     assert len(res["trace_sha256"]) == 64 and again["trace_sha256"] == res["trace_sha256"]
     assert res["kernels"] == again["kernels"]
+    assert res["agent_split_ms"] == {}  # the expert reports no parts of its own
+    assert set(res["startup_s"]) == {"agent", "world"}
+
+
+def test_bench_sim_splits_the_network_agents_step(cli):
+    proc = cli("bench", "sim", "--agent", "fusionassurance", "--sim-s", "2", "--density", "0.5", "--json", timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    res = json.loads(proc.stdout)
+    split = res["agent_split_ms"]
+    for part in ("sensor_lidar", "sensor_camera_front", "sensor_camera_left", "sensor_camera_right", "sensor_bev",
+                 "preprocess", "inference", "decode", "controller", "other"):
+        assert part in split, part
+    assert all(v >= 0 for k, v in split.items() if k != "other")
+    # the parts and what they leave out add up to the agent's time per agent step
+    assert sum(split.values()) == pytest.approx(res["per_agent_step_ms"]["agent"], abs=0.01)
+    assert split["inference"] > 0 and split["controller"] > 0
 
 
 def test_paper_reuse_of_a_folder_without_records_is_one_error(cli, tmp_path):

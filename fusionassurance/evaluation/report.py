@@ -8,7 +8,8 @@ import json
 from pathlib import Path
 
 from .scoring import INFRACTION_TYPES
-from .summary import SCORE_HEADER, build_summary, markdown_table, score_rows, write_summary
+from .records import read_records
+from .summary import SCORE_HEADER, _json, build_summary, markdown_table, score_rows, write_summary
 
 
 def _labels(dirs: list[Path]) -> list[str]:
@@ -19,8 +20,9 @@ def _labels(dirs: list[Path]) -> list[str]:
     return [f"{d.parent.name}/{d.name}" for d in dirs]
 
 
-def compare(dirs: list[Path]) -> dict:
-    """label -> summary of that directory (summaries rebuilt from records)."""
+def compare(dirs: list[Path], rewrite: bool = True) -> dict:
+    """label -> summary of that directory, built from its records; with
+    ``rewrite`` each directory's summary files are written again too."""
     dirs = [Path(d) for d in dirs]
     out = {}
     for d, label in zip(dirs, _labels(dirs)):
@@ -28,8 +30,11 @@ def compare(dirs: list[Path]) -> dict:
             from ..errors import ConfigError
 
             raise ConfigError(d, None, "not a batch directory (no records/ folder)")
-        write_summary(d)
-        out[label] = json.loads((d / "summary.json").read_text())
+        if rewrite:
+            write_summary(d)
+            out[label] = json.loads((d / "summary.json").read_text())
+        else:  # the same summary, as summary.json would hold it, and the folder left as it is
+            out[label] = json.loads(json.dumps(build_summary(read_records(d)), sort_keys=True, default=_json))
     return out
 
 
@@ -56,12 +61,13 @@ def comparison_markdown(summaries: dict[str, dict]) -> str:
     return md
 
 
-def report(dirs: list[Path], out: Path | None = None) -> tuple[str, dict]:
-    """Rebuild the summaries; write report.md / report.json / ds.svg to out
-    (default: the directory itself when there is one). Returns (markdown, data)."""
+def report(dirs: list[Path], out: Path | None = None, rewrite: bool = True) -> tuple[str, dict]:
+    """Rebuild the summaries (``rewrite``: also in each folder); write
+    report.md / report.json / ds.svg to out (default: the directory itself
+    when there is one). Returns (markdown, data)."""
     from ..viz.figures import ds_bars, town_bars
 
-    summaries = compare(dirs)
+    summaries = compare(dirs, rewrite)
     md = comparison_markdown(summaries)
     dest = Path(out) if out else (Path(dirs[0]) if len(dirs) == 1 else None)
     if dest is not None:

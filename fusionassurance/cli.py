@@ -131,7 +131,8 @@ def cmd_bench(args) -> int:
     elif args.what == "sim":
         from .evaluation.bench import bench_sim
 
-        result = bench_sim(args.route, args.agent, args.density, args.sim_s, scenarios=args.scenarios)
+        result = bench_sim(args.route, args.agent, args.density, args.sim_s, scenarios=args.scenarios,
+                           agent_kwargs={"runtime": args.runtime} if args.runtime else None)
     elif args.what == "mpc":
         from .control.bench import run_mpc_benchmark
 
@@ -375,6 +376,8 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
     sp.add_argument("--agent", default="expert", help="sim: the agent")
     sp.add_argument("--density", type=float, default=1.0, help="sim: traffic density")
     sp.add_argument("--sim-s", type=float, default=60.0, help="sim: simulated seconds")
+    sp.add_argument("--runtime", choices=("onnx", "torch"), default=None,
+                    help="sim, a network agent: run the network on ONNX Runtime (its default) or torch")
     sp.add_argument("--scenarios", default=str(ROUTES_DIR), help="sim: folder of route files")
     sp.set_defaults(func=cmd_bench)
 

@@ -90,8 +90,27 @@ def note_torch() -> None:
 
 
 def forget_torch() -> None:
-    """Before an episode makes its agent."""
+    """Before an episode makes its agent (forgets ONNX Runtime too)."""
     _TORCH_USED.clear()
+    _ONNX_USED.clear()
+
+
+_ONNX_USED: list[bool] = []
+
+
+def note_onnx() -> None:
+    """An agent that runs the network on ONNX Runtime says so: its record then
+    signs the instruction set ONNX Runtime's kernels (MLAS) dispatch on, which
+    no environment variable caps."""
+    _ONNX_USED[:] = [True]
+
+
+def onnx_isa() -> str:
+    """The widest instruction set MLAS picks its float kernels by on this CPU."""
+    flags = _cpu_flags()
+    if {"avx512f", "avx512bw", "avx512dq", "avx512vl"} <= flags:
+        return "avx512"
+    return "avx2" if {"avx2", "fma"} <= flags else "sse"
 
 
 def torch_used() -> bool:
@@ -138,9 +157,15 @@ def fingerprint(torch: bool | None = None) -> dict:
     avx512 = "avx512f" in _cpu_flags()
     branch = mkl_branch(env.get("MKL_CBWR"), _cpu_vendor(), avx512)
     decides = {"env": env, "numpy_simd": simd, "machine": platform.machine()}
-    sig = _sign({**decides, "mkl_branch": branch} if torch else decides)
-    return {"signature": sig, **decides, "cpu": _cpu_model(), "vendor": _cpu_vendor(), "avx512": avx512,
-            "torch": torch, "mkl_branch": branch}
+    signed = {**decides, "mkl_branch": branch} if torch else dict(decides)
+    onnx = {}
+    if _ONNX_USED:  # (absent without ONNX Runtime: the signatures of earlier records stay as they were)
+        import onnxruntime
+
+        onnx = {"onnxruntime": onnxruntime.__version__, "onnx_isa": onnx_isa()}
+        signed.update(onnx)
+    return {"signature": _sign(signed), **decides, "cpu": _cpu_model(), "vendor": _cpu_vendor(), "avx512": avx512,
+            "torch": torch, "mkl_branch": branch, **onnx}
 
 
 def signature(torch: bool | None = None) -> str:
@@ -187,4 +212,12 @@ def mkl_branch_of(rec: dict) -> str | None:
 
 def same_kernels(rec: dict) -> bool:
     """The record was made under the kernels this process would run its agent on."""
+    n = rec.get("numerics")
+    if isinstance(n, dict) and "onnxruntime" in n:  # ONNX Runtime's record: sign as its agent would here
+        saved = list(_ONNX_USED)
+        _ONNX_USED[:] = [True]
+        try:
+            return signature_of(rec) == signature(record_used_torch(rec))
+        finally:
+            _ONNX_USED[:] = saved
     return signature_of(rec) == signature(record_used_torch(rec))

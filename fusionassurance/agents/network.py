@@ -22,6 +22,7 @@ import numpy as np
 import torch
 
 from .. import numerics
+from ..errors import ConfigError
 from ..control.base import EgoMeasurement
 from ..control.command import Command
 from ..control.factory import make_controller
@@ -37,6 +38,9 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..world.observation import Observation
     from ..world.route import PlannedRoute
 
+
+RUNTIMES = ("onnx", "torch")
+"""how the network runs: ONNX Runtime (the default) or torch"""
 
 DEFAULT_CHECKPOINTS = {"pointpillars": CHECKPOINTS_DIR / "planner_pointpillars.pt",
                        "histogram": CHECKPOINTS_DIR / "planner_histogram.pt"}
@@ -69,15 +73,18 @@ class NetworkAgent(Agent):
 
     ``checkpoint``: a file written by ``model.train`` (``CheckpointError``
     naming it when unusable); ``controller``: a preset name of
-    ``control/presets`` or a TOML path; ``threads``: torch CPU threads for
-    inference; ``device``: 'cpu' or 'cuda'."""
+    ``control/presets`` or a TOML path; ``threads``: CPU threads for
+    inference; ``device``: 'cpu' or 'cuda'; ``runtime``: 'onnx' (the default
+    on the CPU: the network after the lidar's point stage on ONNX Runtime,
+    ``model.runtime``, outputs within ``runtime.TOLERANCE`` of torch's) or
+    'torch' (the model as trained, the records made before ONNX Runtime)."""
 
     name = "network"
     default_controller = "mpc_pf"
     lidar_encoder = "pointpillars"
 
     def __init__(self, checkpoint: str | Path | None = None, controller: str | Path | None = None, threads: int = 1,
-                 device: str = "cpu", vehicle: VehicleParams | None = None):
+                 device: str = "cpu", vehicle: VehicleParams | None = None, runtime: str = "onnx"):
         if device == "cpu" and threads > 0:
             torch.set_num_threads(int(threads))
         self.device = torch.device(device)
@@ -89,6 +96,17 @@ class NetworkAgent(Agent):
         self.controller_preset = str(controller or self.default_controller)
         self.vehicle = vehicle or VehicleParams()
         self.controller = make_controller(controller or self.default_controller, self.vehicle)
+        if runtime not in RUNTIMES:
+            raise ConfigError("runtime", None, f"unknown runtime {runtime!r}; one of {', '.join(RUNTIMES)}")
+        if runtime == "onnx" and self.device.type != "cpu":
+            runtime = "torch"  # ONNX Runtime's CPU build only: a GPU runs torch
+        self.runtime = runtime
+        self.onnx = None
+        if runtime == "onnx":
+            from ..model.runtime import OnnxPlanner
+
+            self.onnx = OnnxPlanner(self.model, self.checkpoint_sha256, threads=max(1, int(threads)))
+            numerics.note_onnx()
         self.sensors = SensorSuite(seed=0)
         self._last_plan: PlannerOutput | None = None
         self._infer_ms = 0.0
@@ -100,9 +118,14 @@ class NetworkAgent(Agent):
         checkpoint (path and content hash), the model and the controller."""
         from ..evaluation.episode import _config_of
 
-        return {"checkpoint": self.checkpoint, "checkpoint_sha256": self.checkpoint_sha256,
-                "checkpoint_epoch": self.meta.get("epoch"), "model_config": self.meta.get("model_config"),
-                "controller_preset": self.controller_preset, "controller": _config_of(self.controller)}
+        cfg = {"checkpoint": self.checkpoint, "checkpoint_sha256": self.checkpoint_sha256,
+               "checkpoint_epoch": self.meta.get("epoch"), "model_config": self.meta.get("model_config"),
+               "controller_preset": self.controller_preset, "controller": _config_of(self.controller)}
+        if self.runtime != "torch":  # (absent: torch, as every record before ONNX Runtime)
+            from ..model.runtime import runtime_signature
+
+            cfg["runtime"] = runtime_signature()
+        return cfg
 
     def reset(self, route: "PlannedRoute | None" = None, seed: int = 0) -> None:
         self.controller.reset()
@@ -123,8 +146,11 @@ class NetworkAgent(Agent):
                   "speed_mps": obs.ego.vx, "target_point_m": target_point(obs, self.sensors.config.labels.target_point_m)}
         batch = make_batch([sample], self.model.cfg.max_points, device=self.device)
         t1 = pc()
-        with torch.inference_mode():
-            raw = self.model(batch)
+        if self.onnx is not None:
+            raw = {k: torch.from_numpy(v) for k, v in self.onnx.raw(batch).items()}
+        else:
+            with torch.inference_mode():
+                raw = self.model(batch)
         t2 = pc()
         plan = decode_outputs(raw)[0]
         t3 = pc()

@@ -14,17 +14,18 @@ from .episode import run_episode, setup_route
 
 
 def bench_sim(route_id: str = "town01_01", agent: str = "expert", density: float = 1.0, sim_s: float = 60.0,
-              seed: int | None = None, scenarios: str | Path = ROUTES_DIR) -> dict:
+              seed: int | None = None, scenarios: str | Path = ROUTES_DIR, agent_kwargs: dict | None = None) -> dict:
     spec = select_routes(load_routes(scenarios), route_id)[0]
     setup = setup_route(spec)
     prof: dict = {}
-    rec = run_episode(setup, agent, spec.seed if seed is None else seed, density, max_sim_s=sim_s, profile=prof)
+    rec = run_episode(setup, agent, spec.seed if seed is None else seed, density, max_sim_s=sim_s, profile=prof,
+                      agent_kwargs=agent_kwargs)
     parts = ("sumo_s", "observation_s", "agent_s", "scoring_s")
     wall = prof["wall_s"]
     loop = sum(prof[k] for k in parts)
     steps = max(prof["steps"], 1)
     return {
-        "route": spec.id, "agent": agent, "density": density, "seed": rec["seed"], "status": rec["status"],
+        "route": spec.id, "agent": agent, "agent_kwargs": agent_kwargs or {}, "density": density, "seed": rec["seed"], "status": rec["status"],
         "sim_s": prof["sim_s"], "wall_s": wall, "real_time_factor": prof["real_time_factor"],
         "steps": prof["steps"], "agent_steps": prof["agent_steps"],
         # the drive itself (same seed, same hash): to compare kernels or settings, not to time them

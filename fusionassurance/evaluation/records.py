@@ -45,7 +45,7 @@ def read_records(directory: Path) -> list[dict]:
 
 _VERSIONS: dict | None = None
 _PACKAGES = ("fusionassurance-sumo", "eclipse-sumo", "libsumo", "numpy", "scipy", "pandas", "pyarrow", "torch",
-             "casadi", "osqp", "ray")
+             "casadi", "osqp", "ray", "onnxruntime")
 
 
 def software_versions() -> dict:

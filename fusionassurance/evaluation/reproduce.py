@@ -73,6 +73,9 @@ def tasks_for(chosen: list[tuple[Path, dict]], out: Path, scenarios: Path = ROUT
         if spec is None:
             raise ConfigError(p, "route_id", f"no route '{rec['route_id']}' under {scenarios}")
         kwargs = (rec.get("agent_config") or {}).get("kwargs") or None
+        cfg = (rec.get("agent_config") or {}).get("config") or {}
+        if "checkpoint_sha256" in cfg and "runtime" not in cfg and "plugin" not in (kwargs or {}):
+            kwargs = {**(kwargs or {}), "runtime": "torch"}  # a network record from before ONNX Runtime
         name = record_name(spec.id, rec["agent"], int(rec["seed"]))
         tasks.append(Task(spec, rec["agent"], int(rec["seed"]), int(rec.get("repetition") or 0),
                           float(rec["density"]), str(out / "records" / name),

@@ -172,8 +172,16 @@ class PointPillars(nn.Module):
         img = img.scatter_reduce(0, flat[:, None].expand(-1, self.channels), h, "amax", include_self=False)
         return img.view(n, g.rows, g.cols, self.channels).permute(0, 3, 1, 2)
 
+    def points_to_image(self, points: torch.Tensor, batch: torch.Tensor, n: int) -> torch.Tensor:
+        """The point stage: (B, C, rows, cols) pseudo-image."""
+        return self.pseudo_image(points, batch, n)
+
+    def encode(self, image: torch.Tensor) -> torch.Tensor:
+        """The dense stage: pseudo-image -> (B, d_model, l_y, l_x / 2)."""
+        return self.proj(self.cnn(image))
+
     def forward(self, points: torch.Tensor, batch: torch.Tensor, n: int) -> torch.Tensor:
-        return self.proj(self.cnn(self.pseudo_image(points, batch, n)))
+        return self.encode(self.points_to_image(points, batch, n))
 
 
 class HistogramLidar(nn.Module):
@@ -197,8 +205,16 @@ class HistogramLidar(nn.Module):
         h = torch.bincount(idx, minlength=n * 2 * g.rows * g.cols).to(points.dtype)
         return (h.clamp(max=self.max_count) / self.max_count).view(n, 2, g.rows, g.cols)
 
+    def points_to_image(self, points: torch.Tensor, batch: torch.Tensor, n: int) -> torch.Tensor:
+        """The point stage: (B, 2, rows, cols) histogram."""
+        return self.histogram(points, batch, n)
+
+    def encode(self, image: torch.Tensor) -> torch.Tensor:
+        """The dense stage: histogram -> (B, d_model, l_y, l_x / 2)."""
+        return self.proj(self.cnn(image))
+
     def forward(self, points: torch.Tensor, batch: torch.Tensor, n: int) -> torch.Tensor:
-        return self.proj(self.cnn(self.histogram(points, batch, n)))
+        return self.encode(self.points_to_image(points, batch, n))
 
 
 # ------------------------------------------------------------------ transformer
@@ -370,7 +386,14 @@ class PlannerNet(nn.Module):
         return t + self._pos(h, w, t)[None] + self.type_embed.weight[type_id]
 
     def forward(self, batch: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
-        cams = batch["cameras"]
+        n = batch["cameras"].shape[0]
+        image = self.lidar.points_to_image(batch["points"].float(), batch["points_batch"], n)
+        return self.dense(batch["cameras"], image, batch["speed"], batch["target_point"])
+
+    def dense(self, cams: torch.Tensor, lidar_image: torch.Tensor, speed: torch.Tensor,
+              target_point: torch.Tensor) -> dict[str, torch.Tensor]:
+        """Everything after the lidar's point stage (``lidar.points_to_image``):
+        the part with fixed input shapes, which ``model.runtime`` exports to ONNX."""
         n, k = cams.shape[:2]
         x = cams.permute(0, 1, 4, 2, 3).float() / 255.0 - 0.5  # (n, k, 3, H, W)
         down = self.cfg.side_camera_downsample
@@ -386,9 +409,9 @@ class PlannerNet(nn.Module):
             f = self.camera(x.reshape(n * k, *x.shape[2:]))
             f = f.view(n, k, *f.shape[1:])
             cam_f = [f[:, i] for i in range(k)]
-        lidar_f = self.lidar(batch["points"].float(), batch["points_batch"], n)
-        speed = batch["speed"].float() if self.cfg.speed_input else torch.zeros_like(batch["speed"].float())
-        ego_in = torch.cat([speed[:, None] / 10.0, batch["target_point"].float() / 20.0], 1)
+        lidar_f = self.lidar.encode(lidar_image)
+        speed = speed.float() if self.cfg.speed_input else torch.zeros_like(speed.float())
+        ego_in = torch.cat([speed[:, None] / 10.0, target_point.float() / 20.0], 1)
         tokens = [self._tokens(cam_f[i], i) for i in range(k)]
         tokens.append(self._tokens(lidar_f, self.LIDAR_TYPE))
         tokens.append((self.ego(ego_in) + self.type_embed.weight[self.EGO_TYPE])[:, None])
@@ -405,10 +428,10 @@ class PlannerNet(nn.Module):
         bev_raw = (self.bev_head(bev).view(n, self.bev_rows, self.bev_cols, blk, blk, BEV_RAW)
                    .permute(0, 1, 3, 2, 4, 5).reshape(n, BEV_CELLS_X, BEV_CELLS_Y, BEV_RAW))
         tl = self.traffic_head(traffic)
-        extra = {} if self.path is None else {"path": self.path(wq, batch["target_point"].float())}
+        extra = {} if self.path is None else {"path": self.path(wq, target_point.float())}
         return {
             **extra,
-            "waypoints": self.waypoints(wq, batch["target_point"].float(), speed),
+            "waypoints": self.waypoints(wq, target_point.float(), speed),
             "bev_logit": bev_raw[..., RawBev.LOGIT],
             "bev_reg": bev_regression(bev_raw),
             "red_light_logit": tl[:, 0],

@@ -409,13 +409,14 @@ def test_bench_sim_splits_the_network_agents_step(cli):
     assert proc.returncode == 0, proc.stderr
     res = json.loads(proc.stdout)
     split = res["agent_split_ms"]
-    for part in ("sensor_lidar", "sensor_camera_front", "sensor_camera_left", "sensor_camera_right", "sensor_bev",
+    for part in ("sensor_lidar", "sensor_camera_front", "sensor_camera_left", "sensor_camera_right",
                  "preprocess", "inference", "decode", "controller", "other"):
         assert part in split, part
     assert all(v >= 0 for k, v in split.items() if k != "other")
     # the parts and what they leave out add up to the agent's time per agent step
     assert sum(split.values()) == pytest.approx(res["per_agent_step_ms"]["agent"], abs=0.01)
     assert split["inference"] > 0 and split["controller"] > 0
+    assert "sensor_bev" not in split  # the network reads no BEV raster: none is drawn
 
 
 def test_paper_reuse_of_a_folder_without_records_is_one_error(cli, tmp_path):

@@ -139,7 +139,7 @@ class NetworkAgent(Agent):
         from ..model.network import decode_outputs, make_batch
 
         pc = time.perf_counter
-        frame = self.sensors.render(obs)
+        frame = self.sensors.render(obs, bev=False)  # the network reads cameras and lidar, not the BEV raster
         t0 = pc()
         # the same crop (and float16 rounding) as the training frames, so the point density matches
         sample = {"cameras": np.stack([frame.cameras[k] for k in CAMERA_ORDER]), "lidar": crop_lidar(frame.lidar),
@@ -155,7 +155,7 @@ class NetworkAgent(Agent):
         plan = decode_outputs(raw)[0]
         t3 = pc()
         self._infer_ms = (t3 - t1) * 1e3
-        timings = {f"sensor_{k}": v for k, v in frame.timings_ms.items() if k not in ("cameras", "total")}
+        timings = {f"sensor_{k}": v for k, v in frame.timings_ms.items() if k not in ("cameras", "total", "bev")}
         timings.update({"preprocess": (t1 - t0) * 1e3, "inference": (t2 - t1) * 1e3, "decode": (t3 - t2) * 1e3})
         self._timings = timings
         return plan

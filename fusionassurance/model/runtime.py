@@ -16,7 +16,7 @@ Outputs match the torch model within ``TOLERANCE`` (float32 rounding of other
 kernels; ``tests/model/test_runtime.py`` checks it on the shipped checkpoints).
 The export is cached on disk, keyed by the checkpoint's content, the export
 code's revision and the torch and onnxruntime versions
-(``FUSIONASSURANCE_CACHE``, default ``~/.cache/fusionassurance``), and made once
+(``cache_dir()``: ``~/.cache/fusionassurance/onnx`` by default), and made once
 under a file lock when several workers start together."""
 
 from __future__ import annotations
@@ -44,7 +44,12 @@ def runtime_signature() -> str:
 
 
 def cache_dir() -> Path:
-    return Path(os.environ.get("FUSIONASSURANCE_CACHE") or Path.home() / ".cache" / "fusionassurance")
+    """``$FUSIONASSURANCE_CACHE``, else ``$XDG_CACHE_HOME`` or ``~/.cache``, then ``fusionassurance``
+    (the exports go to its ``onnx`` folder; the controller's compiled code beside, ``control.codegen``)."""
+    root = os.environ.get("FUSIONASSURANCE_CACHE")
+    if root:
+        return Path(root)
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "fusionassurance"
 
 
 def _versions() -> str:

@@ -36,7 +36,7 @@ class SensorFrame:
     """(N, 4) float32 x, y, z, intensity; ego frame (centre of mass, x forward,
     y left), z up from the road [m]"""
     bev: np.ndarray
-    """(BEV_LAYERS, rows, cols) uint8 0/1, layers ``bev.BevLayer``, forward up"""
+    """(BEV_LAYERS, rows, cols) uint8 0/1, layers ``bev.BevLayer``, forward up ((0, 0, 0) when not rendered)"""
     weather: str = "clear"
     daylight: str = "noon"
     timings_ms: dict[str, float] = field(default_factory=dict)
@@ -137,12 +137,15 @@ class SensorSuite:
     # ----------------------------------------------------------- render
     def render(self, obs: "Observation", weather: str | WeatherPreset | None = None,
                daylight: str | DaylightPreset | None = None, rng: np.random.Generator | int | None = None,
-               tls_states: Mapping[str, str] | None = None, scene: StaticScene | None = None) -> SensorFrame:
+               tls_states: Mapping[str, str] | None = None, scene: StaticScene | None = None,
+               bev: bool = True) -> SensorFrame:
         """All sensors for one frame. ``weather`` / ``daylight``: preset names
         or objects (default: the route's, else clear / noon); ``tls_states``:
         optional full signal states (tls id -> SUMO state string) so heads off
         the route show their colour too; ``scene``: a static scene to use
-        instead of the network's cached one (tests, custom worlds)."""
+        instead of the network's cached one (tests, custom worlds); ``bev``:
+        False skips the BEV raster (the network agents do not read it; it
+        draws no noise, so the other sensors' frames are the same)."""
         cfg = self.config
         spec = getattr(getattr(obs, "route", None), "spec", None)
         w = weather_preset(weather if weather is not None else getattr(spec, "weather", None))
@@ -177,10 +180,10 @@ class SensorSuite:
             images[cam.cfg.name] = cam.render(scene, e, batches[key], heads, w, d, rng)
             clock.lap(f"camera_{cam.cfg.name}")
         clock.total("cameras", "camera_")
-        bev = self.bev.render(scene, obs, actors, cls, heads)
+        raster = self.bev.render(scene, obs, actors, cls, heads) if bev else np.zeros((0, 0, 0), np.uint8)
         clock.lap("bev")
         clock.total("total", "")
-        frame = SensorFrame(float(obs.t), images, points, bev, w.name, d.name, clock.wall, clock.cpu)
+        frame = SensorFrame(float(obs.t), images, points, raster, w.name, d.name, clock.wall, clock.cpu)
         return frame
 
 

@@ -131,7 +131,8 @@ def cmd_bench(args) -> int:
     elif args.what == "sim":
         from .evaluation.bench import bench_sim
 
-        result = bench_sim(args.route, args.agent, args.density, args.sim_s, scenarios=args.scenarios)
+        result = bench_sim(args.route, args.agent, args.density, args.sim_s, scenarios=args.scenarios,
+                           agent_kwargs={"runtime": args.runtime} if args.runtime else None)
     elif args.what == "mpc":
         from .control.bench import run_mpc_benchmark
 
@@ -223,7 +224,7 @@ def cmd_report(args) -> int:
             print(f"html: {page}")
         if not all((d / "records").is_dir() and not (d / "case.json").is_file() for d in dirs):
             return 0
-    md, _ = report(dirs, Path(args.out) if args.out else None)
+    md, _ = report(dirs, Path(args.out) if args.out else None, rewrite=not args.keep_summaries)
     print(md)
     return 0
 
@@ -384,6 +385,8 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
     sp.add_argument("--agent", default="expert", help="sim: the agent")
     sp.add_argument("--density", type=float, default=1.0, help="sim: traffic density")
     sp.add_argument("--sim-s", type=float, default=60.0, help="sim: simulated seconds")
+    sp.add_argument("--runtime", choices=("onnx", "torch"), default=None,
+                    help="sim, a network agent: run the network on ONNX Runtime (its default) or torch")
     sp.add_argument("--scenarios", default=str(ROUTES_DIR), help="sim: folder of route files")
     sp.set_defaults(func=cmd_bench)
 
@@ -482,6 +485,8 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
     sp.add_argument("--cases", default=None, help="with --html: corner-case folders to show too (comma-separated)")
     sp.add_argument("--no-replays", action="store_true", help="with --html: no GIF replays")
     sp.add_argument("--replay-frames", type=int, default=40, help="with --html: frames per replay")
+    sp.add_argument("--keep-summaries", action="store_true",
+                    help="compare from the records without writing each folder's summary files again")
     sp.set_defaults(func=cmd_report)
 
     sp = sub.add_parser("analyse", help="analyses of a batch folder: speed, standstill, lateral, failures, kernels",

@@ -22,6 +22,7 @@ import numpy as np
 import torch
 
 from .. import numerics
+from ..errors import ConfigError
 from ..control.base import EgoMeasurement
 from ..control.command import Command
 from ..control.factory import make_controller
@@ -37,6 +38,9 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..world.observation import Observation
     from ..world.route import PlannedRoute
 
+
+RUNTIMES = ("onnx", "torch")
+"""how the network runs: ONNX Runtime (the default) or torch"""
 
 DEFAULT_CHECKPOINTS = {"pointpillars": CHECKPOINTS_DIR / "planner_pointpillars.pt",
                        "histogram": CHECKPOINTS_DIR / "planner_histogram.pt"}
@@ -69,15 +73,18 @@ class NetworkAgent(Agent):
 
     ``checkpoint``: a file written by ``model.train`` (``CheckpointError``
     naming it when unusable); ``controller``: a preset name of
-    ``control/presets`` or a TOML path; ``threads``: torch CPU threads for
-    inference; ``device``: 'cpu' or 'cuda'."""
+    ``control/presets`` or a TOML path; ``threads``: CPU threads for
+    inference; ``device``: 'cpu' or 'cuda'; ``runtime``: 'onnx' (the default
+    on the CPU: the network after the lidar's point stage on ONNX Runtime,
+    ``model.runtime``, outputs within ``runtime.TOLERANCE`` of torch's) or
+    'torch' (the model as trained, the records made before ONNX Runtime)."""
 
     name = "network"
     default_controller = "mpc_pf"
     lidar_encoder = "pointpillars"
 
     def __init__(self, checkpoint: str | Path | None = None, controller: str | Path | None = None, threads: int = 1,
-                 device: str = "cpu", vehicle: VehicleParams | None = None):
+                 device: str = "cpu", vehicle: VehicleParams | None = None, runtime: str = "onnx"):
         if device == "cpu" and threads > 0:
             torch.set_num_threads(int(threads))
         self.device = torch.device(device)
@@ -89,19 +96,36 @@ class NetworkAgent(Agent):
         self.controller_preset = str(controller or self.default_controller)
         self.vehicle = vehicle or VehicleParams()
         self.controller = make_controller(controller or self.default_controller, self.vehicle)
+        if runtime not in RUNTIMES:
+            raise ConfigError("runtime", None, f"unknown runtime {runtime!r}; one of {', '.join(RUNTIMES)}")
+        if runtime == "onnx" and self.device.type != "cpu":
+            runtime = "torch"  # ONNX Runtime's CPU build only: a GPU runs torch
+        self.runtime = runtime
+        self.onnx = None
+        if runtime == "onnx":
+            from ..model.runtime import OnnxPlanner
+
+            self.onnx = OnnxPlanner(self.model, self.checkpoint_sha256, threads=max(1, int(threads)))
+            numerics.note_onnx()
         self.sensors = SensorSuite(seed=0)
         self._last_plan: PlannerOutput | None = None
         self._infer_ms = 0.0
         self._nan_guard = 0
+        self._timings: dict[str, float] = {}
 
     def config(self) -> dict:
         """What defines this agent (its record's agent_config_hash): the
         checkpoint (path and content hash), the model and the controller."""
         from ..evaluation.episode import _config_of
 
-        return {"checkpoint": self.checkpoint, "checkpoint_sha256": self.checkpoint_sha256,
-                "checkpoint_epoch": self.meta.get("epoch"), "model_config": self.meta.get("model_config"),
-                "controller_preset": self.controller_preset, "controller": _config_of(self.controller)}
+        cfg = {"checkpoint": self.checkpoint, "checkpoint_sha256": self.checkpoint_sha256,
+               "checkpoint_epoch": self.meta.get("epoch"), "model_config": self.meta.get("model_config"),
+               "controller_preset": self.controller_preset, "controller": _config_of(self.controller)}
+        if self.runtime != "torch":  # (absent: torch, as every record before ONNX Runtime)
+            from ..model.runtime import runtime_signature
+
+            cfg["runtime"] = runtime_signature()
+        return cfg
 
     def reset(self, route: "PlannedRoute | None" = None, seed: int = 0) -> None:
         self.controller.reset()
@@ -112,16 +136,28 @@ class NetworkAgent(Agent):
     def perceive(self, obs: "Observation") -> PlannerOutput:
         """1. render the sensors, 2. run the network -> PlannerOutput (ego frame)."""
         from ..model.collect import crop_lidar
-        from ..model.network import make_batch
+        from ..model.network import decode_outputs, make_batch
 
-        frame = self.sensors.render(obs)
+        pc = time.perf_counter
+        frame = self.sensors.render(obs, bev=False)  # the network reads cameras and lidar, not the BEV raster
+        t0 = pc()
         # the same crop (and float16 rounding) as the training frames, so the point density matches
         sample = {"cameras": np.stack([frame.cameras[k] for k in CAMERA_ORDER]), "lidar": crop_lidar(frame.lidar),
                   "speed_mps": obs.ego.vx, "target_point_m": target_point(obs, self.sensors.config.labels.target_point_m)}
-        t0 = time.perf_counter()
         batch = make_batch([sample], self.model.cfg.max_points, device=self.device)
-        plan = self.model.planner_outputs(batch)[0]
-        self._infer_ms = (time.perf_counter() - t0) * 1e3
+        t1 = pc()
+        if self.onnx is not None:
+            raw = {k: torch.from_numpy(v) for k, v in self.onnx.raw(batch).items()}
+        else:
+            with torch.inference_mode():
+                raw = self.model(batch)
+        t2 = pc()
+        plan = decode_outputs(raw)[0]
+        t3 = pc()
+        self._infer_ms = (t3 - t1) * 1e3
+        timings = {f"sensor_{k}": v for k, v in frame.timings_ms.items() if k not in ("cameras", "total", "bev")}
+        timings.update({"preprocess": (t1 - t0) * 1e3, "inference": (t2 - t1) * 1e3, "decode": (t3 - t2) * 1e3})
+        self._timings = timings
         return plan
 
     def act(self, obs: "Observation") -> Command:
@@ -129,13 +165,18 @@ class NetworkAgent(Agent):
         self._last_plan = plan
         e = obs.ego
         # 3. the controller sees only the plan and the measured ego state
+        t0 = time.perf_counter()
         cmd = self.controller.step(plan, EgoMeasurement(e.x, e.y, e.yaw, e.vx, e.vy, e.omega))
+        self._timings["controller"] = (time.perf_counter() - t0) * 1e3
         if not isinstance(cmd, Command):  # a user's controller (plug-in) with the wrong interface
             raise TypeError(f"{type(self.controller).__name__}.step returned {type(cmd).__name__}, not a Command")
         if not (math.isfinite(cmd.accel) and math.isfinite(cmd.steer)):  # never pass a NaN on
             self._nan_guard += 1
             return Command(-3.0, 0.0)
         return cmd
+
+    def timings_ms(self) -> dict[str, float]:
+        return self._timings
 
     def debug_info(self) -> dict:
         ctrl = self.controller.debug_info()

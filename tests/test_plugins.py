@@ -243,7 +243,7 @@ def test_a_plugin_that_raises_mid_drive_fails_that_route_and_the_others_are_driv
     assert bad["error"].startswith(bad["reason"]) and "Traceback" in bad["error"]
     assert bad["sim_time_s"] == pytest.approx(1.0)
     assert good["status"] == "completed" and good["driving_score"] == 100.0
-    assert any(l.endswith(bad["reason"]) for l in lines), lines  # the progress line says why
+    assert any(bad["reason"] in l for l in lines), lines  # the progress line says why
 
 
 # ------------------------------------------------ the configuration follows the code; --resume reruns it

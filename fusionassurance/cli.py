@@ -277,6 +277,12 @@ def cmd_paper(args) -> int:
     for method, why in rows["missing"].items():
         print(f"row missing: {method}: {why}")
     out = Path(args.out) if args.out else RESULTS_DIR / "paper"
+    if args.estimate:  # what the whole run costs, per row, from the records' wall times; nothing is driven
+        from .evaluation import cost
+
+        tasks = batch.plan_tasks(specs, drive, args.seeds, None, out)
+        print(cost.format_row_costs(cost.row_costs(tasks), args.workers))
+        return 0
     if not args.tables_only:
         batch.validate(specs, drive)
         print(f"paper: {len(specs)} route(s) x {args.seeds} seed(s) x {len(drive)} rows ({', '.join(drive)}) -> {out}",
@@ -438,6 +444,9 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
                     help="when resuming (and with --reuse): keep only records made under this machine's numerical kernels "
                          "(numerics fingerprint); by default a record of any known kernels is kept, one of unknown "
                          "kernels (before fingerprints) is driven again")
+    sp.add_argument("--estimate", action="store_true",
+                    help="print what the run costs per row (runs, expected worker-hours, from the records' wall times) "
+                         "and drive nothing")
     sp.add_argument("--tables-only", action="store_true",
                     help="drive nothing: adopt (with --reuse), then write paper.md/json from the records the folder has "
                          "(rows short of runs marked partial)")

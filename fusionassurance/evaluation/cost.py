@@ -132,3 +132,33 @@ def describe(costs: list[float], workers: int) -> str:
     wall = max(total / w, max(costs, default=0.0))
     return (f"{len(costs)} run(s), about {total / 3600:.1f} worker-hour(s) from the records' wall times, "
             f"about {fmt_s(wall)} on {w} worker(s)")
+
+
+def row_costs(tasks: list, table: CostTable | None = None) -> list[dict]:
+    """Per agent (a paper row): runs, expected worker-hours, mean seconds per
+    run and how many of its estimates come from its own records; cheapest first."""
+    table = table or cached_table()
+    rows: dict[str, dict] = {}
+    for t, c in zip(tasks, estimates(tasks, table)):
+        r = rows.setdefault(t.agent, {"agent": t.agent, "runs": 0, "wall_s": 0.0, "from_records": 0})
+        r["runs"] += 1
+        r["wall_s"] += c
+        r["from_records"] += table.source(t.agent, t.spec.id) == "records"
+    out = sorted(rows.values(), key=lambda r: r["wall_s"])
+    for r in out:
+        r["worker_hours"] = round(r["wall_s"] / 3600.0, 2)
+        r["s_per_run"] = round(r["wall_s"] / max(r["runs"], 1), 1)
+        r["wall_s"] = round(r["wall_s"], 1)
+    return out
+
+
+def format_row_costs(rows: list[dict], workers: int) -> str:
+    md = ["| row | runs | expected worker-hours | s per run | estimates from its own records |",
+          "| --- | --- | --- | --- | --- |"]
+    md += [f"| {r['agent']} | {r['runs']} | {r['worker_hours']:.2f} | {r['s_per_run']:.0f} | {r['from_records']} of "
+           f"{r['runs']} |" for r in rows]
+    total = sum(r["wall_s"] for r in rows)
+    md.append(f"| all | {sum(r['runs'] for r in rows)} | {total / 3600:.2f} | | |")
+    md += ["", f"On {max(1, workers)} worker(s): about {total / 3600 / max(1, workers):.1f} hours (the records' wall "
+               "times, made with one worker per core on these 2-core machines)."]
+    return "\n".join(md)

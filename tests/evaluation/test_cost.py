@@ -64,3 +64,25 @@ def test_committed_results_give_every_benchmark_route_an_estimate():
     assert all(t.source("expert", r) == "records" for r in routes)
     # the network agent costs more than the expert on every route (sensors and inference)
     assert sum(t.estimate("fusionassurance", r) for r in routes) > sum(t.estimate("expert", r) for r in routes)
+
+
+def test_row_costs_cheapest_first(tmp_path):
+    a = tmp_path / "a"
+    _rec(a, "fast", "r1", 10.0, 100.0)
+    _rec(a, "slow", "r1", 90.0, 100.0)
+    t = cost.cost_table([a])
+    tasks = [_task("slow", "r1"), _task("slow", "r2"), _task("fast", "r1")]
+    rows = cost.row_costs(tasks, t)
+    assert [r["agent"] for r in rows] == ["fast", "slow"]
+    # slow: 90 s on r1 from its record, 120 s on r2 (no record drove r2: the default)
+    assert rows[1] == {"agent": "slow", "runs": 2, "wall_s": 210.0, "from_records": 1, "worker_hours": 0.06,
+                       "s_per_run": 105.0}
+    md = cost.format_row_costs(rows, 2)
+    assert "| slow | 2 | 0.06 | 105 | 1 of 2 |" in md and "| all | 3 | 0.06 | | |" in md
+
+
+def test_paper_estimate_drives_nothing(cli, tmp_path):
+    p = cli("paper", "--seeds", "2", "--routes", "town01_01", "--estimate", "--out", tmp_path / "p")
+    assert p.returncode == 0, p.stderr
+    assert "| fusionassurance | 2 |" in p.stdout and "| expert | 2 |" in p.stdout
+    assert not (tmp_path / "p").exists()

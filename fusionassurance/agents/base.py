@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from abc import ABC, abstractmethod
 from typing import TYPE_CHECKING
 
@@ -36,3 +37,18 @@ class Agent(ABC):
 
     def close(self) -> None:
         """Release resources at the end of a route."""
+
+
+def settings_of(obj, depth: int = 0) -> dict:
+    """The dataclass settings ``obj`` holds, and those of the package objects it
+    holds one level down: what an agent's record signs as its configuration
+    when the agent does not say it (``config()``)."""
+    out = {}
+    for key, val in sorted(vars(obj).items()):
+        if dataclasses.is_dataclass(val) and not isinstance(val, type):
+            out[key] = dataclasses.asdict(val)
+        elif depth < 1 and type(val).__module__.startswith("fusionassurance") and hasattr(val, "__dict__"):
+            sub = settings_of(val, depth + 1)
+            if sub:
+                out[key] = sub
+    return out

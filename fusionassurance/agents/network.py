@@ -28,11 +28,11 @@ from ..control.command import Command
 from ..control.factory import make_controller
 from ..control.vehicle_model import VehicleParams
 from ..model.collect import CAMERA_ORDER  # the order the network was trained on
-from ..paths import CHECKPOINTS_DIR
+from ..model.shipped import DEFAULT_CHECKPOINTS, default_checkpoint  # noqa: F401 - re-exported
 from ..planner_output import PlannerOutput
 from ..sensors.labels import target_point
 from ..sensors.suite import SensorSuite
-from .base import Agent
+from .base import Agent, settings_of
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..world.observation import Observation
@@ -41,14 +41,6 @@ if TYPE_CHECKING:  # pragma: no cover
 
 RUNTIMES = ("onnx", "torch")
 """how the network runs: ONNX Runtime (the default) or torch"""
-
-DEFAULT_CHECKPOINTS = {"pointpillars": CHECKPOINTS_DIR / "planner_pointpillars.pt",
-                       "histogram": CHECKPOINTS_DIR / "planner_histogram.pt"}
-"""the shipped checkpoint of each lidar encoder"""
-
-
-def default_checkpoint(lidar_encoder: str) -> Path:
-    return DEFAULT_CHECKPOINTS[lidar_encoder]
 
 
 def load_planner(path: str | Path, lidar_encoder: str | None = None, device: str | torch.device = "cpu"):
@@ -116,11 +108,9 @@ class NetworkAgent(Agent):
     def config(self) -> dict:
         """What defines this agent (its record's agent_config_hash): the
         checkpoint (path and content hash), the model and the controller."""
-        from ..evaluation.episode import _config_of
-
         cfg = {"checkpoint": self.checkpoint, "checkpoint_sha256": self.checkpoint_sha256,
                "checkpoint_epoch": self.meta.get("epoch"), "model_config": self.meta.get("model_config"),
-               "controller_preset": self.controller_preset, "controller": _config_of(self.controller)}
+               "controller_preset": self.controller_preset, "controller": settings_of(self.controller)}
         if self.runtime != "torch":  # (absent: torch, as every record before ONNX Runtime)
             from ..model.runtime import runtime_signature
 

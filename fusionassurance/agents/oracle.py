@@ -25,7 +25,7 @@ import numpy as np
 
 from ..control.base import EgoMeasurement
 from ..control.command import Command
-from ..control.config import _f, build_dataclass
+from ..settings import build_dataclass, setting as _f
 from ..control.factory import make_controller
 from ..control.vehicle_model import VehicleParams
 from ..errors import ConfigError

@@ -69,9 +69,13 @@ def _entry(name: str) -> tuple[str, str]:
     raise AssertionError  # pragma: no cover - check_name raised
 
 
-def _factory(name: str) -> Callable[..., Agent]:
+def agent_class(name: str) -> Callable[..., Agent]:
+    """The class a registered name (or 'BASE+CONTROLLER') makes; imports its module."""
     module, attr = _entry(name)
     return getattr(importlib.import_module(module), attr)
+
+
+_factory = agent_class
 
 
 def lidar_encoder_of(name: str) -> str | None:

@@ -19,7 +19,6 @@ records and traces, the actors' poses and the figures of
 from __future__ import annotations
 
 import dataclasses
-import importlib
 import json
 import math
 import tomllib
@@ -31,7 +30,7 @@ import numpy as np
 from ..control.config import load_preset, preset_path
 from ..errors import ConfigError
 from ..paths import SCENARIOS_DIR
-from ..world.events import EventRunner, ScriptedActor, _KINDS
+from ..world.events import ACTOR_KINDS, EventRunner, ScriptedActor
 from ..world.route import parse_route
 from .monitor import MonitorConfig
 from .records import write_json_atomic
@@ -123,8 +122,8 @@ def load_case(number: int | str) -> Case:
         unknown = set(a) - ACTOR_FIELDS
         if unknown:
             raise ConfigError(src, f"{where}.{sorted(unknown)[0]}", f"unknown field; known: {', '.join(sorted(ACTOR_FIELDS))}")
-        if a.get("kind", "car") not in _KINDS:
-            raise ConfigError(src, f"{where}.kind", f"must be one of {', '.join(_KINDS)}")
+        if a.get("kind", "car") not in ACTOR_KINDS:
+            raise ConfigError(src, f"{where}.kind", f"must be one of {', '.join(ACTOR_KINDS)}")
         if a.get("frame", "route") not in ("route", "map"):
             raise ConfigError(src, f"{where}.frame", "must be 'route' or 'map'")
         if a.get("facing", "motion") not in ("motion", "route", "oncoming"):
@@ -204,10 +203,9 @@ def overridden_preset(agent_name: str, override: dict, dest: Path) -> Path | Non
     written to ``dest`` (a TOML file); None when there is nothing to override."""
     if not override:
         return None
-    from ..agents.registry import _AGENTS
+    from ..agents.registry import agent_class
 
-    module, attr, _ = _AGENTS[agent_name]
-    base_name = getattr(getattr(importlib.import_module(module), attr), "default_preset", None)
+    base_name = getattr(agent_class(agent_name), "default_preset", None)
     if base_name is None:
         raise ConfigError("preset_override", None, f"agent '{agent_name}' has no controller preset to override")
     base = tomllib.loads(preset_path(base_name).read_text())
@@ -261,7 +259,7 @@ class CaseEventRunner(EventRunner):
         if self._n % 2 == 0:
             for a in self.actors:
                 if isinstance(a, _LiveActor) and a.last_xy is not None and not a.gone:
-                    _, length, width = _KINDS[a.kind]
+                    _, length, width = ACTOR_KINDS[a.kind]
                     self.poses.append((round(world.t, 3), a.sumo_id, round(a.last_xy[0], 3), round(a.last_xy[1], 3),
                                        round(a.last_yaw, 4), round(a.speed, 3), length, width, int(a.waiting)))
         self._n += 1

@@ -7,7 +7,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 import hashlib
 import json
 import math
@@ -18,6 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..agents.base import settings_of
 from ..agents.registry import make_agent
 from ..control import codegen
 from ..control.command import Command
@@ -93,18 +93,6 @@ def fcd_args(path: Path) -> tuple[str, ...]:
 
 
 # ----------------------------------------------------------- agent config
-def _config_of(obj, depth: int = 0) -> dict:
-    out = {}
-    for key, val in sorted(vars(obj).items()):
-        if dataclasses.is_dataclass(val) and not isinstance(val, type):
-            out[key] = dataclasses.asdict(val)
-        elif depth < 1 and type(val).__module__.startswith("fusionassurance") and hasattr(val, "__dict__"):
-            sub = _config_of(val, depth + 1)
-            if sub:
-                out[key] = sub
-    return out
-
-
 def agent_config(agent, kwargs: dict | None = None) -> dict:
     """What defines an agent's behaviour: its class, the keyword arguments it
     was made with, and the dataclass settings it (or its parts) hold; an agent
@@ -117,7 +105,7 @@ def agent_config(agent, kwargs: dict | None = None) -> dict:
     if callable(getattr(agent, "config", None)):
         cfg["config"] = agent.config()
     else:
-        cfg["config"] = _config_of(agent)
+        cfg["config"] = settings_of(agent)
     prints = plugins.fingerprint(agent)
     if prints:  # a user's code (plug-in agent or controller): its file's content hash is part of the configuration
         cfg["plugins"] = prints

@@ -329,3 +329,136 @@ def drivable_index_of(car_lanes) -> DrivableIndex | None:
         if cars is car_lanes:
             return drivable_index_for(net)
     return None
+
+
+# ------------------------------------------------------------ lane ids
+@dataclass(frozen=True)
+class LanePoint:
+    """LaneLocator.locate: the car lane CARLA's map.get_waypoint(project_to_road=True) would give."""
+
+    lane: int
+    """index into LaneLocator.ids"""
+    junction: bool
+    """an internal (junction) lane"""
+    heading: float
+    """direction of the lane at the projection [rad]"""
+    gap_m: float
+    """distance from the point to the lane's edge, 0 inside"""
+    width_m: float
+
+
+class LaneLocator:
+    """Which car lane a point is on, by lane id (evaluation.lanes.LaneIndex
+    answers distances and headings only): a uniform grid over the
+    centreline segments of the network's car lanes, with each lane's
+    successors (lanes starting where it ends) for nuPlan's 'connected'
+    lanes. Pure numpy on the static geometry."""
+
+    CELL_M = 8.0
+    PAD_M = 4.0
+    """exact up to this beyond a lane's edge; farther the point is on no lane"""
+    JOIN_M = 0.3
+    """a lane starting within this of another's end follows it [m]"""
+
+    def __init__(self, lanes):
+        lanes = [l for l in lanes if len(l.shape) >= 2]
+        self.ids = [l.id for l in lanes]
+        self.internal = np.array([bool(l.internal) for l in lanes], dtype=bool)
+        a, b, hw, owner = [], [], [], []
+        for k, l in enumerate(lanes):
+            shape = np.asarray(l.shape, float)
+            a.append(shape[:-1])
+            b.append(shape[1:])
+            hw.append(np.full(len(shape) - 1, l.width_m / 2.0))
+            owner.append(np.full(len(shape) - 1, k))
+        self.a = np.concatenate(a) if a else np.zeros((0, 2))
+        self.b = np.concatenate(b) if b else np.zeros((0, 2))
+        self.hw = np.concatenate(hw) if hw else np.zeros(0)
+        self.owner = np.concatenate(owner) if owner else np.zeros(0, dtype=np.int64)
+        d = self.b - self.a
+        self.heading = np.arctan2(d[:, 1], d[:, 0])
+        by_start: dict[tuple[int, int], list[int]] = {}
+        for k, l in enumerate(lanes):
+            x, y = np.asarray(l.shape, float)[0]
+            by_start.setdefault((math.floor(x / self.JOIN_M), math.floor(y / self.JOIN_M)), []).append(k)
+        succ: list[set[int]] = [set() for _ in lanes]
+        pred: list[set[int]] = [set() for _ in lanes]
+        for k, l in enumerate(lanes):
+            x, y = np.asarray(l.shape, float)[-1]
+            gx, gy = math.floor(x / self.JOIN_M), math.floor(y / self.JOIN_M)
+            for key in ((gx + i, gy + j) for i in (-1, 0, 1) for j in (-1, 0, 1)):
+                for n in by_start.get(key, ()):
+                    if n != k and math.hypot(*(np.asarray(lanes[n].shape, float)[0] - (x, y))) <= self.JOIN_M:
+                        succ[k].add(n)
+                        pred[n].add(k)
+        self.succ = [frozenset(v) for v in succ]
+        self.pred = [frozenset(v) for v in pred]
+        cells: dict[tuple[int, int], list[int]] = {}
+        for i in range(len(self.a)):
+            r = self.hw[i] + self.PAD_M
+            x0, x1 = sorted((self.a[i, 0], self.b[i, 0]))
+            y0, y1 = sorted((self.a[i, 1], self.b[i, 1]))
+            for cx in range(math.floor((x0 - r) / self.CELL_M), math.floor((x1 + r) / self.CELL_M) + 1):
+                for cy in range(math.floor((y0 - r) / self.CELL_M), math.floor((y1 + r) / self.CELL_M) + 1):
+                    cells.setdefault((cx, cy), []).append(i)
+        self._cells = {k: np.array(v, dtype=np.int64) for k, v in cells.items()}
+
+    def _near(self, x: float, y: float):
+        idx = self._cells.get((math.floor(x / self.CELL_M), math.floor(y / self.CELL_M)))
+        if idx is None:
+            return None
+        a, ab = self.a[idx], self.b[idx] - self.a[idx]
+        px, py = x - a[:, 0], y - a[:, 1]
+        t = np.clip((px * ab[:, 0] + py * ab[:, 1]) / np.maximum(ab[:, 0] ** 2 + ab[:, 1] ** 2, 1e-12), 0.0, 1.0)
+        return idx, np.hypot(px - t * ab[:, 0], py - t * ab[:, 1]) - self.hw[idx]
+
+    def locate(self, x: float, y: float) -> LanePoint | None:
+        """The lane whose edge is nearest (the deepest one when inside several); None when no lane is
+        within PAD_M of the point."""
+        near = self._near(x, y)
+        if near is None:
+            return None
+        idx, gap = near
+        k = int(np.argmin(gap))
+        if gap[k] > self.PAD_M:
+            return None
+        i = int(idx[k])
+        lane = int(self.owner[i])
+        return LanePoint(lane, bool(self.internal[lane]), float(self.heading[i]), float(max(0.0, gap[k])),
+                         float(2.0 * self.hw[i]))
+
+    def lanes_at(self, x: float, y: float) -> frozenset[int]:
+        """The lanes containing the point."""
+        near = self._near(x, y)
+        if near is None:
+            return frozenset()
+        idx, gap = near
+        return frozenset(self.owner[idx[gap <= 0.0]].tolist())
+
+    def in_one_lane(self, corners: np.ndarray) -> bool:
+        """nuPlan's extract_common_or_connecting_route_objs for a box's corners (FL, RL, RR, FR, as
+        world.geometry.box_corners): every corner on a lane, and one lane holding all four, or the rear
+        corners in a lane (or it and its successor) that the front corners' lanes continue."""
+        fl, rl, rr, fr = (self.lanes_at(float(x), float(y)) for x, y in corners)
+        if not (fl and rl and rr and fr):
+            return False  # a corner off the lanes: not in the drivable area
+        if fl & rl & rr & fr:
+            return True
+        out = lambda s: s.union(*(self.succ[k] for k in s))  # noqa: E731
+        inc = lambda s: s.union(*(self.pred[k] for k in s))  # noqa: E731
+        rr_o, rl_o = out(rr), out(rl)
+        if not ((rl & rr_o) | (rr & rl_o)):
+            return False
+        return bool((inc(fl) & rr_o) & (inc(fr) & rl_o))
+
+
+_LOCATORS: dict[int, tuple[object, LaneLocator]] = {}
+
+
+def locator_for(network) -> LaneLocator:
+    """The LaneLocator of a RoadNetwork's car lanes (junction lanes included), built once per network
+    object in this process (the cache holds the network, so its id cannot be reused by another)."""
+    hit = _LOCATORS.get(id(network))
+    if hit is None or hit[0] is not network:
+        hit = _LOCATORS[id(network)] = (network, LaneLocator([l for l in network.lanes.values() if l.allows_cars]))
+    return hit[1]

@@ -34,7 +34,7 @@ class Progress:
         """task key -> expected wall seconds"""
         self.workers = max(1, int(workers))
         self.expected = ""
-        """the line saying what the batch is expected to cost (``batch._reporter``)"""
+        """the line saying what the batch is expected to cost (``batch.reporter``)"""
         self._est_done = 0.0
         self._wall_done = 0.0
         self.line = line

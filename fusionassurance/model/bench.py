@@ -39,7 +39,7 @@ def bench_inference(checkpoint: str | Path | None = None, config: str | Path | d
 
     torch.set_num_threads(int(threads))
     if checkpoint is None and config is None:  # the shipped model when there is one
-        from ..agents.network import default_checkpoint
+        from .shipped import default_checkpoint
 
         shipped = default_checkpoint("pointpillars")
         checkpoint = shipped if shipped.is_file() else None

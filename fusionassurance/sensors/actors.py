@@ -8,7 +8,8 @@ from typing import TYPE_CHECKING, Iterable
 import numpy as np
 
 from ..world.observation import BICYCLE, PEDESTRIAN, STATIC, VEHICLE
-from .scene import Kind, Material, Prisms, _hash01
+from ..world.statics import hash01 as _hash01
+from .scene import Kind, Material, Prisms
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..world.observation import Actor, EgoState

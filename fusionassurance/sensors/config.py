@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..control.config import _f
+from ..settings import setting as _f
 
 
 @dataclass(frozen=True)

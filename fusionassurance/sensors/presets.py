@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
-from ..control.config import _f, build_dataclass
+from ..settings import build_dataclass, setting as _f
 from ..errors import ConfigError
 from ..paths import PRESETS_DIR
 

@@ -53,7 +53,7 @@ PARAMS: dict[str, dict[str, Any]] = {
 #: events that happen at the first junction after at_m
 JUNCTION_EVENTS = {"red_light_runner": True, "crossing_traffic": False}
 
-_KINDS = {  # SUMO type, length, width
+ACTOR_KINDS = {  # SUMO type, length, width
     "car": ("car", 4.6, 1.8), "van": ("van", 5.4, 2.0), "bike": ("bike", 1.8, 0.65), "walker": ("walker", 0.5, 0.6),
 }
 
@@ -194,7 +194,7 @@ class EventRunner:
         for a in self.actors:
             if a.gone or a.last_xy is None:
                 continue
-            vtype, length, width = _KINDS[a.kind]
+            vtype, length, width = ACTOR_KINDS[a.kind]
             cls = PEDESTRIAN if a.kind == "walker" else BICYCLE if a.kind == "bike" else VEHICLE
             height = {"walker": 1.75, "bike": 1.7, "van": 2.2}.get(a.kind, 1.5)
             out.append(Actor(a.sumo_id, cls, a.last_xy[0], a.last_xy[1], a.last_yaw, length, width, height,
@@ -312,7 +312,7 @@ class EventRunner:
         pose = self._pose(world, a)
         sim = world.sim
         x, y, yaw, speed = pose if pose else (0.0, 0.0, 0.0, 0.0)
-        vtype, length, _ = _KINDS[a.kind]
+        vtype, length, _ = ACTOR_KINDS[a.kind]
         if pose is not None:
             cleared = self._clear_spot(world, a, x, y, yaw)
             if entry is not None and cleared:
@@ -352,7 +352,7 @@ class EventRunner:
         from .geometry import box_corners, boxes_corners, overlap_depths
         from .yielding import BRAKE_MPS2, REACTION_S
 
-        _, length, width = _KINDS[a.kind]
+        _, length, width = ACTOR_KINDS[a.kind]
         mine = {s.sumo_id for s in self.actors} | {a.sumo_id}
         others = [o for o in world.actors if o.id not in mine]
         if not others:
@@ -419,7 +419,7 @@ class EventRunner:
             return
         x, y, yaw, speed = pose
         a.last_xy, a.last_yaw, a.speed = (x, y), yaw, speed
-        _, length, _ = _KINDS[a.kind]
+        _, length, _ = ACTOR_KINDS[a.kind]
         try:
             if a.kind == "walker":
                 sim.person.moveToXY(a.sumo_id, "", x, y, coupling.yaw_to_sumo_angle(yaw), 2)

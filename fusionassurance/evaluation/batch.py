@@ -382,6 +382,18 @@ def reporter(tasks: list[Task], progress, workers: int = 1) -> Progress:
     return rep
 
 
+def begin(tasks: list[Task], overwrite: bool, progress, same_kernels: bool, workers: int) -> tuple[list[Task], Progress]:
+    """A backend's start: the tasks to drive (``to_run``), their progress
+    display, and the lines saying how many are finished and what the rest costs."""
+    todo = to_run(tasks, overwrite, progress or print, same_kernels)
+    rep = reporter(todo, progress, workers)
+    if len(todo) < len(tasks):
+        rep.message(f"{len(tasks) - len(todo)} record(s) finished already; running {len(todo)}")
+    if rep.expected:
+        rep.message(rep.expected)
+    return todo, rep
+
+
 # ---------------------------------------------------------------- local
 def run_local(tasks: list[Task], workers: int, overwrite: bool = False, route_wall_s: float = DEFAULT_ROUTE_WALL_S,
               progress: Callable[[str], None] | None = None, same_kernels: bool = False) -> list[dict]:
@@ -391,12 +403,7 @@ def run_local(tasks: list[Task], workers: int, overwrite: bool = False, route_wa
     Raises ``Stopped`` (SIGTERM to this process, or a worker ended by one of
     ``STOP_SIGNALS``) or KeyboardInterrupt after ending the other workers;
     the routes they were driving get no record."""
-    todo = to_run(tasks, overwrite, progress or print, same_kernels)
-    rep = reporter(todo, progress, workers)
-    if len(todo) < len(tasks):
-        rep.message(f"{len(tasks) - len(todo)} record(s) finished already; running {len(todo)}")
-    if rep.expected:
-        rep.message(rep.expected)
+    todo, rep = begin(tasks, overwrite, progress, same_kernels, workers)
     ctx = mp.get_context("spawn")
     running: list[tuple[Task, mp.Process, float, tuple[int, int] | None]] = []
     queue = list(todo)

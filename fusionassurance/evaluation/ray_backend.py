@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Callable
 
 from .. import numerics
-from .batch import DEFAULT_ROUTE_WALL_S, Task, error_record, execute, progress_line, reporter, to_run
+from .batch import DEFAULT_ROUTE_WALL_S, Task, begin, error_record, execute, progress_line
 from .records import write_json_atomic
 
 
@@ -53,13 +53,8 @@ def run_ray(tasks: list[Task], workers: int | None = None, address: str | None =
     if started_here:
         local = {"_node_ip_address": "127.0.0.1"} if address is None else {}
         ray.init(address=address, include_dashboard=False, log_to_driver=False, configure_logging=False, **local)
-    todo = to_run(tasks, overwrite, progress or print, same_kernels)
-    rep = reporter(todo, progress, workers)
-    if len(todo) < len(tasks):
-        rep.message(f"{len(tasks) - len(todo)} record(s) finished already; running {len(todo)}")
-    if rep.expected:
-        rep.message(rep.expected)
     limit = workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
+    todo, rep = begin(tasks, overwrite, progress, same_kernels, limit)
     # the kernel caps (numerics.pin) reach a worker before it imports numpy: as its process environment
     remote = ray.remote(num_cpus=1, max_calls=1, max_retries=0,
                         runtime_env={"env_vars": {k: os.environ[k] for k in numerics.PINNED_VARS if k in os.environ}})(

@@ -20,7 +20,7 @@ Interfaces: ``docs/plugins.md``, ``docs/gym.md``.
 
 __version__ = "0.1.0"
 
-from . import numerics as _numerics
+from .core import numerics as _numerics
 
 _numerics.pin()  # before numpy or torch loads: the same kernels on every machine (numerics.py)
 

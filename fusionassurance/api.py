@@ -13,7 +13,7 @@ to drive in a loop of one's own.
         print(world.score())
 
 ``evaluate`` plans and drives exactly as the command line does
-(``evaluation.batch.plan_batch`` and ``run_batch``), so the folder it writes
+(``running.batch.plan_batch`` and ``run_batch``), so the folder it writes
 is the same batch folder (records, traces, summary, config.json,
 runs.jsonl), and ``--resume`` / ``resume=True`` continue each other's
 batches. The agent interfaces are in ``docs/plugins.md``."""
@@ -24,11 +24,11 @@ import inspect
 from pathlib import Path
 from typing import TYPE_CHECKING, Callable, Iterable
 
-from .errors import ConfigError
-from .paths import RESULTS_DIR, ROUTES_DIR
+from .core.errors import ConfigError
+from .core.paths import RESULTS_DIR, ROUTES_DIR
 
 if TYPE_CHECKING:  # pragma: no cover
-    from .evaluation.episode import Episode
+    from .running.episode import Episode
     from .world.route import RouteSpec
 
 __all__ = ["evaluate", "make_world", "load_routes", "agent_spec", "route_specs"]
@@ -58,7 +58,7 @@ def agent_spec(agent) -> str:
     if not (inspect.isclass(agent) and issubclass(agent, Agent)):
         raise ConfigError("agent", None, f"expected an agent name, a 'file.py:Class' spec or an Agent subclass, "
                                          f"got {agent!r}")
-    from . import plugins
+    from .agents import plugins
 
     info = plugins._INFO.get(agent)
     if info is not None:  # loaded from a plug-in spec already
@@ -118,7 +118,7 @@ def evaluate(agent="fusionassurance", routes="all", seeds: int = 1, out: str | P
     prints (default: stdout). Bad input raises ``ConfigError`` (or ``CheckpointError``) before any
     simulation; a route that fails is its failed record, as on the command line."""
     from .agents.registry import resolve
-    from .evaluation import batch
+    from .running import batch
 
     items = agent if isinstance(agent, (list, tuple)) else [agent]
     agents = batch.agent_list([a for item in items for a in batch.agent_list(agent_spec(item))])
@@ -143,7 +143,7 @@ def evaluate(agent="fusionassurance", routes="all", seeds: int = 1, out: str | P
 
 def make_world(route, seed: int | None = None, *, density: float | None = None, max_sim_s: float | None = None,
                scenarios: str | Path | None = None) -> "Episode":
-    """A started world on one route for a loop of one's own: an ``evaluation.episode.Episode``
+    """A started world on one route for a loop of one's own: an ``running.episode.Episode``
     (the loop ``run_episode`` drives: the same seed and commands give the same trace).
 
     ``route``: an id (of ``scenarios``, default the benchmark routes), a ``RouteSpec`` or a route
@@ -154,7 +154,7 @@ def make_world(route, seed: int | None = None, *, density: float | None = None, 
     ``observe()`` -> the ``Observation`` of the current agent step (10 Hz); ``step(Command)`` applies
     a command for 0.1 s and returns the outcome once the route has ended; ``done``; ``score()`` -> the
     score so far (status, RC, IS, DS, infractions); ``trace()`` -> the rows of ``TRACE_COLUMNS``."""
-    from .evaluation.episode import Episode, setup_route
+    from .running.episode import Episode, setup_route
 
     specs = route_specs(route, scenarios)
     if len(specs) != 1:

@@ -14,8 +14,8 @@ import signal
 import sys
 from pathlib import Path
 
-from .errors import ConfigError
-from .paths import RESULTS_DIR, ROUTES_DIR
+from .core.errors import ConfigError
+from .core.paths import RESULTS_DIR, ROUTES_DIR
 
 
 def _specs(args) -> list:
@@ -29,7 +29,7 @@ def _specs(args) -> list:
 
 
 def cmd_routes(args) -> int:
-    from .evaluation.episode import setup_route
+    from .running.episode import setup_route
 
     rows, nets = [], {}
     for spec in _specs(args):
@@ -64,7 +64,7 @@ def cmd_agents(args) -> int:
 
 def cmd_evaluate(args) -> int:
     from .agents.registry import resolve
-    from .evaluation import batch
+    from .running import batch
 
     reuse = _reuse_dirs(args.reuse)
     specs = _specs(args)
@@ -97,7 +97,7 @@ def _reuse_dirs(value: str | None) -> list[Path]:
 
 
 def _gui(task) -> int:
-    from .evaluation.episode import run_episode, setup_route
+    from .running.episode import run_episode, setup_route
 
     if not os.environ.get("DISPLAY"):
         raise ConfigError("--gui", None, "no display ($DISPLAY is not set); sumo-gui needs one")
@@ -129,7 +129,7 @@ def cmd_bench(args) -> int:
 
         result = run_benchmark(n_steps=args.steps, seed=args.seed)
     elif args.what == "sim":
-        from .evaluation.bench import bench_sim
+        from .running.sim_bench import bench_sim
 
         result = bench_sim(args.route, args.agent, args.density, args.sim_s, scenarios=args.scenarios,
                            agent_kwargs={"runtime": args.runtime} if args.runtime else None)
@@ -142,7 +142,7 @@ def cmd_bench(args) -> int:
 
         result = bench_inference(checkpoint=args.checkpoint, config=args.config, frames=args.frames)
     elif args.what == "sensors":
-        from .sensors.bench import run_benchmark as run_sensor_benchmark
+        from .running.sensor_bench import run_benchmark as run_sensor_benchmark
 
         result = run_sensor_benchmark(route_id=args.route, frames=args.frames)
     print(json.dumps(result, indent=None if args.json else 1))
@@ -150,7 +150,8 @@ def cmd_bench(args) -> int:
 
 
 def cmd_collect(args) -> int:
-    from .model.collect import collect, merge
+    from .model.dataset import merge
+    from .running.collect import collect
 
     if args.merge:
         index = merge(args.out, [p for p in args.merge.split(",") if p])
@@ -172,7 +173,7 @@ def cmd_train(args) -> int:
 
 
 def cmd_render(args) -> int:
-    from .sensors.render import render_route
+    from .running.drive import render_route
 
     for path in render_route(args.route, args.t, Path(args.out), seed=args.seed, weather=args.weather,
                              daylight=args.daylight, density=args.density):
@@ -183,7 +184,7 @@ def cmd_render(args) -> int:
 def cmd_reproduce(args) -> int:
     import tempfile
 
-    from .evaluation.reproduce import reproduce
+    from .running.reproduce import reproduce
 
     out = Path(args.out) if args.out else Path(tempfile.mkdtemp(prefix="reproduce-"))
     names = [n for n in (args.records or "").split(",") if n] or None
@@ -200,7 +201,7 @@ def cmd_reproduce(args) -> int:
 
 
 def cmd_summarize(args) -> int:
-    from .evaluation.summary import write_summary
+    from .report.summary import write_summary
 
     summary = write_summary(Path(args.dir))
     print(json.dumps({"n": summary["n"], "agents": {a: {k: g[k] for k in ("n", "route_completion", "infraction_score",
@@ -210,11 +211,11 @@ def cmd_summarize(args) -> int:
 
 
 def cmd_report(args) -> int:
-    from .evaluation.report import report
+    from .report.tables import report
 
     dirs = [Path(d) for d in args.dirs]
     if args.html:
-        from .viz.html import write_html
+        from .report.html import write_html
 
         for d in dirs:
             if not d.is_dir():
@@ -230,7 +231,7 @@ def cmd_report(args) -> int:
 
 
 def cmd_case(args) -> int:
-    from .evaluation.cases import run_case
+    from .experiments.cases import run_case
 
     out = Path(args.out) if args.out else RESULTS_DIR / "cases" / f"case{args.number}"
     result = run_case(args.number, out, controllers=args.controllers.split(",") if args.controllers else None,
@@ -244,8 +245,8 @@ def cmd_case(args) -> int:
 
 
 def cmd_stress(args) -> int:
-    from .evaluation import batch
-    from .evaluation.stress import run_stress
+    from .running import batch
+    from .experiments.stress import run_stress
 
     specs = _specs(args)
     agents = batch.agent_list(args.agent)
@@ -266,8 +267,8 @@ def cmd_stress(args) -> int:
 
 def cmd_paper(args) -> int:
     from .agents.registry import available
-    from .evaluation import batch
-    from .evaluation.paper import paper_rows, run_paper
+    from .running import batch
+    from .experiments.paper import paper_rows, run_paper
 
     reuse = _reuse_dirs(args.reuse)
     specs = _specs(args)
@@ -278,7 +279,7 @@ def cmd_paper(args) -> int:
         print(f"row missing: {method}: {why}")
     out = Path(args.out) if args.out else RESULTS_DIR / "paper"
     if args.estimate:  # what the whole run costs, per row, from the records' wall times; nothing is driven
-        from .evaluation import cost
+        from .running import cost
 
         tasks = batch.plan_tasks(specs, drive, args.seeds, None, out)
         print(cost.format_row_costs(cost.row_costs(tasks), args.workers))
@@ -297,7 +298,7 @@ def cmd_paper(args) -> int:
 
 
 def cmd_audit_fcd(args) -> int:
-    from .evaluation.fcd_audit import audit_fcd, format_audit
+    from .scoring.fcd_audit import audit_fcd, format_audit
 
     results = [audit_fcd(f) for f in args.files]
     if args.json:
@@ -309,7 +310,7 @@ def cmd_audit_fcd(args) -> int:
 
 
 def cmd_analyse(args) -> int:
-    from .evaluation.analyse import run
+    from .report.analyse import run
 
     data, md = run(args.analysis, args.dirs, agent=args.agent, seed=args.seed, old=args.old,
                    include_completed=args.all)

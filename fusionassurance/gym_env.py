@@ -6,12 +6,12 @@
     obs, reward, terminated, truncated, info = env.step(np.array([1.0, 0.0]))   # [accel m/s^2, steer rad]
 
 One step is one agent step of the evaluation (0.1 s: two 0.05 s SUMO steps),
-driven by the same loop as ``runner.py evaluate`` (``evaluation.episode.Episode``):
+driven by the same loop as ``runner.py evaluate`` (``running.episode.Episode``):
 the same seed and the same commands give the same trace, and the route is
 scored by the same ``RouteMonitor``.
 
 Actions: ``Box([accel_min_mps2, -steer_max_rad], [accel_max_mps2, steer_max_rad])``
-of ``control.vehicle_model.VehicleParams`` (-6..3 m/s^2, -0.6..0.6 rad; float64):
+of ``core.vehicle.VehicleParams`` (-6..3 m/s^2, -0.6..0.6 rad; float64):
 the commanded longitudinal acceleration and front-wheel angle (left +). The
 plant clips a command outside these limits, lags and rate-limits it, exactly
 as it does every agent's (``world.plant.EgoPlant``); a non-finite command brakes.
@@ -24,7 +24,7 @@ Observations (``observation=``):
   last), ``actors`` (the ``MAX_ACTORS`` nearest actors within 60 m, nearest
   first: ``ACTOR_FIELDS``, class 0 = no actor), ``signals`` (``SIGNAL_FIELDS``).
 - ``"sensors"``: what the planner network sees (``agents.network``):
-  ``cameras`` (3, H, W, 3) uint8 in ``model.collect.CAMERA_ORDER``, ``lidar``
+  ``cameras`` (3, H, W, 3) uint8 in ``model.dataset.CAMERA_ORDER``, ``lidar``
   (``LIDAR_POINTS``, 4) float32 x, y, z, intensity cropped as in training,
   zero-padded, ``lidar_points`` (how many rows are points), ``speed_mps``,
   ``target_point_m`` (the route point 20 m ahead, ego frame).
@@ -39,7 +39,7 @@ Reward, in route metres, per step:
     penalty_m  = L * sum over infractions registered in the step of (1 - p_i)
                  + (route metres gained outside the route lanes in the step)
 
-``p_i`` is the infraction's Leaderboard 1.0 factor (``evaluation.scoring.PENALTY``:
+``p_i`` is the infraction's Leaderboard 1.0 factor (``scoring.leaderboard.PENALTY``:
 pedestrian 0.50, vehicle 0.60, static 0.65, red light 0.70, stop sign 0.80):
 a collision with a vehicle costs 0.4 L, what its factor takes off the route's
 score in route terms. Driving outside the route lanes earns nothing for the
@@ -74,12 +74,12 @@ import numpy as np
 from gymnasium import spaces
 
 from .api import route_specs
-from .control.command import Command
-from .control.vehicle_model import VehicleParams
-from .evaluation.episode import Episode, setup_route
-from .evaluation.monitor import BLOCKED, COMPLETED, DEADLOCK, DEVIATED, FAILED, STOPPED, TIMEOUT
-from .evaluation.scoring import PENALTY
-from .planner_output import Pose2D, map_to_ego
+from .core.command import Command
+from .core.vehicle import VehicleParams
+from .running.episode import Episode, setup_route
+from .scoring.monitor import BLOCKED, COMPLETED, DEADLOCK, DEVIATED, FAILED, STOPPED, TIMEOUT
+from .scoring.leaderboard import PENALTY
+from .core.planner_output import Pose2D, map_to_ego
 from .world.observation import ACTOR_CLASSES
 
 TERMINAL = (COMPLETED, BLOCKED, DEADLOCK, DEVIATED)
@@ -155,7 +155,7 @@ class RouteEnv(gym.Env):
                 "lidar_points": spaces.Box(0, LIDAR_POINTS, (), np.int64),
                 "speed_mps": _box((1,)), "target_point_m": _box((2,))})
         self.episode: Episode | None = None
-        """the running ``evaluation.episode.Episode`` (world, scorer, trace)"""
+        """the running ``running.episode.Episode`` (world, scorer, trace)"""
         self.observation = None
         """the ground truth (``Observation``) of the last step"""
         self._first = True
@@ -250,7 +250,7 @@ class RouteEnv(gym.Env):
         return {k: np.clip(v, -_BIG, _BIG).astype(np.float32) for k, v in out.items()}
 
     def _sensors(self, obs) -> dict:
-        from .model.collect import CAMERA_ORDER, crop_lidar
+        from .model.dataset import CAMERA_ORDER, crop_lidar
         from .sensors.labels import target_point
 
         frame = self._suite.render(obs)

@@ -16,8 +16,8 @@ from fusionassurance import evaluate, load_routes, make_world
 from fusionassurance.agents.base import Agent
 from fusionassurance.agents.expert import ExpertAgent
 from fusionassurance.api import agent_spec, route_specs
-from fusionassurance.control.command import Command
-from fusionassurance.errors import ConfigError
+from fusionassurance.core.command import Command
+from fusionassurance.core.errors import ConfigError
 
 REPO_ROOT = Path(fusionassurance.__file__).resolve().parents[1]
 AGENT_REL = "docs/examples/cautious_agent.py:CautiousAgent"
@@ -92,7 +92,7 @@ def test_evaluate_writes_the_folder_the_command_line_writes_and_continues_its_ba
     proc = cli("evaluate", "--agent", f"expert,{AGENT_REL}", "--scenarios", scenarios, "--routes", "all",
                "--out", by_cli, "--workers", "2", "--no-traces", timeout=300)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    from fusionassurance import plugins
+    from fusionassurance.agents import plugins
 
     cautious = plugins.load_class(str(REPO_ROOT / AGENT_REL), "agent")[0]  # the class, as a user holds it
     lines: list[str] = []
@@ -133,7 +133,7 @@ def test_evaluate_stops_on_bad_input_before_driving(tmp_path):
 
 
 def test_make_world_is_the_evaluation_loop_step_by_step(scenarios, tmp_path):
-    from fusionassurance.evaluation.episode import run_episode, setup_route
+    from fusionassurance.running.episode import run_episode, setup_route
 
     spec = route_specs(scenarios / "short.toml")[0]
     expert = ExpertAgent()
@@ -151,7 +151,7 @@ def test_make_world_is_the_evaluation_loop_step_by_step(scenarios, tmp_path):
     with pytest.raises(RuntimeError, match="not running"):
         world.step(Command(0.0, 0.0))
     rec = run_episode(setup_route(spec), "expert", 3, trace_path=tmp_path / "t.parquet")
-    from fusionassurance.evaluation.episode import trace_digest
+    from fusionassurance.running.episode import trace_digest
 
     assert rec["status"] == "completed" and trace_digest(trace) == rec["trace_sha256"]
     # a route id and max_sim_s: cut short, as the evaluation cuts it

@@ -19,8 +19,8 @@ from gymnasium.utils.env_checker import check_env
 
 import fusionassurance
 from fusionassurance.agents.expert import ExpertAgent
-from fusionassurance.evaluation.episode import TRACE_COLUMNS, run_episode, trace_digest
-from fusionassurance.evaluation.scoring import PENALTY, STATUSES
+from fusionassurance.running.episode import TRACE_COLUMNS, run_episode, trace_digest
+from fusionassurance.scoring.leaderboard import PENALTY, STATUSES
 from fusionassurance.gym_env import TERMINAL, TRUNCATING, RouteEnv
 
 REPO_ROOT = Path(fusionassurance.__file__).resolve().parents[1]

@@ -1,4 +1,4 @@
-"""Plug-ins (fusionassurance.plugins, agents.registry.resolve): a user's Agent from a file or a module, a
+"""Plug-ins (fusionassurance.agents.plugins, agents.registry.resolve): a user's Agent from a file or a module, a
 user's controller behind the oracle or the network, the examples of docs/examples/, one clear error for a
 plug-in that cannot be used, a failed record (and the other routes driven) for one that raises mid-drive,
 and an agent configuration hash that follows the plug-in's code (so --resume drives a changed one again).
@@ -14,15 +14,15 @@ from pathlib import Path
 
 import pytest
 
-from fusionassurance import plugins
+from fusionassurance.agents import plugins
 from fusionassurance.agents.registry import check_choice, make_agent, resolve
-from fusionassurance.errors import ConfigError
-from fusionassurance.evaluation import batch
-from fusionassurance.evaluation.episode import agent_config, config_hash, resume_key, run_episode, setup_route
-from fusionassurance.evaluation.records import write_json_atomic
+from fusionassurance.core.errors import ConfigError
+from fusionassurance.running import batch
+from fusionassurance.running.episode import agent_config, config_hash, resume_key, run_episode, setup_route
+from fusionassurance.scoring.records import write_json_atomic
 from fusionassurance.world.route import parse_route
 
-REPO_ROOT = Path(plugins.__file__).resolve().parents[1]
+REPO_ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = REPO_ROOT / "docs" / "examples"
 AGENT_FILE = EXAMPLES / "cautious_agent.py"
 AGENT_SPEC = f"{AGENT_FILE}:CautiousAgent"
@@ -97,8 +97,8 @@ def test_the_example_preset_drives_behind_the_oracle_and_names_the_record(short_
 
 
 def test_a_user_controller_behind_the_planner_network(short_setup):
-    from fusionassurance.control.command import Command
-    from fusionassurance.evaluation.episode import Episode
+    from fusionassurance.core.command import Command
+    from fusionassurance.running.episode import Episode
 
     agent = make_agent("network+waypoint_controller.WaypointController", controller=CONTROLLER_SPEC)
     assert type(agent.controller).__name__ == "WaypointController"
@@ -114,7 +114,7 @@ def test_an_agent_from_a_module(tmp_path, monkeypatch):
     _write(tmp_path / "my_pkg" / "__init__.py", "")
     mod = _write(tmp_path / "my_pkg" / "drivers.py", """
         from fusionassurance.agents.base import Agent
-        from fusionassurance.control.command import Command
+        from fusionassurance.core.command import Command
 
         class Still(Agent):
             def __init__(self, brake=-1.0):

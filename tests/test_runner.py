@@ -439,4 +439,4 @@ def test_paper_leaves_its_command_in_the_folders_audit_trail_and_the_report_name
     assert proc.returncode == 0, proc.stderr
     page = (out / "report.html").read_text()
     assert "<summary>made by 1 command</summary><ol><li><code>runner.py paper --routes town01_01 --seeds 1 " \
-           "--tables-only --out " in page  # the folded command log (tests/viz: it opens in the browser)
+           "--tables-only --out " in page  # the folded command log (tests/report: it opens in the browser)

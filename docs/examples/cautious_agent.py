@@ -16,8 +16,8 @@ import math
 import numpy as np
 
 from fusionassurance.agents.base import Agent
-from fusionassurance.control.command import Command
-from fusionassurance.control.vehicle_model import VehicleParams
+from fusionassurance.core.command import Command
+from fusionassurance.core.vehicle import VehicleParams
 
 
 class CautiousAgent(Agent):

@@ -18,8 +18,8 @@ import math
 import numpy as np
 
 from fusionassurance.control.base import CONTROL_DT_S, Controller, EgoMeasurement
-from fusionassurance.control.command import Command
-from fusionassurance.planner_output import PlannerOutput
+from fusionassurance.core.command import Command
+from fusionassurance.core.planner_output import PlannerOutput
 
 
 class WaypointController(Controller):

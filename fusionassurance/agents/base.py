@@ -6,7 +6,7 @@ import dataclasses
 from abc import ABC, abstractmethod
 from typing import TYPE_CHECKING
 
-from ..control.command import Command
+from ..core.command import Command
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..world.observation import Observation

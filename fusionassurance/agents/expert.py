@@ -10,8 +10,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..control.command import Command
-from ..control.vehicle_model import VehicleParams
+from ..core.command import Command
+from ..core.vehicle import VehicleParams
 from ..world import geometry
 from ..world.observation import PEDESTRIAN, VEHICLE, Observation
 from .base import Agent

@@ -21,15 +21,15 @@ from typing import TYPE_CHECKING
 import numpy as np
 import torch
 
-from .. import numerics
-from ..errors import ConfigError
+from ..core import numerics
+from ..core.errors import ConfigError
 from ..control.base import EgoMeasurement
-from ..control.command import Command
-from ..control.factory import make_controller
-from ..control.vehicle_model import VehicleParams
-from ..model.collect import CAMERA_ORDER  # the order the network was trained on
+from ..core.command import Command
+from .plugins import any_controller
+from ..core.vehicle import VehicleParams
+from ..model.dataset import CAMERA_ORDER  # the order the network was trained on
 from ..model.shipped import DEFAULT_CHECKPOINTS, default_checkpoint  # noqa: F401 - re-exported
-from ..planner_output import PlannerOutput
+from ..core.planner_output import PlannerOutput
 from ..sensors.labels import target_point
 from ..sensors.suite import SensorSuite
 from .base import Agent, settings_of
@@ -87,7 +87,7 @@ class NetworkAgent(Agent):
         self.checkpoint_sha256 = _sha256(checkpoint)
         self.controller_preset = str(controller or self.default_controller)
         self.vehicle = vehicle or VehicleParams()
-        self.controller = make_controller(controller or self.default_controller, self.vehicle)
+        self.controller = any_controller(controller or self.default_controller, self.vehicle)
         if runtime not in RUNTIMES:
             raise ConfigError("runtime", None, f"unknown runtime {runtime!r}; one of {', '.join(RUNTIMES)}")
         if runtime == "onnx" and self.device.type != "cpu":
@@ -125,7 +125,7 @@ class NetworkAgent(Agent):
     # ------------------------------------------------------------ steps
     def perceive(self, obs: "Observation") -> PlannerOutput:
         """1. render the sensors, 2. run the network -> PlannerOutput (ego frame)."""
-        from ..model.collect import crop_lidar
+        from ..model.dataset import crop_lidar
         from ..model.network import decode_outputs, make_batch
 
         pc = time.perf_counter

@@ -24,13 +24,12 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..control.base import EgoMeasurement
-from ..control.command import Command
-from ..settings import build_dataclass, setting as _f
-from ..control.factory import make_controller
-from ..control.vehicle_model import VehicleParams
-from ..errors import ConfigError
-from ..planner_output import (BEV_X_MAX_M, WAYPOINT_COUNT, WAYPOINT_DT_S, Obstacle, PlannerOutput, Pose2D,
-                              encode_obstacles, map_to_ego, wrap_angle)
+from ..core.command import Command
+from ..core.settings import build_dataclass, setting as _f
+from .plugins import any_controller
+from ..core.vehicle import VehicleParams
+from ..core.errors import ConfigError
+from ..core.planner_output import BEV_X_MAX_M, WAYPOINT_COUNT, WAYPOINT_DT_S, Obstacle, PlannerOutput, Pose2D, encode_obstacles, map_to_ego, wrap_angle
 from .base import Agent
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -361,7 +360,7 @@ class OracleAgent(Agent):
     def __init__(self, preset: str | Path | None = None, degrade: dict | None = None, oracle: dict | None = None,
                  vehicle: VehicleParams | None = None):
         self.vehicle = vehicle or VehicleParams()
-        self.controller = make_controller(preset or self.default_preset, self.vehicle)
+        self.controller = any_controller(preset or self.default_preset, self.vehicle)
         self.adapter = OracleAdapter(_config(OracleConfig, oracle, "oracle"), _config(DegradeConfig, degrade, "degrade"),
                                      self.vehicle)
         self._last_plan: PlannerOutput | None = None

@@ -1,6 +1,6 @@
 """One registry of agents by name; ``runner.py agents`` prints it and
 ``runner.py evaluate --agent NAME`` accepts every name in it, and plug-ins
-(``fusionassurance.plugins``): ``--agent FILE.py:Class`` or
+(``fusionassurance.agents.plugins``): ``--agent FILE.py:Class`` or
 ``--agent package.module:Class`` (a user's Agent), and ``--agent BASE
 --controller FILE.toml|FILE.py:Class|package.module:Class`` (a user's
 controller behind ``oracle``, ``network`` or any registered oracle or network
@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
-from ..errors import ConfigError
+from ..core.errors import ConfigError
 from .base import Agent
 
 #: name -> (module, factory attribute, one-line description)
@@ -102,7 +102,7 @@ def controller_kwarg(name: str) -> str | None:
 def controller_label(controller: str) -> str:
     """How a record names a user's controller: 'stem.Class' / 'module.Class' for a plug-in, the
     file's stem for a TOML preset, the name of a shipped preset."""
-    from .. import plugins
+    from . import plugins
 
     if plugins.is_spec(controller):
         return plugins.label_of(controller)
@@ -129,7 +129,7 @@ def resolve(text: str, checkpoint: str | None = None, controller: str | None = N
     """What ``--agent TEXT [--controller C] [--checkpoint F]`` drives (no file is loaded here;
     ``check_choice`` loads them): a plug-in spec, a registered name, or with ``controller`` a base
     (``oracle``, ``network``, or a registered oracle / network agent) whose controller it replaces."""
-    from .. import plugins
+    from . import plugins
 
     text = str(text).strip()
     if plugins.is_spec(text):
@@ -156,7 +156,7 @@ def check_choice(choice: AgentChoice) -> None:
     """Load what an agent choice needs, once, before any simulation: a plug-in agent (imported, its
     class checked and made), a user's controller (a preset validated, a plug-in made), a network
     agent's checkpoint. ConfigError / CheckpointError name the file."""
-    from .. import plugins
+    from . import plugins
     from ..control.config import load_preset
 
     if choice.plugin is not None:
@@ -167,7 +167,7 @@ def check_choice(choice: AgentChoice) -> None:
     check_agent(base, choice.kwargs.get("checkpoint"))
     if choice.controller is not None:
         if plugins.is_spec(choice.controller):
-            from ..control.vehicle_model import VehicleParams
+            from ..core.vehicle import VehicleParams
 
             plugins.make_controller(choice.controller, VehicleParams())
         else:
@@ -209,7 +209,7 @@ def make_agent(name: str, **kwargs) -> Agent:
     """The agent ``name`` made with ``kwargs``: a registered name, 'BASE+LABEL' (a base agent with a
     user's controller in ``kwargs``), or any name with ``plugin=SPEC`` (a user's Agent class)."""
     if "plugin" in kwargs:
-        from .. import plugins
+        from . import plugins
 
         rest = dict(kwargs)
         return plugins.make_agent(rest.pop("plugin"), **rest)

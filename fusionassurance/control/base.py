@@ -10,10 +10,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..planner_output import PlannerOutput, Pose2D, path_points
-from .command import Command
+from ..core.planner_output import PlannerOutput, Pose2D, path_points
+from ..core.command import Command
 from .config import CreepConfig, NormalisedCommandMap, PidGains
-from .vehicle_model import VehicleParams
+from ..core.vehicle import VehicleParams
 
 CONTROL_DT_S = 0.1
 """agents (and so controllers) act every 0.1 s of simulation time"""

@@ -18,7 +18,7 @@ from .config import available_presets
 from .factory import make_controller
 from .scripted import ScriptedActor, ScriptedScene, curve_route, ideal_plan, straight_route
 from .base import CONTROL_DT_S, EgoMeasurement
-from .vehicle_model import StateIndex, step_numpy
+from ..core.vehicle import StateIndex, step_numpy
 
 
 def benchmark_scenes(seed: int = 0) -> list[ScriptedScene]:
@@ -170,7 +170,7 @@ def run_mpc_benchmark(preset: str = "mpc_pf", steps: int = 20, obstacles: int = 
     from .config import load_preset
     from .fast_mpc import FastMpcProblem
     from .mpc import MpcProblem, MpcProblemSpec
-    from .vehicle_model import VehicleParams
+    from ..core.vehicle import VehicleParams
 
     cfg = load_preset(preset)
     cfg = dataclasses.replace(

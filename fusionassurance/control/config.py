@@ -16,8 +16,8 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..errors import ConfigError
-from ..settings import build_dataclass, setting as _f
+from ..core.errors import ConfigError
+from ..core.settings import build_dataclass, setting as _f
 
 PRESETS_DIR = Path(__file__).resolve().parent / "presets"
 

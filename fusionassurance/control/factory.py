@@ -1,6 +1,6 @@
-"""Controllers by preset: ``make_controller('mpc_pf')``, a path to a TOML file,
-or a user's Controller class (``'file.py:Class'`` / ``'package.module:Class'``,
-``fusionassurance.plugins``)."""
+"""Controllers by preset: ``make_controller('mpc_pf')`` or a path to a TOML
+file. A user's Controller class (``'file.py:Class'``) is loaded one layer
+up, by ``plugins.make_controller``."""
 
 from __future__ import annotations
 
@@ -8,16 +8,11 @@ from pathlib import Path
 
 from .base import Controller
 from .config import InterfuserConfig, MpcConfig, PidConfig, load_preset
-from .vehicle_model import VehicleParams
+from ..core.vehicle import VehicleParams
 
 
 def make_controller(preset: str | Path, vehicle: VehicleParams | None = None) -> Controller:
-    """Load a preset (validated) and build its controller; a plug-in spec
-    makes the user's class (``plugins.make_controller``)."""
-    from .. import plugins
-
-    if plugins.is_spec(preset):
-        return plugins.make_controller(str(preset), vehicle or VehicleParams())
+    """Load a preset (validated) and build its controller."""
     cfg = load_preset(preset)
     if isinstance(cfg, PidConfig):
         from .pid import PidController

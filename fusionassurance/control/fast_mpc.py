@@ -50,7 +50,7 @@ import scipy.sparse as sp
 from . import codegen
 from .mpc import NU, NW, NX, MpcProblemSpec, MpcSolution, WeightIndex
 from .potential_field import ACC_EPS_M, OBSTACLE_PARAMS, THROTTLE_SMOOTHING_MPS2, ObstacleParam, acc_potential
-from .vehicle_model import InputIndex, StateIndex, step_casadi
+from ..core.vehicle import InputIndex, StateIndex, step_casadi
 
 _GN_TINY = 1e-9
 

@@ -16,13 +16,12 @@ import math
 
 import numpy as np
 
-from ..planner_output import Obstacle, PlannerOutput
-from .base import CONTROL_DT_S, Controller, Creeper, EgoMeasurement, WindowPid, aim_angle, \
-    normalised_to_command
-from .command import Command
+from ..core.planner_output import Obstacle, PlannerOutput
+from .base import CONTROL_DT_S, Controller, Creeper, EgoMeasurement, WindowPid, aim_angle, normalised_to_command
+from ..core.command import Command
 from .config import InterfuserConfig
 from .geometry import box_corners, convex_overlap_area, quads_overlap
-from .vehicle_model import VehicleParams
+from ..core.vehicle import VehicleParams
 
 
 def sweep_points(waypoints_m: np.ndarray, step_m: float) -> np.ndarray:

@@ -12,7 +12,6 @@ problem."""
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import time
 from dataclasses import dataclass
@@ -24,7 +23,7 @@ import numpy as np
 
 from .config import MpcConfig
 from .potential_field import OBSTACLE_PARAMS, ObstacleParam, acc_potential, obstacle_potential
-from .vehicle_model import InputIndex, StateIndex, VehicleParams, step_casadi
+from ..core.vehicle import InputIndex, StateIndex, VehicleParams, step_casadi
 
 NX, NU = len(StateIndex), len(InputIndex)
 
@@ -247,24 +246,5 @@ class MpcProblem:
 
 
 @lru_cache(maxsize=16)
-def _cached_problem(spec: MpcProblemSpec) -> MpcProblem:
+def cached_problem(spec: MpcProblemSpec) -> MpcProblem:
     return MpcProblem(spec)
-
-
-def make_problem(cfg: MpcConfig, vehicle: VehicleParams, solver: str | None = None):
-    """A fresh solver state on a cached problem structure (building the NLP
-    takes far longer than a solve). ``solver`` overrides ``cfg.solver.name``:
-    ``sqp_fast`` gives a ``fast_mpc.FastMpcProblem``, ``ipopt`` /
-    ``sqpmethod`` an ``MpcProblem``; both have the same ``solve``."""
-    spec = MpcProblemSpec.from_config(cfg, vehicle)
-    if solver is not None:
-        spec = dataclasses.replace(spec, solver=solver)
-    if spec.solver == "sqp_fast":
-        from .fast_mpc import FastMpcProblem
-
-        return FastMpcProblem(spec, spec.max_time_ms)
-    base = _cached_problem(spec)
-    prob = object.__new__(MpcProblem)
-    prob.__dict__.update(base.__dict__)
-    prob._warm = None
-    return prob

@@ -6,13 +6,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..planner_output import PlannerOutput
-from .base import CONTROL_DT_S, Controller, Creeper, EgoMeasurement, WindowPid, aim_angle, \
-    normalised_to_command
-from .command import Command
+from ..core.planner_output import PlannerOutput
+from .base import CONTROL_DT_S, Controller, Creeper, EgoMeasurement, WindowPid, aim_angle, normalised_to_command
+from ..core.command import Command
 from .config import PidConfig
 from .geometry import box_corners, boxes_overlap
-from .vehicle_model import VehicleParams
+from ..core.vehicle import VehicleParams
 
 
 class PidController(Controller):

@@ -16,7 +16,7 @@ from typing import Any, Callable, Sequence
 
 import numpy as np
 
-from ..planner_output import Obstacle
+from ..core.planner_output import Obstacle
 from .config import PotentialFieldConfig
 
 ACC_EPS_M = 0.001

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .vehicle_model import StateIndex
+from ..core.vehicle import StateIndex
 
 
 class PathSpline:

@@ -12,14 +12,15 @@ import math
 
 import numpy as np
 
-from ..planner_output import Obstacle, PlannerOutput, ego_to_map, wrap_angle
+from ..core.planner_output import Obstacle, PlannerOutput, ego_to_map, wrap_angle
 from .base import CONTROL_DT_S, Controller, EgoMeasurement
-from .command import Command
+from ..core.command import Command
 from .config import MpcConfig
-from .mpc import NW, MpcSolution, WeightIndex, make_problem
+from .mpc import NW, MpcSolution, WeightIndex
+from .solvers import make_problem
 from .potential_field import OBSTACLE_PARAMS, ObstacleParam, field_value, obstacle_rows
 from .reference import PathSpline, SpeedProfile, build_reference, reference_speeds
-from .vehicle_model import InputIndex, StateIndex, VehicleParams
+from ..core.vehicle import InputIndex, StateIndex, VehicleParams
 
 
 def front_obstacle(obstacles_ego: list[Obstacle], path_ego: np.ndarray, half_width_m: float,

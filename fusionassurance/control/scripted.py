@@ -18,10 +18,10 @@ from typing import Callable
 
 import numpy as np
 
-from ..planner_output import Obstacle, PlannerOutput, Pose2D, encode_obstacles, map_to_ego, waypoints_along_path
+from ..core.planner_output import Obstacle, PlannerOutput, Pose2D, encode_obstacles, map_to_ego, waypoints_along_path
 from .base import CONTROL_DT_S, Controller, EgoMeasurement
 from .geometry import box_corners, box_gap
-from .vehicle_model import StateIndex, VehicleParams, step_numpy
+from ..core.vehicle import StateIndex, VehicleParams, step_numpy
 
 PLANT_DT_S = 0.05
 

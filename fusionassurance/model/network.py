@@ -32,8 +32,7 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from ..planner_output import (BEV_CELL_M, BEV_CELLS_X, BEV_CELLS_Y, BEV_X_MIN_M, BEV_Y_MIN_M, PATH_COUNT, WAYPOINT_COUNT,
-                              BevChannel, PlannerOutput)
+from ..core.planner_output import BEV_CELL_M, BEV_CELLS_X, BEV_CELLS_Y, BEV_X_MIN_M, BEV_Y_MIN_M, PATH_COUNT, WAYPOINT_COUNT, BevChannel, PlannerOutput
 from .config import ModelConfig
 
 BEV_RAW = 8

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..paths import CHECKPOINTS_DIR
+from ..core.paths import CHECKPOINTS_DIR
 
 DEFAULT_CHECKPOINTS = {"pointpillars": CHECKPOINTS_DIR / "planner_pointpillars.pt",
                        "histogram": CHECKPOINTS_DIR / "planner_histogram.pt"}

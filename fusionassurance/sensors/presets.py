@@ -10,9 +10,9 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
-from ..settings import build_dataclass, setting as _f
-from ..errors import ConfigError
-from ..paths import PRESETS_DIR
+from ..core.settings import build_dataclass, setting as _f
+from ..core.errors import ConfigError
+from ..core.paths import PRESETS_DIR
 
 RGB = tuple[float, float, float]
 

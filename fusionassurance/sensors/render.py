@@ -1,5 +1,6 @@
-"""Look at what the network sees: drive a route with the expert up to a time
-and write the sensors as PNGs (``python runner.py render --route ID --t S --out DIR``).
+"""Images of what the network sees: one SensorFrame's cameras, lidar and
+BEV as PNGs (``running.drive.render_route`` drives a route up to a time and
+writes them: ``python runner.py render --route ID --t S --out DIR``).
 
 Files (``<route>_t<seconds>_*.png``): ``front``, ``left``, ``right`` (native
 resolution), ``cameras`` (the three side by side, 2x), ``lidar_top`` (bird's
@@ -8,69 +9,15 @@ eye, coloured by height), ``lidar_side`` (side view, coloured by intensity),
 
 from __future__ import annotations
 
-import math
-from contextlib import closing
 from pathlib import Path
-from typing import Iterator
 
 import cv2
 import numpy as np
 
 from .bev import bev_rgb
-from .suite import SensorFrame, SensorSuite
+from .suite import SensorFrame
 
 
-# ------------------------------------------------------------------ driving
-def find_route(route_id: str):
-    """A RouteSpec by id (scenarios/routes) or by a path to a route file."""
-    from ..errors import ConfigError
-    from ..world.route import load_route_file, load_routes
-
-    p = Path(route_id)
-    if p.suffix == ".toml" and p.is_file():
-        return load_route_file(p)
-    for spec in load_routes():
-        if spec.id == route_id:
-            return spec
-    raise ConfigError("--route", None, f"unknown route '{route_id}'")
-
-
-def drive(spec, seed: int | None = None, density: float | None = None, until_s: float = 1e9) -> Iterator[tuple]:
-    """Drive ``spec`` with the expert; yield (observation, world) at every
-    agent step (10 Hz) until ``until_s`` of simulation time or the route ends.
-    The world is closed when the generator finishes or is closed."""
-    from ..agents.expert import ExpertAgent
-    from ..control.command import Command
-    from ..evaluation.episode import setup_route
-    from ..world.simulation import World
-
-    setup = setup_route(spec)
-    seed = spec.seed if seed is None else int(seed)
-    world = World(setup.route, setup.network, setup.town, seed, spec.density if density is None else density)
-    agent = ExpertAgent()
-    try:
-        agent.reset(setup.route, seed)
-        world.start()
-        cmd = Command(0.0, 0.0)
-        while world.t <= until_s + 1e-9:
-            if world.step_count % world.cfg.agent_period_steps == 0:
-                obs = world.observe()
-                yield obs, world
-                cmd = agent.act(obs)
-                if obs.route_s >= obs.route_length_m - 1.0:
-                    return
-            world.step(cmd)
-    finally:
-        world.close()
-
-
-def tls_states(world) -> dict[str, str]:
-    """Every signal's current SUMO state string (tls id -> 'rGgy...')."""
-    tl = world.sim.trafficlight
-    return {t: tl.getRedYellowGreenState(t) for t in tl.getIDList()}
-
-
-# ------------------------------------------------------------------ pictures
 def lidar_top_image(points: np.ndarray, x_range=(-20.0, 40.0), y_range=(-25.0, 25.0), res_m: float = 0.1,
                     z_range=(-1.0, 3.5), ego_box: tuple[float, float, float, float] | None = None) -> np.ndarray:
     """Bird's eye view of a point cloud (forward up), coloured by height; RGB."""
@@ -146,27 +93,3 @@ def write_frame(frame: SensorFrame, out_dir: Path, stem: str, ego_box=None) -> l
     paths.append(write_rgb(out_dir / f"{stem}_lidar_side.png", lidar_side_image(frame.lidar)))
     paths.append(write_rgb(out_dir / f"{stem}_bev.png", bev_rgb(frame.bev, 3)))
     return paths
-
-
-def render_route(route_id: str, t_s: float, out_dir: Path, seed: int | None = None,
-                 weather: str | None = None, daylight: str | None = None, density: float | None = None) -> list[Path]:
-    """Drive ``route_id`` with the expert up to ``t_s`` seconds and write the
-    three cameras, the lidar (top-down and side) and the BEV as PNGs in
-    ``out_dir``; returns the paths. ``weather`` / ``daylight`` override the
-    route's presets."""
-    spec = find_route(route_id)
-    suite = SensorSuite(seed=spec.seed if seed is None else int(seed))
-    obs, states = None, {}
-    with closing(drive(spec, seed, density, until_s=t_s + 1.0)) as run:  # closes SUMO on exit
-        for obs, world in run:
-            if world.t >= t_s - 1e-6 or obs.route_s >= obs.route_length_m - 1.0:
-                states = tls_states(world)
-                break
-    if obs is None:
-        raise RuntimeError(f"route '{spec.id}' produced no observation")
-    frame = suite.render(obs, weather, daylight, tls_states=states)
-    e = obs.ego
-    c, s = math.cos(e.yaw), math.sin(e.yaw)
-    box = (c * (e.cx - e.x) + s * (e.cy - e.y), -s * (e.cx - e.x) + c * (e.cy - e.y), e.length, e.width)
-    stem = f"{spec.id}_t{t_s:g}" + (f"_{weather}" if weather else "") + (f"_{daylight}" if daylight else "")
-    return write_frame(frame, Path(out_dir), stem, ego_box=box)

@@ -8,8 +8,8 @@ import subprocess
 import tempfile
 from pathlib import Path
 
-from ..errors import ConfigError
-from ..paths import SUMO_NETS_DIR, sumo_binary
+from ..core.errors import ConfigError
+from ..core.paths import SUMO_NETS_DIR, sumo_binary
 
 _HEADER = re.compile(r"<!-- generated on .*?-->", re.S)
 

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import ConfigError
+from ..core.errors import ConfigError
 
 #: vehicle class the ego and its routes use
 EGO_VCLASS = "passenger"

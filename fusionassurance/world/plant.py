@@ -8,9 +8,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..control.command import Command
-from ..control.vehicle_model import StateIndex as S
-from ..control.vehicle_model import VehicleParams, step_numpy
+from ..core.command import Command
+from ..core.vehicle import StateIndex as S
+from ..core.vehicle import VehicleParams, step_numpy
 
 
 @dataclass

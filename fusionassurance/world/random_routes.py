@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import ConfigError
+from ..core.errors import ConfigError
 from .network import RoadNetwork
 from .route import RouteSpec, parse_route, preset_names
 

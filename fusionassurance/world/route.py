@@ -11,9 +11,10 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import ConfigError
-from ..paths import PRESETS_DIR, ROUTES_DIR, SUMO_NETS_DIR
+from ..core.errors import ConfigError
+from ..core.paths import PRESETS_DIR, ROUTES_DIR, SUMO_NETS_DIR
 from . import geometry
+from .events import resolve, validate_event
 from .network import EGO_VCLASS, RoadNetwork
 
 DENSITY_MAX = 10.0
@@ -107,7 +108,7 @@ def parse_route(data: dict[str, Any], source: str) -> RouteSpec:
         if name not in names:
             raise ConfigError(source, kind, f"unknown preset '{name}' (known: {', '.join(names)})")
     events = data.get("events", [])
-    from .events import validate_event  # the catalog lives with the events
+
 
     for i, ev in enumerate(events):
         validate_event(ev, source, f"events[{i}]")
@@ -363,7 +364,7 @@ def plan_route(spec: RouteSpec, net: RoadNetwork) -> PlannedRoute:
                                                  conn.getTLSID() or "", conn.getTLLinkIndex() if conn.getTLSID() else -1))
     route.lights = [l for l in route.lights if 0 <= l.s <= route.length_m + 1]
     route.stops = [x for x in route.stops if 0 <= x.s <= route.length_m + 1]
-    from .events import resolve  # events need the planned route (junctions, length)
+
 
     route.events = resolve(spec.events, route, spec.source)
     return route
@@ -403,3 +404,14 @@ def heading_at(route: PlannedRoute, s: float) -> float:
     i = j - 1 if j > 0 else 0
     d = route.points[j] - route.points[i]
     return math.atan2(d[1], d[0])
+
+
+def find_route(route_id: str):
+    """A RouteSpec by id (scenarios/routes) or by a path to a route file."""
+    p = Path(route_id)
+    if p.suffix == ".toml" and p.is_file():
+        return load_route_file(p)
+    for spec in load_routes():
+        if spec.id == route_id:
+            return spec
+    raise ConfigError("--route", None, f"unknown route '{route_id}'")

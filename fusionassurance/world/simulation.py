@@ -11,17 +11,16 @@ from dataclasses import dataclass
 import numpy as np
 import traci.constants as tc
 
-from ..control.command import Command
-from ..control.vehicle_model import StateIndex as S
-from ..control.vehicle_model import VehicleParams
-from ..paths import sumo_binary
+from ..core.command import Command
+from ..core.vehicle import StateIndex as S
+from ..core.vehicle import VehicleParams
+from ..core.paths import sumo_binary
 from . import coupling, geometry, statics
 from .contact import ContactPhysics
 from .network import RoadNetwork
-from .observation import (BICYCLE, PEDESTRIAN, STATIC, VEHICLE, Actor, EgoState, JunctionAhead, LightAhead,
-                          Observation, StopAhead)
+from .observation import BICYCLE, PEDESTRIAN, STATIC, VEHICLE, Actor, EgoState, JunctionAhead, LightAhead, Observation, StopAhead
 from .plant import EgoPlant
-from .events import EventRunner
+from .scripted_events import EventRunner
 from .route import PlannedRoute, route_to_map
 from .town import TownInfo
 from .traffic import TrafficManager, counts_for

@@ -6,8 +6,8 @@ import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..errors import ConfigError
-from ..paths import SUMO_NETS_DIR
+from ..core.errors import ConfigError
+from ..core.paths import SUMO_NETS_DIR
 
 #: background traffic per metre of car lane for networks without a town.toml
 #: (town01: 100 vehicles on ~4.8 km of car lanes)

@@ -8,8 +8,8 @@ import json
 import pandas as pd
 import pytest
 
-from fusionassurance.errors import ConfigError
-from fusionassurance.evaluation.cases import dump_toml, load_case, overridden_preset, run_case
+from fusionassurance.core.errors import ConfigError
+from fusionassurance.experiments.cases import dump_toml, load_case, overridden_preset, run_case
 
 
 def _by_label(result):

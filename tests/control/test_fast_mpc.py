@@ -12,9 +12,10 @@ from fusionassurance.control import codegen
 from fusionassurance.control.bench import record_mpc_problems, run_mpc_benchmark
 from fusionassurance.control.config import load_preset
 from fusionassurance.control.fast_mpc import FastMpcProblem, compiled_functions
-from fusionassurance.control.mpc import MpcProblem, MpcProblemSpec, make_problem
+from fusionassurance.control.mpc import MpcProblem, MpcProblemSpec
+from fusionassurance.control.solvers import make_problem
 from fusionassurance.control.scripted import ScriptedActor, ScriptedScene, curve_route, straight_route
-from fusionassurance.control.vehicle_model import VehicleParams
+from fusionassurance.core.vehicle import VehicleParams
 
 
 def _cfg(solver="ipopt", steps=20, obstacles=20):

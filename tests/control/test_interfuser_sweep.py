@@ -9,10 +9,9 @@ import math
 import numpy as np
 import pytest
 
-from fusionassurance.control.geometry import box_corners, boxes_overlap, convex_overlap_area, overlap_area, \
-    quads_overlap
+from fusionassurance.control.geometry import box_corners, boxes_overlap, convex_overlap_area, overlap_area, quads_overlap
 from fusionassurance.control.interfuser import max_safe_distance, sweep_points
-from fusionassurance.planner_output import Obstacle
+from fusionassurance.core.planner_output import Obstacle
 
 
 def _clip(subject, a, b):

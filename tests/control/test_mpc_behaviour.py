@@ -14,9 +14,8 @@ from fusionassurance.control.factory import make_controller
 from fusionassurance.control.mpc import MpcSolution, WeightIndex
 from fusionassurance.control.potential_field import ObstacleParam, obstacle_rows
 from fusionassurance.control.safety_controller import MpcController, acc_follow_speed
-from fusionassurance.control.scripted import ScriptedActor, ScriptedScene, ideal_plan, run_closed_loop, \
-    straight_route
-from fusionassurance.planner_output import Obstacle
+from fusionassurance.control.scripted import ScriptedActor, ScriptedScene, ideal_plan, run_closed_loop, straight_route
+from fusionassurance.core.planner_output import Obstacle
 
 
 def _scene():
@@ -249,7 +248,7 @@ def test_pavement_pedestrian_does_not_slow_the_ego_but_a_crossing_one_is_avoided
 
 @pytest.mark.parametrize("preset", ["mpc", "mpc_pf"])
 def test_a_path_head_gives_the_shape_and_the_waypoints_the_speed(preset):
-    from fusionassurance.planner_output import PlannerOutput, waypoints_along_path
+    from fusionassurance.core.planner_output import PlannerOutput, waypoints_along_path
 
     # waypoints straight ahead at 5 m/s; the path points bend left on a 15 m radius
     s = 2.0 * np.arange(1, 11)
@@ -271,7 +270,7 @@ def test_a_path_head_gives_the_shape_and_the_waypoints_the_speed(preset):
 @pytest.mark.parametrize("preset", ["pid", "interfuser"])
 def test_the_aim_point_controllers_steer_along_a_path_head(preset):
     from fusionassurance.control.base import aim_angle, aim_angle_normalised
-    from fusionassurance.planner_output import PlannerOutput, waypoints_along_path
+    from fusionassurance.core.planner_output import PlannerOutput, waypoints_along_path
 
     s = 2.0 * np.arange(1, 11)
     bend = np.stack([15.0 * np.sin(s / 15.0), 15.0 * (1.0 - np.cos(s / 15.0))], 1)

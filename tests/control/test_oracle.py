@@ -5,9 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from fusionassurance.agents.oracle import (OracleAdapter, OracleInterfuserAgent, OracleMpcAgent, OracleMpcPfAgent,
-                                           OraclePidAgent, DegradeConfig)
-from fusionassurance.errors import ConfigError
+from fusionassurance.agents.oracle import OracleAdapter, OracleInterfuserAgent, OracleMpcAgent, OracleMpcPfAgent, OraclePidAgent, DegradeConfig
+from fusionassurance.core.errors import ConfigError
 from fusionassurance.world.observation import Actor, EgoState, LightAhead, Observation, StopAhead
 
 

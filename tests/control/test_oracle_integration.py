@@ -9,13 +9,12 @@ import math
 import numpy as np
 import pytest
 
-from fusionassurance.agents.oracle import (OracleAdapter, OracleConfig, OracleInterfuserAgent, OracleMpcPfAgent,
-                                           OraclePidAgent, box_distance)
+from fusionassurance.agents.oracle import OracleAdapter, OracleConfig, OracleInterfuserAgent, OracleMpcPfAgent, OraclePidAgent, box_distance
 from fusionassurance.control.config import load_preset
 from fusionassurance.control.factory import make_controller
 from fusionassurance.control.safety_controller import MpcController, relevant_obstacles
 from fusionassurance.control.scripted import ScriptedActor, ScriptedScene, run_closed_loop, straight_route
-from fusionassurance.planner_output import Obstacle
+from fusionassurance.core.planner_output import Obstacle
 from fusionassurance.world.observation import Actor, EgoState, JunctionAhead, Observation, StopAhead
 
 FRONT_M = 2.45  # centre of mass to front bumper of the default vehicle (approximately)

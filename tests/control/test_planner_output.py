@@ -5,9 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from fusionassurance.planner_output import (BEV_CELLS_X, BEV_CELLS_Y, BevChannel, Obstacle, PlannerOutput, Pose2D,
-                                            class_from_size, decode_obstacles, ego_to_map, encode_obstacles,
-                                            map_to_ego, waypoints_along_path)
+from fusionassurance.core.planner_output import BEV_CELLS_X, BEV_CELLS_Y, BevChannel, Obstacle, PlannerOutput, Pose2D, class_from_size, decode_obstacles, ego_to_map, encode_obstacles, map_to_ego, waypoints_along_path
 
 
 def test_frame_round_trip_and_convention():
@@ -64,7 +62,7 @@ def test_waypoints_spacing_encodes_speed():
 
 
 def test_path_points_are_spaced_along_the_path_not_in_time():
-    from fusionassurance.planner_output import PATH_COUNT, path_points
+    from fusionassurance.core.planner_output import PATH_COUNT, path_points
 
     # a path with a long stand (repeated points) and a left turn; points every 2 m along it
     straight = np.stack([np.linspace(0.0, 10.0, 11), np.zeros(11)], 1)

@@ -4,9 +4,8 @@ import numpy as np
 import pytest
 
 from fusionassurance.control.config import PotentialFieldConfig
-from fusionassurance.control.potential_field import (ObstacleParam, acc_potential, field_gradient, field_value,
-                                                     obstacle_gain, obstacle_row)
-from fusionassurance.planner_output import Obstacle
+from fusionassurance.control.potential_field import ObstacleParam, acc_potential, field_gradient, field_value, obstacle_gain, obstacle_row
+from fusionassurance.core.planner_output import Obstacle
 
 CFG = PotentialFieldConfig()
 CAR = Obstacle(0.0, 0.0, 0.0, 4.6, 1.9, 0.0, cls="vehicle")

@@ -3,7 +3,7 @@
 import pytest
 
 from fusionassurance.control.config import InterfuserConfig, MpcConfig, PidConfig, available_presets, load_preset
-from fusionassurance.errors import ConfigError
+from fusionassurance.core.errors import ConfigError
 
 
 def test_every_shipped_preset_loads():

@@ -6,7 +6,7 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from fusionassurance.control.vehicle_model import StateIndex, VehicleParams, step_casadi, step_numpy
+from fusionassurance.core.vehicle import StateIndex, VehicleParams, step_casadi, step_numpy
 
 P = VehicleParams()
 

@@ -38,7 +38,7 @@ def tiny_cfg():
 def synthetic_sample(rng: np.random.Generator, objects: int = 2) -> dict:
     """A frame with the dataset's keys: random images and points, straight
     waypoints at a random speed, a few BEV objects."""
-    from fusionassurance.planner_output import Obstacle, encode_obstacles
+    from fusionassurance.core.planner_output import Obstacle, encode_obstacles
 
     speed = float(rng.uniform(0.0, 8.0))
     t = 0.5 * (np.arange(10) + 1)
@@ -65,7 +65,7 @@ def synthetic_batch():
 @pytest.fixture(scope="session")
 def tiny_routes():
     """Two short training routes (a training town and a random route on town01)."""
-    from fusionassurance.model.collect import training_routes
+    from fusionassurance.running.collect import training_routes
 
     specs = training_routes(1, seed=0, towns=("train01", "town01"))
     return specs[:2]
@@ -74,7 +74,7 @@ def tiny_routes():
 @pytest.fixture(scope="session")
 def tiny_dataset(tmp_path_factory, tiny_routes):
     """A collected dataset: two routes, four frames each."""
-    from fusionassurance.model.collect import collect
+    from fusionassurance.running.collect import collect
 
     out = tmp_path_factory.mktemp("planner_data")
     collect(out, routes=tiny_routes, frames_per_route=4, seed=0, progress=False)

@@ -8,9 +8,9 @@ import json
 import numpy as np
 import pytest
 
-from fusionassurance.model.collect import (CAMERA_ORDER, FRAME_ARRAYS, INDEX_FILE, collect, read_index,
-                                           training_routes)
-from fusionassurance.planner_output import Pose2D, map_to_ego
+from fusionassurance.model.dataset import CAMERA_ORDER, FRAME_ARRAYS, INDEX_FILE, read_index
+from fusionassurance.running.collect import collect, training_routes
+from fusionassurance.core.planner_output import Pose2D, map_to_ego
 
 
 def _arrays(folder):
@@ -73,7 +73,7 @@ def test_training_routes_avoid_evaluation_routes_and_cycle_presets():
 def test_training_routes_carry_events_and_varied_density():
     """Training routes get scripted events that fit them (control_loss among
     the kinds: recovery data) and densities from sparse to dense traffic."""
-    from fusionassurance.model.collect import CollectConfig
+    from fusionassurance.running.collect import CollectConfig
     from fusionassurance.world.network import RoadNetwork
     from fusionassurance.world.route import plan_route
 
@@ -90,8 +90,8 @@ def test_training_routes_carry_events_and_varied_density():
 
 
 def test_merge_links_parallel_collections(tmp_path, tiny_dataset):
-    from fusionassurance.errors import ConfigError
-    from fusionassurance.model.collect import merge
+    from fusionassurance.core.errors import ConfigError
+    from fusionassurance.model.dataset import merge
     from fusionassurance.model.train import FrameDataset
 
     idx = merge(tmp_path / "all", [tiny_dataset])
@@ -102,7 +102,7 @@ def test_merge_links_parallel_collections(tmp_path, tiny_dataset):
 
 
 def test_a_failing_route_does_not_stop_the_collection(tmp_path, tiny_routes, monkeypatch):
-    from fusionassurance.model import collect as collect_mod
+    from fusionassurance.running import collect as collect_mod
 
     real = collect_mod.record_route
 

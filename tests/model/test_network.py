@@ -7,10 +7,8 @@ import numpy as np
 import pytest
 import torch
 
-from fusionassurance.model.network import (BEV_RAW, CameraBackbone, HistogramLidar, LidarGrid, PlannerNet,
-                                           PointPillars, WaypointGru, bev_cell_centres, decode_outputs,
-                                           sine_encoding_2d)
-from fusionassurance.planner_output import PlannerOutput
+from fusionassurance.model.network import BEV_RAW, CameraBackbone, HistogramLidar, LidarGrid, PlannerNet, PointPillars, WaypointGru, bev_cell_centres, decode_outputs, sine_encoding_2d
+from fusionassurance.core.planner_output import PlannerOutput
 from fusionassurance.sensors.bev import lidar_histogram
 
 

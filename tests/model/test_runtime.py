@@ -51,7 +51,7 @@ def test_onnx_matches_torch_on_the_shipped_checkpoints(encoder, tmp_path, monkey
 
 
 def test_network_agent_signs_its_runtime():
-    from fusionassurance import numerics
+    from fusionassurance.core import numerics
     from fusionassurance.agents.registry import make_agent
 
     numerics.forget_torch()

@@ -56,7 +56,7 @@ def test_network_agent_acts(short_run, tiny_routes):
     from contextlib import closing
 
     from fusionassurance.agents.network import NetworkAgent
-    from fusionassurance.sensors.render import drive
+    from fusionassurance.running.drive import drive
 
     out, _ = short_run
     agent = NetworkAgent(out / "best.pt", controller="pid")
@@ -97,7 +97,7 @@ def test_network_agents_are_registered_and_check_their_checkpoint(short_run, tmp
 def test_batch_drives_a_network_agent_with_its_checkpoint(short_run, tmp_path):
     """runner.py evaluate --agent interfuser --checkpoint: the task carries the
     checkpoint into the worker and the record names it in the agent's config."""
-    from fusionassurance.evaluation import batch
+    from fusionassurance.running import batch
     from fusionassurance.world.route import load_routes, select_routes
 
     out, _ = short_run
@@ -105,11 +105,11 @@ def test_batch_drives_a_network_agent_with_its_checkpoint(short_run, tmp_path):
     tasks = batch.plan_tasks([spec], "interfuser,expert", 1, None, tmp_path, traces=False,
                              checkpoint=str(out / "best.pt"))
     assert tasks[0].agent_kwargs == {"checkpoint": str(out / "best.pt")} and tasks[1].agent_kwargs is None
-    from fusionassurance.evaluation.episode import run_episode, setup_route
+    from fusionassurance.running.episode import run_episode, setup_route
 
     rec = run_episode(setup_route(spec), "interfuser", spec.seed, agent_kwargs=tasks[0].agent_kwargs, max_sim_s=2.0)
     assert rec["agent"] == "interfuser" and rec["steps"] > 0
-    from fusionassurance import numerics
+    from fusionassurance.core import numerics
 
     # the network ran: the record signs torch's MKL branch, and a resume on this machine would keep it
     assert rec["numerics"]["torch"] is True and rec["numerics"]["signature"] == numerics.signature(torch=True)
@@ -140,9 +140,9 @@ def test_focal_loss_weighs_each_object_cell_the_same_however_many_empty_cells_su
 
 
 def test_path_labels_follow_the_path_the_expert_drove(tiny_dataset):
-    from fusionassurance.model.collect import read_index
+    from fusionassurance.model.dataset import read_index
     from fusionassurance.model.train import Shard
-    from fusionassurance.planner_output import Pose2D, ego_to_map
+    from fusionassurance.core.planner_output import Pose2D, ego_to_map
 
     name = read_index(tiny_dataset)["shards"][0]["name"]
     sh = Shard(tiny_dataset / name)

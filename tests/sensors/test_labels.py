@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 from sensor_scenes import LightAhead, StopAhead, actor_at, ego_at, make_obs, to_map
 
-from fusionassurance.planner_output import BevChannel, Pose2D, decode_obstacles
+from fusionassurance.core.planner_output import BevChannel, Pose2D, decode_obstacles
 from fusionassurance.sensors import future_waypoints
 from fusionassurance.sensors.labels import LIGHT_GREEN, LIGHT_NONE, LIGHT_RED, LIGHT_YELLOW, frame_labels
 

@@ -7,8 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from fusionassurance.sensors.scene import (Ground, Kind, StaticScene, dashes, lane_polygon, offset_polyline,
-                                           scene_for)
+from fusionassurance.sensors.scene import Ground, Kind, StaticScene, dashes, lane_polygon, offset_polyline, scene_for
 
 
 def test_offset_polyline_and_lane_polygon():
@@ -89,7 +88,7 @@ def test_ground_labels_and_windows_agree(town01_net):
 
 
 def test_every_town_builds(town01_net):
-    from fusionassurance.paths import SUMO_NETS_DIR
+    from fusionassurance.core.paths import SUMO_NETS_DIR
     from fusionassurance.world.network import RoadNetwork
 
     for town in ("town02", "town04", "train01"):

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 from sensor_scenes import actor_at, ego_at, make_obs
 
-from fusionassurance.errors import ConfigError
+from fusionassurance.core.errors import ConfigError
 from fusionassurance.sensors import load_presets, weather_preset
 from fusionassurance.world.route import preset_names
 

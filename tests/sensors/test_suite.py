@@ -57,7 +57,7 @@ def test_live_frame_from_sumo(tmp_path):
     """A short live run: render_route drives town01_01 for 3 s and writes the PNGs."""
     import cv2
 
-    from fusionassurance.sensors.render import render_route
+    from fusionassurance.running.drive import render_route
 
     paths = render_route("town01_01", 3.0, tmp_path, seed=1)
     names = {p.name for p in paths}

@@ -10,9 +10,9 @@ from pathlib import Path
 
 import pytest
 
-from fusionassurance.errors import ConfigError
-from fusionassurance.evaluation.episode import setup_route
-from fusionassurance.paths import sumo_binary
+from fusionassurance.core.errors import ConfigError
+from fusionassurance.running.episode import setup_route
+from fusionassurance.core.paths import sumo_binary
 from fusionassurance.world.random_routes import random_routes
 from fusionassurance.world.route import load_route_file, load_routes
 

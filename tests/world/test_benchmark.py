@@ -8,7 +8,7 @@ from collections import Counter
 
 import pytest
 
-from fusionassurance.paths import SUMO_NETS_DIR
+from fusionassurance.core.paths import SUMO_NETS_DIR
 from fusionassurance.world.events import EVENT_TYPES
 from fusionassurance.world.network import RoadNetwork
 from fusionassurance.world.route import load_routes, plan_route, preset_names

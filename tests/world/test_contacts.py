@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from fusionassurance.control.command import Command
+from fusionassurance.core.command import Command
 from fusionassurance.world import geometry
 from fusionassurance.world.contact import TOUCH_M, ContactPhysics
 from fusionassurance.world.network import RoadNetwork

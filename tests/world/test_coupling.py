@@ -15,9 +15,9 @@ import numpy as np
 import pytest
 
 from fusionassurance.agents.expert import ExpertAgent
-from fusionassurance.control.command import Command
-from fusionassurance.control.vehicle_model import StateIndex as S
-from fusionassurance.control.vehicle_model import VehicleParams
+from fusionassurance.core.command import Command
+from fusionassurance.core.vehicle import StateIndex as S
+from fusionassurance.core.vehicle import VehicleParams
 from fusionassurance.world import coupling
 from fusionassurance.world.simulation import EGO_ID, World, WorldConfig
 

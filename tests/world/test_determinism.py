@@ -16,7 +16,7 @@ REPO_ROOT = Path(__file__).resolve().parents[2]
 SCRIPT = """
 import json, sys
 from fusionassurance.world.route import load_route_file
-from fusionassurance.evaluation.episode import setup_route, run_episode
+from fusionassurance.running.episode import setup_route, run_episode
 spec = load_route_file("scenarios/routes/town01/town01_02.toml")
 rec = run_episode(setup_route(spec), "expert", int(sys.argv[1]), density=1.0, max_sim_s=40)
 print("RECORD " + json.dumps(rec, sort_keys=True))

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from fusionassurance.errors import ConfigError
+from fusionassurance.core.errors import ConfigError
 from fusionassurance.world.events import EVENT_TYPES, PARAMS
 from fusionassurance.world.network import RoadNetwork
 from fusionassurance.world.route import parse_route, plan_route
@@ -69,7 +69,7 @@ def _drive(spec, net, until_s=None):
     import math
 
     from fusionassurance.agents.expert import ExpertAgent
-    from fusionassurance.control.command import Command
+    from fusionassurance.core.command import Command
     from fusionassurance.world.simulation import World
     from fusionassurance.world.town import load_town
 
@@ -102,7 +102,7 @@ def test_each_event_puts_an_actor_near_the_ego_and_the_expert_copes(net, etype):
 
 
 def test_control_loss_perturbs_the_command(net):
-    from fusionassurance.control.command import Command
+    from fusionassurance.core.command import Command
     from fusionassurance.world.simulation import World
     from fusionassurance.world.town import load_town
 

@@ -17,7 +17,7 @@ REPO_ROOT = Path(__file__).resolve().parents[2]
 DRIVE = """
 import json, sys
 from pathlib import Path
-from fusionassurance.evaluation.episode import run_episode, setup_route
+from fusionassurance.running.episode import run_episode, setup_route
 from fusionassurance.world.route import parse_route
 spec = parse_route({"id": "gui_t", "town": "town01", "via_edges": ["sw_s"], "density": 0.5, "seed": 4,
                     "arrival_margin_m": 150.0}, "gui_t.toml")

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from fusionassurance.errors import ConfigError
+from fusionassurance.core.errors import ConfigError
 from fusionassurance.world import netbuild
 
 TOWNS = netbuild.town_names()

@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from fusionassurance.control.command import Command
-from fusionassurance.control.vehicle_model import StateIndex as S
-from fusionassurance.control.vehicle_model import VehicleParams
+from fusionassurance.core.command import Command
+from fusionassurance.core.vehicle import StateIndex as S
+from fusionassurance.core.vehicle import VehicleParams
 from fusionassurance.world.plant import EgoPlant
 
 DT = 0.05

@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 
-from fusionassurance.control.command import Command
+from fusionassurance.core.command import Command
 from fusionassurance.world import geometry
 from fusionassurance.world.yielding import WALKER_REMOVE_S
 from fusionassurance.world.simulation import EGO_ID, World, WorldConfig
@@ -18,7 +18,7 @@ from fusionassurance.world.simulation import EGO_ID, World, WorldConfig
 def _pure_pursuit(obs, lookahead_m: float = 6.0) -> float:
     """Front-wheel angle that steers the rear axle onto the route point
     lookahead_m ahead (the ego's own geometry from VehicleParams)."""
-    from fusionassurance.control.vehicle_model import VehicleParams
+    from fusionassurance.core.vehicle import VehicleParams
 
     p = VehicleParams()
     e = obs.ego
@@ -138,7 +138,7 @@ def test_rear_ending_a_standing_car_is_one_collision_at_contact(town01_net, town
     lane: the world reports the car's box centre (SUMO bumper minus half a
     length) and the monitor counts one collision, at the step the bumpers
     meet, although the ego keeps pushing through it."""
-    from fusionassurance.evaluation.monitor import RouteMonitor
+    from fusionassurance.scoring.monitor import RouteMonitor
 
     route = plan_town01(["sw_s", "s_c"], depart_pos_m=40.0)
     monitor = RouteMonitor(route.length_m)

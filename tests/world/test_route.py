@@ -8,9 +8,8 @@ import numpy as np
 import pytest
 
 from fusionassurance.world import geometry
-from fusionassurance.world.route import (heading_at, load_route_file, load_routes, parse_route, plan_route,
-                                         select_routes)
-from fusionassurance.paths import ROUTES_DIR
+from fusionassurance.world.route import heading_at, load_route_file, load_routes, parse_route, plan_route, select_routes
+from fusionassurance.core.paths import ROUTES_DIR
 
 
 @pytest.fixture(scope="module")

@@ -1,2 +1,0 @@
-"""Evaluation: route monitoring and scoring, records, the batch runner and
-summaries."""

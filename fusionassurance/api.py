@@ -16,7 +16,10 @@ to drive in a loop of one's own.
 (``running.batch.plan_batch`` and ``run_batch``), so the folder it writes
 is the same batch folder (records, traces, summary, config.json,
 runs.jsonl), and ``--resume`` / ``resume=True`` continue each other's
-batches. The agent interfaces are in ``docs/plugins.md``."""
+batches. The agent interfaces are in ``docs/plugins.md``.
+
+The running layer (libsumo, casadi) is imported inside each function, so
+that ``import fusionassurance`` stays cheap."""
 
 from __future__ import annotations
 

@@ -3,7 +3,11 @@ arguments and calls one function of the package.
 
 The same command three ways: ``fusionassurance ...`` (the console script
 ``pip install`` makes), ``python -m fusionassurance ...`` and ``runner.py ...``
-(a shim calling ``main``)."""
+(a shim calling ``main``).
+
+Each command imports what it needs inside its function, so that
+``runner.py --help`` and the light commands start without loading torch,
+casadi or libsumo."""
 
 from __future__ import annotations
 

@@ -152,3 +152,30 @@ def test_the_checks_see_what_they_should():
     assert ("fusionassurance.agents", "_x", 4) in got
     assert layer_of("fusionassurance.running.batch") == 5 > layer_of("fusionassurance.agents.thing") == 4
     assert cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c"]]
+
+
+def function_local_imports(source: str) -> list[tuple[int, str]]:
+    """(line, text) of every import inside a function."""
+    lines = source.splitlines()
+    out = []
+    for fn in ast.walk(ast.parse(source)):
+        if isinstance(fn, (ast.FunctionDef, ast.AsyncFunctionDef)):
+            out += [(n.lineno, lines[n.lineno - 1].strip()) for n in ast.walk(fn) if isinstance(n, (ast.Import, ast.ImportFrom))]
+    return sorted(set(out))
+
+
+def test_function_local_imports_say_why():
+    """Below the interfaces, an import inside a function is there because what
+    it loads is heavy or optional (torch, casadi, libsumo, ray, pandas, ...),
+    and its line says so (``# lazy: ...``); every other import is at the top of
+    its module. The interfaces (cli, api, gym_env) import lazily to start fast,
+    as their docstrings say."""
+    silent = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        module, _package = _module_name(path)
+        if layer_of(module) == INTERFACE:
+            continue
+        silent += [f"{path.relative_to(PACKAGE)}:{line}: {text}" for line, text in function_local_imports(path.read_text())
+                   if "# lazy" not in text]
+    assert not silent, "function-local imports without a reason:\n" + "\n".join(silent)
+    assert function_local_imports("def f():\n    import torch  # lazy: loads torch\n") == [(2, "import torch  # lazy: loads torch")]

@@ -13,6 +13,7 @@ route stay dark in both)."""
 
 from __future__ import annotations
 
+import hashlib
 import math
 import time
 from pathlib import Path
@@ -21,18 +22,23 @@ from typing import TYPE_CHECKING
 import numpy as np
 import torch
 
-from ..core import numerics
-from ..core.errors import ConfigError
 from ..control.base import EgoMeasurement
+from ..core import numerics
 from ..core.command import Command
-from .plugins import any_controller
+from ..core.errors import ConfigError
+from ..core.planner_output import PlannerOutput
 from ..core.vehicle import VehicleParams
 from ..model.dataset import CAMERA_ORDER  # the order the network was trained on
+from ..model.dataset import crop_lidar
+from ..model.network import decode_outputs, make_batch
+from ..model.runtime import OnnxPlanner, runtime_signature
 from ..model.shipped import DEFAULT_CHECKPOINTS, default_checkpoint  # noqa: F401 - re-exported
-from ..core.planner_output import PlannerOutput
+from ..model.train import CheckpointError, load_checkpoint
 from ..sensors.labels import target_point
 from ..sensors.suite import SensorSuite
 from .base import Agent, settings_of
+from .plugins import any_controller
+
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..world.observation import Observation
@@ -46,8 +52,6 @@ RUNTIMES = ("onnx", "torch")
 def load_planner(path: str | Path, lidar_encoder: str | None = None, device: str | torch.device = "cpu"):
     """(model, metadata) of ``path``; ``CheckpointError`` naming it when
     unusable, or when its lidar encoder is not ``lidar_encoder``."""
-    from ..model.train import CheckpointError, load_checkpoint
-
     model, meta = load_checkpoint(path, device)
     if lidar_encoder is not None and model.cfg.lidar_encoder != lidar_encoder:
         raise CheckpointError(path, f"model_config.lidar_encoder is '{model.cfg.lidar_encoder}', this agent "
@@ -95,7 +99,6 @@ class NetworkAgent(Agent):
         self.runtime = runtime
         self.onnx = None
         if runtime == "onnx":
-            from ..model.runtime import OnnxPlanner
 
             self.onnx = OnnxPlanner(self.model, self.checkpoint_sha256, threads=max(1, int(threads)))
             numerics.note_onnx()
@@ -112,7 +115,6 @@ class NetworkAgent(Agent):
                "checkpoint_epoch": self.meta.get("epoch"), "model_config": self.meta.get("model_config"),
                "controller_preset": self.controller_preset, "controller": settings_of(self.controller)}
         if self.runtime != "torch":  # (absent: torch, as every record before ONNX Runtime)
-            from ..model.runtime import runtime_signature
 
             cfg["runtime"] = runtime_signature()
         return cfg
@@ -125,9 +127,6 @@ class NetworkAgent(Agent):
     # ------------------------------------------------------------ steps
     def perceive(self, obs: "Observation") -> PlannerOutput:
         """1. render the sensors, 2. run the network -> PlannerOutput (ego frame)."""
-        from ..model.dataset import crop_lidar
-        from ..model.network import decode_outputs, make_batch
-
         pc = time.perf_counter
         frame = self.sensors.render(obs, bev=False)  # the network reads cameras and lidar, not the BEV raster
         t0 = pc()
@@ -186,7 +185,6 @@ class NetworkAgent(Agent):
 
 
 def _sha256(path: str | Path) -> str:
-    import hashlib
 
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
 

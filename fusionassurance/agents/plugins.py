@@ -27,7 +27,12 @@ import traceback
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..control.base import Controller
+from ..control.factory import make_controller as preset_controller
 from ..core.errors import ConfigError
+from ..core.vehicle import VehicleParams
+from .base import Agent
+
 
 _SPEC = re.compile(r"^(?P<target>.+):(?P<attr>[A-Za-z_][A-Za-z0-9_]*)$")
 _MODULE = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*$")
@@ -173,9 +178,6 @@ def _load_module(target: str) -> tuple[object, Path]:
 def load_class(spec: str, role: str) -> tuple[type, PluginInfo]:
     """The class a spec names, checked to be an ``Agent`` (role 'agent') or a ``Controller``
     (role 'controller') subclass that defines the abstract methods; ConfigError naming the file."""
-    from .base import Agent
-    from ..control.base import Controller
-
     base, method = {"agent": (Agent, "act(obs) -> Command"),
                     "controller": (Controller, "step(plan, ego, dt_s) -> Command")}[role]
     target, attr = parse_spec(spec)
@@ -235,9 +237,6 @@ def any_controller(spec, vehicle=None):
     """The controller an agent is given: a plug-in spec (``file.py:Class``,
     ``package.module:Class``) makes the user's class, anything else is a
     preset name or TOML file (``control.factory.make_controller``)."""
-    from ..control.factory import make_controller as preset_controller
-    from ..core.vehicle import VehicleParams
-
     if is_spec(spec):
         return make_controller(str(spec), vehicle or VehicleParams())
     return preset_controller(spec, vehicle)

@@ -15,8 +15,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
+from ..control.config import load_preset
 from ..core.errors import ConfigError
+from ..core.vehicle import VehicleParams
+from . import plugins
 from .base import Agent
+from .oracle import OracleAgent
+
 
 #: name -> (module, factory attribute, one-line description)
 _AGENTS: dict[str, tuple[str, str, str]] = {
@@ -89,8 +94,6 @@ def lidar_encoder_of(name: str) -> str | None:
 def controller_kwarg(name: str) -> str | None:
     """The keyword argument by which agent ``name`` takes its controller: 'preset' for the oracle
     agents, 'controller' for the network agents, None for an agent without a replaceable controller."""
-    from .oracle import OracleAgent
-
     factory = _factory(name)
     if isinstance(factory, type) and issubclass(factory, OracleAgent):
         return "preset"
@@ -102,8 +105,6 @@ def controller_kwarg(name: str) -> str | None:
 def controller_label(controller: str) -> str:
     """How a record names a user's controller: 'stem.Class' / 'module.Class' for a plug-in, the
     file's stem for a TOML preset, the name of a shipped preset."""
-    from . import plugins
-
     if plugins.is_spec(controller):
         return plugins.label_of(controller)
     return plugins._UNSAFE.sub("_", Path(str(controller)).stem)
@@ -129,8 +130,6 @@ def resolve(text: str, checkpoint: str | None = None, controller: str | None = N
     """What ``--agent TEXT [--controller C] [--checkpoint F]`` drives (no file is loaded here;
     ``check_choice`` loads them): a plug-in spec, a registered name, or with ``controller`` a base
     (``oracle``, ``network``, or a registered oracle / network agent) whose controller it replaces."""
-    from . import plugins
-
     text = str(text).strip()
     if plugins.is_spec(text):
         if controller:
@@ -156,9 +155,6 @@ def check_choice(choice: AgentChoice) -> None:
     """Load what an agent choice needs, once, before any simulation: a plug-in agent (imported, its
     class checked and made), a user's controller (a preset validated, a plug-in made), a network
     agent's checkpoint. ConfigError / CheckpointError name the file."""
-    from . import plugins
-    from ..control.config import load_preset
-
     if choice.plugin is not None:
         agent = make_agent(choice.label, **choice.kwargs)
         agent.close()
@@ -167,7 +163,6 @@ def check_choice(choice: AgentChoice) -> None:
     check_agent(base, choice.kwargs.get("checkpoint"))
     if choice.controller is not None:
         if plugins.is_spec(choice.controller):
-            from ..core.vehicle import VehicleParams
 
             plugins.make_controller(choice.controller, VehicleParams())
         else:
@@ -200,7 +195,7 @@ def check_agent(name: str, checkpoint: str | None = None) -> None:
     the shipped default): loaded once, ``CheckpointError`` naming the file."""
     enc = lidar_encoder_of(name)
     if enc:
-        from .network import check_checkpoint, default_checkpoint
+        from .network import check_checkpoint, default_checkpoint  # lazy: loads cv2, torch
 
         check_checkpoint(checkpoint or default_checkpoint(enc), enc)
 
@@ -209,7 +204,6 @@ def make_agent(name: str, **kwargs) -> Agent:
     """The agent ``name`` made with ``kwargs``: a registered name, 'BASE+LABEL' (a base agent with a
     user's controller in ``kwargs``), or any name with ``plugin=SPEC`` (a user's Agent class)."""
     if "plugin" in kwargs:
-        from . import plugins
 
         rest = dict(kwargs)
         return plugins.make_agent(rest.pop("plugin"), **rest)

@@ -8,17 +8,18 @@ benchmark, not a test; ``runner.py bench controller --json`` prints it."""
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import platform
 import time
 
 import numpy as np
 
-from .config import available_presets
-from .factory import make_controller
-from .scripted import ScriptedActor, ScriptedScene, curve_route, ideal_plan, straight_route
+from ..core.vehicle import StateIndex, VehicleParams, step_numpy
 from .base import CONTROL_DT_S, EgoMeasurement
-from ..core.vehicle import StateIndex, step_numpy
+from .config import available_presets, load_preset
+from .factory import make_controller
+from .scripted import ScriptedActor, ScriptedScene, curve_route, ideal_plan, run_closed_loop, straight_route
 
 
 def benchmark_scenes(seed: int = 0) -> list[ScriptedScene]:
@@ -116,8 +117,7 @@ def mpc_benchmark_scenes(seed: int = 0) -> list[tuple[ScriptedScene, float]]:
 def record_mpc_problems(cfg, scenes: list[tuple[ScriptedScene, float]]) -> list[tuple[str, tuple, dict]]:
     """Drive the MPC controller ``cfg`` closed loop on the scenes and record
     every solve's arguments: [(scene name, args, kwargs), ...]."""
-    from .safety_controller import MpcController
-    from .scripted import run_closed_loop
+    from .safety_controller import MpcController  # lazy: loads casadi, osqp, scipy
 
     problems: list[tuple[str, tuple, dict]] = []
     for scene, duration in scenes:
@@ -165,12 +165,8 @@ def run_mpc_benchmark(preset: str = "mpc_pf", steps: int = 20, obstacles: int = 
     quick check; the published numbers use 1). Relevance gating is off, so
     the busy street really fills every obstacle slot (the worst case; with
     gating the pavement crowd would be left out of F_O)."""
-    import dataclasses
-
-    from .config import load_preset
-    from .fast_mpc import FastMpcProblem
-    from .mpc import MpcProblem, MpcProblemSpec
-    from ..core.vehicle import VehicleParams
+    from .fast_mpc import FastMpcProblem  # lazy: loads casadi, osqp, scipy
+    from .mpc import MpcProblem, MpcProblemSpec  # lazy: loads casadi
 
     cfg = load_preset(preset)
     cfg = dataclasses.replace(

@@ -6,24 +6,24 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..core.vehicle import VehicleParams
 from .base import Controller
 from .config import InterfuserConfig, MpcConfig, PidConfig, load_preset
-from ..core.vehicle import VehicleParams
+from .interfuser import InterfuserController
+from .pid import PidController
 
 
 def make_controller(preset: str | Path, vehicle: VehicleParams | None = None) -> Controller:
     """Load a preset (validated) and build its controller."""
     cfg = load_preset(preset)
     if isinstance(cfg, PidConfig):
-        from .pid import PidController
 
         return PidController(cfg, vehicle)
     if isinstance(cfg, InterfuserConfig):
-        from .interfuser import InterfuserController
 
         return InterfuserController(cfg, vehicle)
     if isinstance(cfg, MpcConfig):
-        from .safety_controller import MpcController
+        from .safety_controller import MpcController  # lazy: loads casadi, osqp, scipy
 
         return MpcController(cfg, vehicle)
     raise TypeError(f"no controller for {type(cfg).__name__}")  # pragma: no cover

@@ -148,9 +148,9 @@ def fingerprint(torch: bool | None = None) -> dict:
     simd: list[str] = []
     if "numpy" in sys.modules:
         try:
-            from numpy._core import _multiarray_umath as umath
+            from numpy._core import _multiarray_umath as umath  # lazy: the module's name differs between numpy versions
         except ImportError:  # numpy 1.x
-            from numpy.core import _multiarray_umath as umath  # type: ignore[no-redef]
+            from numpy.core import _multiarray_umath as umath  # type: ignore[no-redef]  # lazy: older numpy
         # the baseline and the dispatch targets in use (not every flag: those do not pick kernels)
         feats = umath.__cpu_features__
         simd = list(umath.__cpu_baseline__) + [k for k in umath.__cpu_dispatch__ if feats.get(k)]
@@ -160,7 +160,7 @@ def fingerprint(torch: bool | None = None) -> dict:
     signed = {**decides, "mkl_branch": branch} if torch else dict(decides)
     onnx = {}
     if _ONNX_USED:  # (absent without ONNX Runtime: the signatures of earlier records stay as they were)
-        import onnxruntime
+        import onnxruntime  # lazy: loads onnxruntime
 
         onnx = {"onnxruntime": onnxruntime.__version__, "onnx_isa": onnx_isa()}
         signed.update(onnx)

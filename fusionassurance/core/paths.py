@@ -20,7 +20,7 @@ CHECKPOINTS_DIR = REPO_ROOT / "fusionassurance" / "model" / "checkpoints"
 def sumo_home() -> Path:
     """SUMO_HOME of the pip-installed eclipse-sumo (or the environment's)."""
     try:
-        import sumo  # eclipse-sumo wheel
+        import sumo  # lazy: loads sumo; eclipse-sumo wheel
 
         home = Path(sumo.SUMO_HOME)
     except ImportError:

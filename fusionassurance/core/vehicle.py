@@ -126,6 +126,6 @@ def step_numpy(x: np.ndarray, u: np.ndarray, dt: float, p: VehicleParams) -> np.
 
 def step_casadi(x: Any, u: Any, dt: float, p: VehicleParams) -> Any:
     """eq. (1) on casadi symbols (SX/MX), for the MPC's dynamics constraint."""
-    import casadi as ca
+    import casadi as ca  # lazy: loads casadi
 
     return ca.vertcat(*_update(x, u, dt, p, ca.cos, ca.sin))

@@ -27,14 +27,16 @@ from pathlib import Path
 
 import numpy as np
 
+from ..agents.registry import agent_class, check_name
 from ..control.config import load_preset, preset_path
 from ..core.errors import ConfigError
 from ..core.paths import SCENARIOS_DIR
-from ..world.events import ACTOR_KINDS
-from ..world.scripted_events import EventRunner, ScriptedActor
-from ..world.route import parse_route
 from ..scoring.monitor import MonitorConfig
 from ..scoring.records import write_json_atomic
+from ..world.events import ACTOR_KINDS
+from ..world.route import parse_route
+from ..world.scripted_events import EventRunner, ScriptedActor
+
 
 CASES_DIR = SCENARIOS_DIR / "cases"
 ACTOR_FIELDS = {"id", "kind", "at_m", "frame", "keys", "facing", "yield_m", "yield_cone_rad"}
@@ -145,7 +147,6 @@ def load_case(number: int | str) -> Case:
                                 facing=a.get("facing", "motion"), yield_m=float(a.get("yield_m", 0.0)),
                                 yield_cone_rad=float(a.get("yield_cone_rad", 0.8))))
     ctrls = []
-    from ..agents.registry import check_name
 
     for i, c in enumerate(data["controllers"]):
         if "agent" not in c:
@@ -204,7 +205,6 @@ def overridden_preset(agent_name: str, override: dict, dest: Path) -> Path | Non
     written to ``dest`` (a TOML file); None when there is nothing to override."""
     if not override:
         return None
-    from ..agents.registry import agent_class
 
     base_name = getattr(agent_class(agent_name), "default_preset", None)
     if base_name is None:
@@ -321,7 +321,7 @@ def run_case(number: int | str, out: Path, controllers: list[str] | None = None,
     """Drive every controller of the case through its scene; write
     DIR/case.json (+ records/, traces/, actors/, figures). ``controllers``
     picks some labels or agent names (default: all of the case's)."""
-    from ..running.episode import run_episode, setup_route
+    from ..running.episode import run_episode, setup_route  # lazy: loads casadi, cv2, traci
 
     case = load_case(number)
     out = Path(out)
@@ -383,8 +383,8 @@ def run_case(number: int | str, out: Path, controllers: list[str] | None = None,
 def redraw(out: Path) -> dict:
     """(Re)draw the figures of a finished case folder from its case.json,
     traces and actor logs; returns the updated case.json."""
-    from ..report.case_figures import case_figures
-    from ..running.episode import setup_route
+    from ..report.case_figures import case_figures  # lazy: loads matplotlib
+    from ..running.episode import setup_route  # lazy: loads casadi, cv2, traci
 
     out = Path(out)
     result = json.loads((out / "case.json").read_text())
@@ -401,7 +401,7 @@ def redraw(out: Path) -> dict:
 def _waiting_at_end(path: Path) -> list[str]:
     """The rule-based case actors that were standing, waiting for the ego, at
     the end of the run (with the ego standing too: a mutual standstill)."""
-    import pandas as pd
+    import pandas as pd  # lazy: loads pandas
 
     if not Path(path).is_file():
         return []
@@ -420,6 +420,6 @@ def _write_poses(path: Path, poses: list[tuple]) -> None:
 
 
 def read_poses(path: Path):
-    import pandas as pd
+    import pandas as pd  # lazy: loads pandas
 
     return pd.read_csv(path)

@@ -12,12 +12,17 @@ from pathlib import Path
 
 import numpy as np
 
+from ..agents.registry import available, check_agent
 from ..core.numerics import signature_of
-from ..world.simulation import WORLD_REVISION, world_signature
-from ..running.batch import adopt, kernels_ok, plan_tasks, run_local, run_ray, seeds_for
-from ..scoring.records import read_records, route_sha256, source_counts, source_line, write_json_atomic
-from ..scoring.leaderboard import FAILED, SCORER_REVISION
+from ..core.paths import REPO_ROOT
+from ..report.figures import bar_chart
 from ..report.summary import build_summary, numerics_counts
+from ..running import cost
+from ..running.batch import adopt, kernels_ok, plan_tasks, run_local, run_ray, seeds_for
+from ..scoring.leaderboard import FAILED, SCORER_REVISION
+from ..scoring.records import read_records, route_sha256, source_counts, source_line, write_json_atomic
+from ..world.simulation import WORLD_REVISION, world_signature
+
 
 # The paper's numbers (CARLA 0.9.10, 42 routes), Tables I and II, as copied in
 # shared/reference/scoring.md. agent: the registry name that fields the row
@@ -224,7 +229,6 @@ def _claims_md(claims: list[dict]) -> list[str]:
 
 
 def _check(name: str) -> None:
-    from ..agents.registry import check_agent
 
     check_agent(name)
 
@@ -244,7 +248,6 @@ def paper_rows(registered: list[str], check=_check) -> dict:
         try:
             check(a)
         except Exception as exc:  # noqa: BLE001 - any reason it cannot run is reported, not raised
-            from ..core.paths import REPO_ROOT
 
             why = (str(exc).splitlines()[0] if str(exc) else type(exc).__name__).replace(f"{REPO_ROOT}/", "")
             cannot[a] = f"agent '{a}' is registered but cannot run: {why}"
@@ -285,7 +288,6 @@ def run_paper(specs: list, agents: list[str], seeds: int, out: Path, workers: in
     tasks = plan_tasks(specs, agents if drive is None else drive, seeds, None, out, traces=True)
     # seed by seed; within a seed the cheapest rows first (their expected wall time, ``cost``), so that a run
     # stopped half way leaves whole seeds of whole rows, and the most rows early; route order within a row
-    from ..running import cost
 
     row_cost: dict[str, float] = {}
     for t, c in zip(tasks, cost.estimates(tasks, cost.cached_table())):
@@ -341,8 +343,6 @@ def _md_table(rows: list[list[str]]) -> str:
 def paper_bars(rows: list[list[str]], groups: dict) -> str:
     """SVG: the paper's DS and RC beside ours for each row of Tables I and II
     that this testbed fields (each method once)."""
-    from ..report.figures import bar_chart
-
     by_method = {e["method"]: e for e in TABLE_I + TABLE_II}
     cats, series = [], {"paper DS": [], "ours DS": [], "paper RC": [], "ours RC": []}
     for r in rows:
@@ -447,8 +447,6 @@ def write_paper(out: Path, agents: list[str], specs: list, seeds: int, same_kern
     (``agents`` x ``specs`` x ``seeds``), however many of them exist: each row
     says how many of its runs it has (``runs``), and a row with fewer is
     marked partial."""
-    from ..agents.registry import available
-
     out = Path(out)
     route_ids = [s.id for s in specs]
     planned = {(s.id, seed) for s in specs for seed in seeds_for(s, seeds)}

@@ -16,7 +16,9 @@ from pathlib import Path
 import numpy as np
 
 from ..running.batch import plan_tasks, run_local
+from ..running.sensor_bench import run_benchmark
 from ..scoring.records import read_records, write_json_atomic
+
 
 COLLISIONS = ("collision_vehicle", "collision_pedestrian", "collision_static")
 
@@ -35,14 +37,13 @@ def run_stress(specs: list, agents: list[str], densities: list[float], out: Path
         run_local(tasks, workers, overwrite=not resume, progress=progress)
     sensors = None
     if sensor_frames > 0:
-        from ..running.sensor_bench import run_benchmark
 
         sensors = run_benchmark(densities=tuple(densities), frames=sensor_frames, route_id=specs[0].id)
     return write_stress(out, agents, densities, sensors=sensors, route_ids=[s.id for s in specs])
 
 
 def _trace_stats(trace_paths: list[Path]) -> dict:
-    import pandas as pd
+    import pandas as pd  # lazy: loads pandas
 
     cols = {"solve": "dbg_solve_ms", "infer": "dbg_infer_ms", "agent": "wall_agent_ms", "observe": "wall_observe_ms",
             "actors": "n_actors", "field": "dbg_ctrl_obstacles_in_field", "objects": "dbg_objects"}
@@ -186,7 +187,7 @@ def stress_markdown(data: dict) -> str:
 
 
 def stress_plot(data: dict, path: Path) -> str:
-    from ..report.draw import COLOURS, plt, save
+    from ..report.draw import COLOURS, plt, save  # lazy: loads matplotlib
 
     fig, axes = plt.subplots(1, 4, figsize=(16, 3.6))
     for k, a in enumerate(data["agents"]):

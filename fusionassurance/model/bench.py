@@ -12,13 +12,18 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from .config import load_config
+from .network import PlannerNet, make_batch, parameter_count
+from .shipped import default_checkpoint
+from .train import FrameDataset, load_checkpoint
+
+
 TYPICAL_POINTS = 9000
 """lidar points of a typical frame after the collection's crop"""
 
 
 def _frame(data_dir: str | Path | None, seed: int) -> dict:
     if data_dir is not None:
-        from .train import FrameDataset
 
         return FrameDataset(data_dir)[0]
     rng = np.random.default_rng(seed)
@@ -33,13 +38,8 @@ def bench_inference(checkpoint: str | Path | None = None, config: str | Path | d
     """Median and p99 wall time [ms] of one frame through the network
     (batching included, sensors excluded): the checkpoint's model (default:
     the shipped one), or a freshly initialised one of ``config`` (same cost)."""
-    from .config import load_config
-    from .network import PlannerNet, make_batch, parameter_count
-    from .train import load_checkpoint
-
     torch.set_num_threads(int(threads))
     if checkpoint is None and config is None:  # the shipped model when there is one
-        from .shipped import default_checkpoint
 
         shipped = default_checkpoint("pointpillars")
         checkpoint = shipped if shipped.is_file() else None

@@ -21,8 +21,11 @@ under a file lock when several workers start together."""
 
 from __future__ import annotations
 
+import fcntl
 import hashlib
+import logging
 import os
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -38,7 +41,7 @@ OUTPUTS = ("waypoints", "bev_logit", "bev_reg", "red_light_logit", "stop_sign_lo
 
 def runtime_signature() -> str:
     """What an agent's configuration signs of the runtime (a new version drives its records again)."""
-    import onnxruntime
+    import onnxruntime  # lazy: loads onnxruntime
 
     return f"onnxruntime {onnxruntime.__version__}, export revision {EXPORT_REVISION}"
 
@@ -53,16 +56,16 @@ def cache_dir() -> Path:
 
 
 def _versions() -> str:
-    import onnxruntime
-    import torch
+    import onnxruntime  # lazy: loads onnxruntime
+    import torch  # lazy: loads torch
 
     return f"torch{torch.__version__}-ort{onnxruntime.__version__}-r{EXPORT_REVISION}"
 
 
 # ------------------------------------------------------------------ the dense part on ONNX Runtime
 def _export(model, path: Path, image_shape: tuple[int, ...]) -> None:
-    import torch
-    from torch import nn
+    import torch  # lazy: loads torch
+    from torch import nn  # lazy: loads torch
 
     class Dense(nn.Module):
         def __init__(self, m):
@@ -77,8 +80,6 @@ def _export(model, path: Path, image_shape: tuple[int, ...]) -> None:
     args = (torch.zeros(1, cfg.cameras, cfg.image_height_px, cfg.image_width_px, 3, dtype=torch.uint8),
             torch.zeros(image_shape, dtype=torch.float32), torch.zeros(1), torch.zeros(1, 2))
     tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
-    import logging
-    import warnings
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
@@ -88,7 +89,7 @@ def _export(model, path: Path, image_shape: tuple[int, ...]) -> None:
                           output_names=[k for k in OUTPUTS if k != "path" or model.path is not None])
     data = tmp.with_name(tmp.name + ".data")
     if data.exists():  # weights kept beside the graph: fold them in (the file is one artefact)
-        import onnx
+        import onnx  # lazy: loads onnx
 
         onnx.save_model(onnx.load(str(tmp)), str(tmp), save_as_external_data=False)
         data.unlink()
@@ -97,8 +98,6 @@ def _export(model, path: Path, image_shape: tuple[int, ...]) -> None:
 
 def exported(model, checkpoint_sha256: str) -> Path:
     """The ONNX file of ``model``'s dense part, exported once and cached."""
-    import fcntl
-
     g = model.lidar.grid
     shape = (1, getattr(model.lidar, "channels", 2), g.rows, g.cols)
     key = hashlib.sha256(f"{checkpoint_sha256}-{_versions()}".encode()).hexdigest()[:20]
@@ -119,7 +118,7 @@ class OnnxPlanner:
     the rest on ONNX Runtime (``threads``); numpy outputs."""
 
     def __init__(self, model, checkpoint_sha256: str, threads: int = 1):
-        import onnxruntime as ort
+        import onnxruntime as ort  # lazy: loads onnxruntime
 
         self.model = model
         self.path = exported(model, checkpoint_sha256)
@@ -139,7 +138,7 @@ class OnnxPlanner:
 
     def raw(self, batch: dict) -> dict[str, np.ndarray]:
         """``batch``: ``network.make_batch`` of one frame."""
-        import torch
+        import torch  # lazy: loads torch
 
         with torch.inference_mode():
             image = self.model.lidar.points_to_image(batch["points"].float(), batch["points_batch"], 1)

@@ -67,7 +67,7 @@ def trace_path(d: Path, rec: dict) -> Path:
 def _read_trace(path: Path, columns: list[str]):
     """The trace's columns that exist (missing ones, e.g. a non-network agent's
     planner fields, are NaN); None when the file is absent."""
-    import pyarrow.parquet as pq
+    import pyarrow.parquet as pq  # lazy: loads pyarrow
 
     if not path.is_file():
         return None

@@ -16,13 +16,17 @@ from pathlib import Path
 
 import numpy as np
 
+from ..core.vehicle import VehicleParams
+from ..world.network import RoadNetwork
+from ..world.route import parse_route
 from .draw import COLOURS, draw_box, draw_lanes, plt, save, setup_bev
+
 
 EGO_LENGTH_M, EGO_WIDTH_M = 4.9, 2.0
 
 
 def _load(out: Path, entry: dict):
-    import pandas as pd
+    import pandas as pd  # lazy: loads pandas
 
     trace = pd.read_parquet(out / entry["trace"]) if entry.get("trace") and (out / entry["trace"]).is_file() else None
     actors = pd.read_csv(out / entry["actors"]) if (out / entry["actors"]).is_file() else None
@@ -47,7 +51,6 @@ def _closest(trace, actors):
 
 def _ego_centre(row) -> tuple[float, float]:
     # trace x, y are the centre of mass; the box centre lies 0.203 m behind it (VehicleParams)
-    from ..core.vehicle import VehicleParams
 
     back = VehicleParams().cog_to_centre_m
     return row["x"] + back * math.cos(row["yaw"]), row["y"] + back * math.sin(row["yaw"])
@@ -196,9 +199,6 @@ def lateral_figure(case, result: dict, out: Path, route, path: Path) -> str | No
 
 def case_figures(case, result: dict, out: Path, route) -> list[str]:
     """Write the case's figures into out; returns their paths relative to out."""
-    from ..world.network import RoadNetwork
-    from ..world.route import parse_route
-
     out = Path(out)
     net = RoadNetwork(parse_route(case.route, case.source).net_path)
     paths = [trajectories_figure(case, result, out, route, net, out / "trajectories.png")]

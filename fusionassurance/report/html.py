@@ -11,10 +11,12 @@ import os
 from html import escape
 from pathlib import Path
 
-from ..scoring.records import read_records
-from ..scoring.leaderboard import INFRACTION_TYPES
-from .summary import write_summary
 from ..core.paths import RESULTS_DIR, SUMO_NETS_DIR
+from ..scoring.leaderboard import INFRACTION_TYPES
+from ..scoring.records import read_records
+from ..world.network import RoadNetwork
+from .summary import write_summary
+
 
 STATUS_COLOURS = {"completed": "#55a868", "blocked": "#dd8452", "deadlock": "#c44e52", "timeout": "#8172b3",
                   "deviated": "#937860", "failed": "#222222", "stopped": "#8c8c8c"}
@@ -221,7 +223,6 @@ def cases_section(case_dirs: list[Path], page_dir: Path) -> str:
 
 
 def _network_for(record: dict):
-    from ..world.network import RoadNetwork
 
     town = record.get("town")
     path = SUMO_NETS_DIR / str(town) / f"{town}.net.xml"
@@ -230,7 +231,7 @@ def _network_for(record: dict):
 
 def replays_section(run_dir: Path, records: list[dict], page_dir: Path, max_frames: int = 40,
                     rebuild: bool = False) -> str:
-    from .replay import write_gif
+    from .replay import write_gif  # lazy: loads PIL
 
     nets: dict = {}
     items = []

@@ -124,7 +124,7 @@ def render_frames(trace, network=None, half_m: float = 25.0, px: int = 260, max_
 def write_gif(trace_path: Path, out_path: Path, network=None, max_frames: int = 60, fps: float = 6.0,
               **kw) -> Path | None:
     """Render a trace to an animated GIF; None when the trace is empty."""
-    import pandas as pd
+    import pandas as pd  # lazy: loads pandas
 
     trace = pd.read_parquet(trace_path)
     frames = render_frames(trace, network, max_frames=max_frames, **kw)

@@ -7,8 +7,10 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from ..core.errors import ConfigError
 from ..scoring.leaderboard import INFRACTION_TYPES
 from ..scoring.records import read_records
+from .figures import ds_bars, town_bars
 from .summary import SCORE_HEADER, _json, build_summary, markdown_table, score_rows, write_summary
 
 
@@ -27,7 +29,6 @@ def compare(dirs: list[Path], rewrite: bool = True) -> dict:
     out = {}
     for d, label in zip(dirs, _labels(dirs)):
         if not (d / "records").is_dir():
-            from ..core.errors import ConfigError
 
             raise ConfigError(d, None, "not a batch directory (no records/ folder)")
         if rewrite:
@@ -65,8 +66,6 @@ def report(dirs: list[Path], out: Path | None = None, rewrite: bool = True) -> t
     """Rebuild the summaries (``rewrite``: also in each folder); write
     report.md / report.json / ds.svg to out (default: the directory itself
     when there is one). Returns (markdown, data)."""
-    from .figures import ds_bars, town_bars
-
     summaries = compare(dirs, rewrite)
     md = comparison_markdown(summaries)
     dest = Path(out) if out else (Path(dirs[0]) if len(dirs) == 1 else None)

@@ -23,13 +23,16 @@ from dataclasses import asdict
 from pathlib import Path
 from typing import Callable, Iterable
 
+from ..core import numerics
 from ..core.errors import ConfigError
 from ..scoring.records import read_records, software_versions, write_json_atomic
 from ..world.route import RouteSpec
+from . import cost
 from .progress import Progress
-from ..core import numerics
+from .ray_backend import run_ray as run
 from .tasks import (DEFAULT_ROUTE_WALL_S, Task, adopt, agent_config_hashes, agent_list, begin, error_record, execute,
                     finished, kernels_ok, plan_tasks, progress_line, record_state, seeds_for, to_run, validate)
+
 
 POLL_S = 0.05
 STOP_SIGNALS = (signal.SIGTERM, signal.SIGINT, signal.SIGHUP)
@@ -157,8 +160,6 @@ def _file_stamp(path: str) -> tuple[int, int] | None:
 def run_ray(tasks: list[Task], workers: int | None = None, address: str | None = None, overwrite: bool = False,
             **kwargs) -> list[dict]:
     """``ray_backend.run_ray``: the same batch on a Ray cluster (Ray, heavy and optional, is imported only here)."""
-    from .ray_backend import run_ray as run
-
     return run(tasks, workers, address=address, overwrite=overwrite, **kwargs)
 
 
@@ -229,7 +230,7 @@ def run_batch(tasks: list[Task], out: Path, command: list[str], workers: int | N
     processes, or Ray with ``backend='ray'``), write the summary tables and
     return the summary (``summary.write_summary``). ``progress`` gets the
     lines the command line prints (default: stdout)."""
-    from ..report.summary import write_summary
+    from ..report.summary import write_summary  # lazy: loads pandas
 
     out = Path(out)
     say = progress or (lambda line: print(line, flush=True))
@@ -246,7 +247,6 @@ def run_batch(tasks: list[Task], out: Path, command: list[str], workers: int | N
     n_seeds = len({t.repetition for t in tasks})
     say(f"evaluating {n_routes} route(s) x {n_seeds} seed(s) with {', '.join(agents)} -> {out}")
     run = dict(overwrite=overwrite, route_wall_s=route_wall_s, same_kernels=same_kernels, progress=progress)
-    from . import cost
 
     # the longest routes first: the batch then ends on short ones instead of one worker left with a long one
     tasks, _ = cost.longest_first(tasks, cost.estimates(tasks, cost.cached_table()))

@@ -26,10 +26,15 @@ from typing import Callable, Iterable, Sequence
 
 import numpy as np
 
-from ..core.planner_output import WAYPOINT_COUNT, WAYPOINT_DT_S, Pose2D
+from ..core.errors import ConfigError
 from ..core.paths import SUMO_NETS_DIR
+from ..core.planner_output import WAYPOINT_COUNT, WAYPOINT_DT_S, Pose2D
 from ..model.dataset import (CAMERA_ORDER, FORMAT_VERSION, FRAME_ARRAYS, INDEX_FILE, RECORD_PERIOD_S, crop_lidar,
                              read_index, write_json_atomic, write_shard)
+from ..world.network import RoadNetwork
+from ..world.random_routes import random_routes
+from ..world.route import load_routes, plan_route, preset_names
+
 
 TRAIN_TOWNS = ("train01", "train02")
 """training-only towns (no evaluation route uses them)"""
@@ -67,7 +72,6 @@ class CollectConfig:
 
 # ------------------------------------------------------------------ routes
 def _eval_keys() -> set[tuple[str, str, str]]:
-    from ..world.route import load_routes
 
     keys = set()
     for s in load_routes():
@@ -81,11 +85,6 @@ def training_routes(per_town: int = CollectConfig.routes_per_town, seed: int = 0
     """Random routes on ``towns`` (``per_town`` each), weather and daylight
     cycling through every preset over the whole list; never an evaluation
     route. Deterministic in ``seed``."""
-    from ..world.random_routes import random_routes
-    from ..world.route import preset_names
-
-    from ..world.network import RoadNetwork
-
     weathers, days = preset_names("weather"), preset_names("daylight")
     banned = _eval_keys()
     rng = np.random.default_rng(seed + 7919)
@@ -114,9 +113,6 @@ def training_routes(per_town: int = CollectConfig.routes_per_town, seed: int = 0
 def _with_events(spec, road, rng: np.random.Generator, cfg: CollectConfig):
     """``spec`` with one or two random events that fit its route (types whose
     place does not fit, e.g. no signalised junction ahead, are skipped)."""
-    from ..core.errors import ConfigError
-    from ..world.route import plan_route
-
     events: list[dict] = []
     lo, hi = cfg.event_window_m
     for _ in range(int(rng.integers(1, 3))):
@@ -141,9 +137,9 @@ def record_route(spec, cfg: CollectConfig = CollectConfig(), max_frames: int | N
                  sensor_seed: int | None = None) -> dict[str, np.ndarray]:
     """Drive ``spec`` with the expert and return the shard's arrays
     (``cameras``, ``lidar``, ``lidar_offsets`` and ``FRAME_ARRAYS``)."""
-    from ..sensors.labels import future_waypoints
-    from .drive import drive
-    from ..sensors.suite import SensorSuite
+    from ..sensors.labels import future_waypoints  # lazy: loads cv2
+    from ..sensors.suite import SensorSuite  # lazy: loads cv2
+    from .drive import drive  # lazy: loads casadi, cv2, traci
 
     max_frames = cfg.frames_per_route if max_frames is None else int(max_frames)
     suite = SensorSuite(seed=spec.seed if sensor_seed is None else int(sensor_seed))

@@ -26,6 +26,8 @@ from typing import Iterable
 import numpy as np
 
 from ..core.paths import RESULTS_DIR
+from .progress import fmt_s
+
 
 DEFAULT_ROUTE_WALL_S = 120.0
 """the estimate for a route that no record has driven [s]"""
@@ -124,8 +126,6 @@ def longest_first(tasks: list, costs: list[float]) -> tuple[list, list[float]]:
 
 def describe(costs: list[float], workers: int) -> str:
     """'N runs, about X worker-hours, about Y on W workers'."""
-    from .progress import fmt_s
-
     total = float(sum(costs))
     w = max(1, int(workers))
     # the longest task bounds the wall time from below however many workers there are

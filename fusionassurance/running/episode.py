@@ -17,21 +17,23 @@ from pathlib import Path
 
 import numpy as np
 
+from ..agents import plugins
 from ..agents.base import settings_of
 from ..agents.registry import make_agent
 from ..control import codegen
+from ..core import numerics
 from ..core.command import Command
+from ..scoring.abilities import score_events
+from ..scoring.leaderboard import SCORER_REVISION
+from ..scoring.metrics import comfort
+from ..scoring.monitor import FAILED, MonitorConfig, RouteMonitor
+from ..scoring.records import json_safe, route_sha256, software_versions, source_sha256
 from ..world.network import RoadNetwork
 from ..world.observation import Observation
 from ..world.route import PlannedRoute, RouteSpec, plan_route
 from ..world.simulation import SumoError, World, WorldConfig, world_signature
 from ..world.town import TownInfo, load_town, town_for_net
-from ..scoring.abilities import score_events
-from ..scoring.metrics import comfort
-from ..scoring.monitor import FAILED, MonitorConfig, RouteMonitor
-from ..core import numerics
-from ..scoring.records import route_sha256, software_versions, source_sha256
-from ..scoring.leaderboard import SCORER_REVISION
+
 
 TRACE_COLUMNS = ("t", "x", "y", "yaw", "vx", "vy", "omega", "accel", "steer", "cmd_accel", "cmd_steer",
                  "route_s", "lateral_m", "n_actors")
@@ -99,8 +101,6 @@ def agent_config(agent, kwargs: dict | None = None) -> dict:
     may define config() to say it exactly. An agent made of plug-ins
     (``fusionassurance.agents.plugins``) lists them under ``plugins``, each with
     the SHA-256 of its file, so a changed plug-in is another configuration."""
-    from ..agents import plugins
-
     cfg = {"class": f"{type(agent).__module__}.{type(agent).__qualname__}", "kwargs": kwargs or {}}
     if callable(getattr(agent, "config", None)):
         cfg["config"] = agent.config()
@@ -124,14 +124,11 @@ def resume_key(cfg: dict) -> str:
     differs between clones; its content hash ``checkpoint_sha256`` stays), so a
     fresh clone in any folder, or a candidate checkpoint copied to the shipped
     path, keeps the records of the same weights and settings."""
-    from ..scoring.records import json_safe
-
     cfg = json_safe(json.loads(json.dumps(cfg, default=str)))  # as a record stores it (inf -> 'inf')
     for part in ("config", "kwargs"):
         if isinstance(cfg.get(part), dict):
             cfg[part].pop("checkpoint", None)
     if cfg.get("plugins"):  # a plug-in is its class and its file's content, wherever the file lies
-        from ..agents import plugins
 
         for p in cfg["plugins"]:
             p.pop("file", None)
@@ -337,8 +334,6 @@ class Episode:
 def _error_line(exc: BaseException, agent=None) -> str:
     """The last line of ``exc``'s traceback, 'Type: message', and for a
     plug-in (``fusionassurance.agents.plugins``) the file and line it raised in."""
-    from ..agents import plugins
-
     return plugins.describe_error(exc, agent)
 
 
@@ -465,7 +460,7 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
 
 
 def _write_trace(path: Path, trace: np.ndarray, extra: list[dict]) -> None:
-    import pandas as pd
+    import pandas as pd  # lazy: loads pandas
 
     path.parent.mkdir(parents=True, exist_ok=True)
     df = pd.DataFrame(trace, columns=TRACE_COLUMNS)

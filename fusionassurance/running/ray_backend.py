@@ -47,7 +47,7 @@ def run_ray(tasks: list[Task], workers: int | None = None, address: str | None =
     installed (same version)."""
     if address is None:  # a Ray started here binds to loopback only (read by ray at import)
         os.environ.setdefault("RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER", "0")
-    import ray
+    import ray  # lazy: loads ray
 
     started_here = not ray.is_initialized()
     if started_here:
@@ -102,7 +102,7 @@ def run_ray(tasks: list[Task], workers: int | None = None, address: str | None =
 
 
 def _ray_error(exc: Exception) -> str:
-    import ray
+    import ray  # lazy: loads ray
 
     if isinstance(exc, ray.exceptions.WorkerCrashedError):
         return "worker process died (Ray worker crashed)"

@@ -8,18 +8,22 @@ finished and expected-cost lines)."""
 from __future__ import annotations
 
 import json
+import shutil
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Callable, Iterable
 
+from ..agents.registry import check_choice, make_agent, resolve
 from ..core import numerics
 from ..scoring.leaderboard import FAILED, SCORER_REVISION, counts_by_type
 from ..scoring.records import record_name, route_sha256, software_versions, source_sha256, write_json_atomic
+from ..world.events import EVENT_TYPES
 from ..world.route import RouteSpec
 from ..world.simulation import world_signature
 from ..world.town import net_name
-from .episode import RECORD_VERSION, resume_key, run_episode, setup_route
+from . import cost
+from .episode import RECORD_VERSION, agent_config, resume_key, run_episode, setup_route
 from .progress import Progress
 
 
@@ -74,8 +78,6 @@ def plan_tasks(specs: list[RouteSpec], agent: str | Iterable[str], n_seeds: int,
     ('a,b' or a list; ``agents.registry.resolve``: each task carries the name
     its record gets and the keyword arguments its agent is made with);
     ``controller``: a user's controller behind each of them."""
-    from ..agents.registry import resolve
-
     out_dir = Path(out_dir)
     tasks = []
     hashes = {id(spec): route_sha256(spec) for spec in specs}
@@ -99,8 +101,6 @@ def validate(specs: list[RouteSpec], agent: str | Iterable[str], checkpoint: str
     names, plug-ins (imported, checked and made once) and a user's
     controller, a network agent's checkpoint, each network and each route on
     it (ConfigError / CheckpointError name file and field)."""
-    from ..agents.registry import check_choice, resolve
-
     for text in agent_list(agent) or [""]:
         check_choice(resolve(text, checkpoint, controller))
     nets: dict = {}
@@ -134,8 +134,6 @@ def execute(task: Task) -> dict:
 def error_record(task: Task, error: str) -> dict:
     """The record of a route that could not be driven to its end by the
     evaluator (crash, hang, SUMO error): RC 0, DS 0, its events failed."""
-    from ..world.events import EVENT_TYPES
-
     events = [{"id": f"{e.get('type')}_{i}", "type": e.get("type"), "ability": EVENT_TYPES.get(e.get("type")),
                "trigger_m": e.get("at_m"), "triggered_t": None, "actors": [], "success": False,
                "why": "route failed"} for i, e in enumerate(task.spec.events)]
@@ -228,9 +226,6 @@ def agent_config_hashes(tasks: list[Task]) -> list[str]:
     """The resume key (``episode.resume_key``: the agent configuration's hash
     without the checkpoint's path) of each task's agent: one agent is built per
     (agent, keyword arguments)."""
-    from ..agents.registry import make_agent
-    from .episode import agent_config
-
     by_agent: dict[str, str] = {}
     out = []
     for t in tasks:
@@ -274,8 +269,6 @@ def adopt(tasks: list[Task], sources: Iterable[Path], progress: Callable[[str], 
     written, plus ``adopted_from`` (the folder it came from); its trace comes
     along when the source has it. Tasks that already have a finished record
     are left alone. Returns {source folder: records adopted}."""
-    import shutil
-
     sources = [Path(s) for s in sources]
     for s in sources:
         if not (s / "records").is_dir():
@@ -319,8 +312,6 @@ def reporter(tasks: list[Task], progress, workers: int = 1) -> Progress:
     """The progress display of ``tasks``, its ETA seeded by each task's
     expected wall time (``cost``); ``.expected`` is the line that says the
     batch's expected cost."""
-    from . import cost
-
     costs = cost.estimates(tasks, cost.cached_table()) if tasks else []
     rep = Progress(len(tasks), line=progress, costs={t.record_path: c for t, c in zip(tasks, costs)}, workers=workers)
     rep.expected = f"expected: {cost.describe(costs, workers)}" if tasks else ""

@@ -65,6 +65,7 @@ import numpy as np
 
 from ..world import geometry
 from ..world.observation import Actor, EgoState
+from .lanes import drivable_index_of
 
 
 @dataclass(frozen=True)
@@ -311,7 +312,6 @@ class SafetyMetrics:
         if self.drivable is not None or car_lanes is None:
             return self.drivable
         if self._lanes_seen is not car_lanes:
-            from .lanes import drivable_index_of
 
             self._lanes_seen = car_lanes
             self._found = drivable_index_of(car_lanes)

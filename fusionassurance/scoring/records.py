@@ -2,11 +2,18 @@
 
 from __future__ import annotations
 
+import dataclasses
+import hashlib
+import importlib.metadata as md
 import json
 import math
 import os
+import platform
+import subprocess
 import tempfile
 from pathlib import Path
+
+from ..core.paths import REPO_ROOT
 
 
 def record_name(route_id: str, agent: str, seed: int) -> str:
@@ -54,11 +61,6 @@ def software_versions() -> dict:
     changes outside results/). Computed once per process."""
     global _VERSIONS
     if _VERSIONS is None:
-        import importlib.metadata as md
-        import platform
-        import subprocess
-
-        from ..core.paths import REPO_ROOT
 
         out = {"python": platform.python_version()}
         for name in _PACKAGES:
@@ -88,8 +90,6 @@ def tree_sha256(package: Path) -> str:
     package's parent) and the bytes of every ``*.py`` file below ``package``,
     each path and its content's length framed so that no two trees hash
     alike by moving bytes between files or names."""
-    import hashlib
-
     package = Path(package)
     h = hashlib.sha256()
     for rel, p in sorted((p.relative_to(package.parent).as_posix(), p) for p in package.rglob("*.py")):
@@ -115,9 +115,6 @@ def route_sha256(spec) -> str:
     when ``spec.source`` names a readable file (``world.route.load_route_file``),
     else (a generated route, a test's) the sha256 of the spec's canonical
     content: its fields but ``source`` as sorted, compact JSON."""
-    import dataclasses
-    import hashlib
-
     src = getattr(spec, "source", None)
     if src and not str(src).startswith("<"):
         try:

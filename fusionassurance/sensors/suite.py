@@ -9,6 +9,7 @@ import time
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Mapping
 
+import cv2
 import numpy as np
 
 from .actors import actor_prisms, ego_prism
@@ -19,6 +20,7 @@ from .labels import frame_labels
 from .lidar import Lidar
 from .presets import DaylightPreset, WeatherPreset, daylight_preset, weather_preset
 from .scene import Prisms, StaticScene, scene_for
+
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..world.observation import Observation
@@ -90,7 +92,6 @@ class SensorSuite:
         self.measure_cpu = measure_cpu
         """also fill ``SensorFrame.cpu_ms`` (thread-CPU time per sensor; costs a system call per lap)"""
         if self.config.opencv_threads > 0:
-            import cv2
 
             cv2.setNumThreads(self.config.opencv_threads)
         self.cameras = [Camera(c) for c in self.config.cameras]

@@ -33,7 +33,7 @@ class RoadNetwork:
     """A SUMO .net.xml, with internal (junction) lanes."""
 
     def __init__(self, net_path: str | Path):
-        import sumolib
+        import sumolib  # lazy: loads sumolib
 
         self.path = Path(net_path)
         if not self.path.is_file():

@@ -9,22 +9,24 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+import traci
 import traci.constants as tc
 
 from ..core.command import Command
-from ..core.vehicle import StateIndex as S
-from ..core.vehicle import VehicleParams
 from ..core.paths import sumo_binary
+from ..core.vehicle import StateIndex as S, VehicleParams
 from . import coupling, geometry, statics
 from .contact import ContactPhysics
 from .network import RoadNetwork
-from .observation import BICYCLE, PEDESTRIAN, STATIC, VEHICLE, Actor, EgoState, JunctionAhead, LightAhead, Observation, StopAhead
+from .observation import (BICYCLE, PEDESTRIAN, STATIC, VEHICLE, Actor, EgoState, JunctionAhead, LightAhead, Observation,
+                          StopAhead)
 from .plant import EgoPlant
-from .scripted_events import EventRunner
 from .route import PlannedRoute, route_to_map
+from .scripted_events import EventRunner
 from .town import TownInfo
 from .traffic import TrafficManager, counts_for
 from .yielding import EgoYield
+
 
 EGO_ID = "ego"
 STEP_S = 0.05
@@ -91,10 +93,9 @@ def world_signature(config: WorldConfig = WorldConfig()) -> dict:
 
 def _load_sim(gui: bool):
     if gui:
-        import traci
 
         return traci
-    import libsumo
+    import libsumo  # lazy: loads libsumo
 
     return libsumo
 

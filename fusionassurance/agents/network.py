@@ -99,7 +99,6 @@ class NetworkAgent(Agent):
         self.runtime = runtime
         self.onnx = None
         if runtime == "onnx":
-
             self.onnx = OnnxPlanner(self.model, self.checkpoint_sha256, threads=max(1, int(threads)))
             numerics.note_onnx()
         self.sensors = SensorSuite(seed=0)
@@ -115,7 +114,6 @@ class NetworkAgent(Agent):
                "checkpoint_epoch": self.meta.get("epoch"), "model_config": self.meta.get("model_config"),
                "controller_preset": self.controller_preset, "controller": settings_of(self.controller)}
         if self.runtime != "torch":  # (absent: torch, as every record before ONNX Runtime)
-
             cfg["runtime"] = runtime_signature()
         return cfg
 
@@ -185,7 +183,6 @@ class NetworkAgent(Agent):
 
 
 def _sha256(path: str | Path) -> str:
-
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
 
 

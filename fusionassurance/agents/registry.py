@@ -163,7 +163,6 @@ def check_choice(choice: AgentChoice) -> None:
     check_agent(base, choice.kwargs.get("checkpoint"))
     if choice.controller is not None:
         if plugins.is_spec(choice.controller):
-
             plugins.make_controller(choice.controller, VehicleParams())
         else:
             load_preset(choice.controller)
@@ -204,7 +203,6 @@ def make_agent(name: str, **kwargs) -> Agent:
     """The agent ``name`` made with ``kwargs``: a registered name, 'BASE+LABEL' (a base agent with a
     user's controller in ``kwargs``), or any name with ``plugin=SPEC`` (a user's Agent class)."""
     if "plugin" in kwargs:
-
         rest = dict(kwargs)
         return plugins.make_agent(rest.pop("plugin"), **rest)
     return _factory(name)(**kwargs)

@@ -17,10 +17,8 @@ def make_controller(preset: str | Path, vehicle: VehicleParams | None = None) ->
     """Load a preset (validated) and build its controller."""
     cfg = load_preset(preset)
     if isinstance(cfg, PidConfig):
-
         return PidController(cfg, vehicle)
     if isinstance(cfg, InterfuserConfig):
-
         return InterfuserController(cfg, vehicle)
     if isinstance(cfg, MpcConfig):
         from .safety_controller import MpcController  # lazy: loads casadi, osqp, scipy

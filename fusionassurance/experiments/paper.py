@@ -229,7 +229,6 @@ def _claims_md(claims: list[dict]) -> list[str]:
 
 
 def _check(name: str) -> None:
-
     check_agent(name)
 
 
@@ -248,7 +247,6 @@ def paper_rows(registered: list[str], check=_check) -> dict:
         try:
             check(a)
         except Exception as exc:  # noqa: BLE001 - any reason it cannot run is reported, not raised
-
             why = (str(exc).splitlines()[0] if str(exc) else type(exc).__name__).replace(f"{REPO_ROOT}/", "")
             cannot[a] = f"agent '{a}' is registered but cannot run: {why}"
             continue

@@ -37,7 +37,6 @@ def run_stress(specs: list, agents: list[str], densities: list[float], out: Path
         run_local(tasks, workers, overwrite=not resume, progress=progress)
     sensors = None
     if sensor_frames > 0:
-
         sensors = run_benchmark(densities=tuple(densities), frames=sensor_frames, route_id=specs[0].id)
     return write_stress(out, agents, densities, sensors=sensors, route_ids=[s.id for s in specs])
 

@@ -24,7 +24,6 @@ TYPICAL_POINTS = 9000
 
 def _frame(data_dir: str | Path | None, seed: int) -> dict:
     if data_dir is not None:
-
         return FrameDataset(data_dir)[0]
     rng = np.random.default_rng(seed)
     pts = rng.uniform([-2, -15, -0.5, 0], [30, 15, 3, 1], (TYPICAL_POINTS, 4)).astype(np.float32)
@@ -40,7 +39,6 @@ def bench_inference(checkpoint: str | Path | None = None, config: str | Path | d
     the shipped one), or a freshly initialised one of ``config`` (same cost)."""
     torch.set_num_threads(int(threads))
     if checkpoint is None and config is None:  # the shipped model when there is one
-
         shipped = default_checkpoint("pointpillars")
         checkpoint = shipped if shipped.is_file() else None
     if checkpoint is not None:

@@ -223,7 +223,6 @@ def cases_section(case_dirs: list[Path], page_dir: Path) -> str:
 
 
 def _network_for(record: dict):
-
     town = record.get("town")
     path = SUMO_NETS_DIR / str(town) / f"{town}.net.xml"
     return RoadNetwork(path) if path.is_file() else None

@@ -29,7 +29,6 @@ def compare(dirs: list[Path], rewrite: bool = True) -> dict:
     out = {}
     for d, label in zip(dirs, _labels(dirs)):
         if not (d / "records").is_dir():
-
             raise ConfigError(d, None, "not a batch directory (no records/ folder)")
         if rewrite:
             write_summary(d)

@@ -72,7 +72,6 @@ class CollectConfig:
 
 # ------------------------------------------------------------------ routes
 def _eval_keys() -> set[tuple[str, str, str]]:
-
     keys = set()
     for s in load_routes():
         if s.via_edges:

@@ -129,7 +129,6 @@ def resume_key(cfg: dict) -> str:
         if isinstance(cfg.get(part), dict):
             cfg[part].pop("checkpoint", None)
     if cfg.get("plugins"):  # a plug-in is its class and its file's content, wherever the file lies
-
         for p in cfg["plugins"]:
             p.pop("file", None)
             p["spec"] = plugins.portable(p.get("spec"))
@@ -337,6 +336,60 @@ def _error_line(exc: BaseException, agent=None) -> str:
     return plugins.describe_error(exc, agent)
 
 
+class StepLog:
+    """What ``run_episode`` keeps of each agent step beside the trace: the
+    wall time of observing and of acting, the agent's debug values (the
+    trace's ``dbg_*`` columns and the record's ``agent_reasons``) and, when
+    profiling, the agent's own split (``Agent.timings_ms``)."""
+
+    def __init__(self, agent, with_parts: bool = False):
+        self.agent = agent
+        self.with_parts = with_parts
+        self.split = {"observation_s": 0.0, "agent_s": 0.0}
+        self.parts: dict[str, float] = {}
+        """the agent's own split, summed [ms]"""
+        self.rows: list[dict] = []
+        """one row of extra trace columns per agent step"""
+        self.reasons: dict[str, int] = {}
+        self._last: dict[str, float] = {}
+
+    def timed(self, key: str, fn, *args):
+        """``fn(*args)``, its wall time added to ``split[key]``."""
+        t0 = time.perf_counter()
+        out = fn(*args)
+        self._last[key] = dt = time.perf_counter() - t0
+        self.split[key] += dt
+        return out
+
+    def after_act(self, obs: Observation) -> None:
+        info = self.agent.debug_info() or {}
+        if self.with_parts:
+            for k, v in self.agent.timings_ms().items():
+                self.parts[k] = self.parts.get(k, 0.0) + v
+        reason = str(info.get("reason", "")).split(":")[0]
+        if reason:
+            self.reasons[reason] = self.reasons.get(reason, 0) + 1
+        row = {"speed_limit_mps": obs.speed_limit_mps, "lane_id": obs.lane_id,
+               "wall_observe_ms": 1e3 * self._last["observation_s"], "wall_agent_ms": 1e3 * self._last["agent_s"],
+               "actors_json": _actors_json(obs.actors)}
+        for k, v in info.items():
+            sv = _scalar(v)
+            if sv is not None:
+                row[f"dbg_{k}"] = sv
+        self.rows.append(row)
+
+
+def act(agent, obs: Observation) -> Command:
+    """The agent's command for ``obs``: for the paper's agent, sensors ->
+    planner network -> waypoints into the map frame -> PF-MPC (inside its
+    ``act``); a user's agent (plug-in) that returns anything else fails the
+    route with one clear line."""
+    cmd = agent.act(obs)
+    if not isinstance(cmd, Command):
+        raise TypeError(f"{type(agent).__name__}.act returned {type(cmd).__name__}, not a Command")
+    return cmd
+
+
 def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float | None = None,
                 gui: bool = False, trace_path: Path | None = None, agent_kwargs: dict | None = None,
                 max_sim_s: float | None = None, fcd_path: Path | None = None,
@@ -349,54 +402,24 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
     gives the same record. ``world_hook(world)``, if given, is called once
     on the world before it starts (a corner case adds its actors there).
     The loop is ``Episode``'s: observe, ``agent.act``, ``Episode.step``."""
-    spec, route = setup.spec, setup.route
-    density = spec.density if density is None else float(density)
     wall0 = time.perf_counter()
     codegen.forget_use()
     numerics.forget_torch()
     agent = make_agent(agent_name, **(agent_kwargs or {}))
-    a_cfg = agent_config(agent, agent_kwargs)
     wall_agent = time.perf_counter()
     ep = Episode(setup, seed, density, gui=gui, max_sim_s=max_sim_s, fcd_path=fcd_path,
                  monitor_config=monitor_config, world_hook=world_hook)
-    monitor, world = ep.monitor, ep.world
-    extra: list[dict] = []
-    debug_reasons: dict[str, int] = {}
-    split = {"observation_s": 0.0, "agent_s": 0.0}
-    parts: dict[str, float] = {}  # the agent's own split (``Agent.timings_ms``) [ms], for the profile
-    error = None
-    pc = time.perf_counter
+    log = StepLog(agent, with_parts=profile is not None)
     wall_start = None
     try:
-        agent.reset(route, seed)
+        agent.reset(setup.route, seed)
         ep.start()
-        wall_start = pc()
+        wall_start = time.perf_counter()
         while not ep.done:
-            t0 = pc()
-            obs = ep.observe()
-            t1 = pc()
-            cmd = agent.act(obs)
-            if not isinstance(cmd, Command):  # a user's agent (plug-in) with the wrong interface
-                raise TypeError(f"{type(agent).__name__}.act returned {type(cmd).__name__}, not a Command")
-            info = agent.debug_info() or {}
-            t2 = pc()
-            split["observation_s"] += t1 - t0
-            split["agent_s"] += t2 - t1
-            if profile is not None:
-                for k, v in agent.timings_ms().items():
-                    parts[k] = parts.get(k, 0.0) + v
-            reason = str(info.get("reason", "")).split(":")[0]
-            if reason:
-                debug_reasons[reason] = debug_reasons.get(reason, 0) + 1
-            row = {"speed_limit_mps": obs.speed_limit_mps, "lane_id": obs.lane_id,
-                   "wall_observe_ms": 1e3 * (t1 - t0), "wall_agent_ms": 1e3 * (t2 - t1),
-                   "actors_json": _actors_json(obs.actors)}
-            for k, v in info.items():
-                sv = _scalar(v)
-                if sv is not None:
-                    row[f"dbg_{k}"] = sv
-            extra.append(row)
-            ep.step(cmd)
+            obs = log.timed("observation_s", ep.observe)  # SUMO's ground truth at this agent step
+            cmd = log.timed("agent_s", act, agent, obs)  # sense -> plan -> transform -> PF-MPC
+            log.after_act(obs)  # debug columns, reasons, the agent's own split
+            ep.step(cmd)  # plant (eq. 1) -> moveToXY -> SUMO steps -> the scorer after each
         error = ep.error
     except SumoError as exc:
         error = str(exc)
@@ -408,12 +431,28 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
     finally:
         ep.close()
         agent.close()
-    split = {"sumo_s": ep.split["sumo_s"], **split, "scoring_s": ep.split["scoring_s"]}
-    events, contact_log, walkers_removed = ep.event_log, ep.contact_log, ep.walkers_removed
     trace = ep.trace()
-    rows = ep.rows
     if trace_path is not None and len(trace):
-        _write_trace(Path(trace_path), trace, extra)
+        _write_trace(Path(trace_path), trace, log.rows)
+    wall = time.perf_counter() - wall0
+    rec = episode_record(ep, agent_name, agent_config(agent, agent_kwargs), trace, log.reasons, error, wall)
+    if profile is not None:
+        split = {"sumo_s": ep.split["sumo_s"], **log.split, "scoring_s": ep.split["scoring_s"]}
+        profile.update({k: round(v, 4) for k, v in split.items()})
+        profile.update({"wall_s": round(wall, 4), "sim_s": round(ep.world.t, 3), "steps": ep.world.step_count,
+                        "agent_steps": len(ep.rows),
+                        # start-up: the agent (model load, controller code generation), then SUMO's start
+                        "agent_setup_s": round(wall_agent - wall0, 4),
+                        "world_start_s": round((wall_start or wall_agent) - wall_agent, 4),
+                        "agent_parts_s": {k: round(v / 1e3, 4) for k, v in log.parts.items()},
+                        "real_time_factor": round(ep.world.t / wall, 3) if wall > 0 else math.inf})
+    return rec
+
+
+def episode_record(ep: Episode, agent_name: str, a_cfg: dict, trace: np.ndarray, reasons: dict[str, int],
+                   error: str | None, wall: float) -> dict:
+    """The route's record (``RECORD_VERSION``) of a closed episode."""
+    spec, route, monitor, world = ep.setup.spec, ep.setup.route, ep.monitor, ep.world
     m = monitor.as_dict()
     speeds = np.hypot(trace[:, 4], trace[:, 5]) if len(trace) else np.zeros(1)
     metrics = {
@@ -422,40 +461,30 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
         "progress_m": m.pop("progress_m"), "progress_ratio": round(monitor.max_s / max(route.length_m, 1e-9), 4),
         "distance_driven_m": m.pop("distance_driven_m"), "mean_speed_mps": round(float(np.mean(speeds)), 4),
     }
-    wall = time.perf_counter() - wall0
     rec = {
         "version": RECORD_VERSION,
-        "route_id": spec.id, "town": setup.town.name, "agent": agent_name,
+        "route_id": spec.id, "town": ep.setup.town.name, "agent": agent_name,
         "agent_config_hash": config_hash(a_cfg), "agent_config": a_cfg, "world": world_signature(world.cfg),
-        "seed": int(seed),
-        "density": density, "weather": spec.weather, "daylight": spec.daylight,
+        "seed": ep.seed,
+        "density": ep.density, "weather": spec.weather, "daylight": spec.daylight,
         "route_length_m": round(route.length_m, 3),
         **m,
         "metrics": metrics,
-        "events": score_events(events, m["infractions"], m["status"], m["end_t"], m["standing_since_t"]),
+        "events": score_events(ep.event_log, m["infractions"], m["status"], m["end_t"], m["standing_since_t"]),
         "sim_time_s": round(world.t, 3), "steps": world.step_count,
         "wall_time_s": round(wall, 3),
         "trace_sha256": trace_digest(trace),
-        "agent_reasons": dict(sorted(debug_reasons.items())),
+        "agent_reasons": dict(sorted(reasons.items())),
         "versions": software_versions(),
         "numerics": {**numerics.fingerprint(), "codegen": codegen.used()},
         # what the record signs: a resume drives it again when its route file or scorer revision is not the tree's
         "route_sha256": route_sha256(spec), "scorer_revision": SCORER_REVISION, "source_sha256": source_sha256(),
-        "world_log": {"contacts": contact_log,
-                      "walkers_removed": [{"t": t, "person_id": pid} for t, pid in walkers_removed]},
+        "world_log": {"contacts": ep.contact_log,
+                      "walkers_removed": [{"t": t, "person_id": pid} for t, pid in ep.walkers_removed]},
         "error": error,
     }
     if monitor.outcome == FAILED and not error:
         rec["error"] = monitor.reason
-    if profile is not None:
-        profile.update({k: round(v, 4) for k, v in split.items()})
-        profile.update({"wall_s": round(wall, 4), "sim_s": round(world.t, 3), "steps": world.step_count,
-                        "agent_steps": len(rows),
-                        # start-up: the agent (model load, controller code generation), then SUMO's start
-                        "agent_setup_s": round(wall_agent - wall0, 4),
-                        "world_start_s": round((wall_start or wall_agent) - wall_agent, 4),
-                        "agent_parts_s": {k: round(v / 1e3, 4) for k, v in parts.items()},
-                        "real_time_factor": round(world.t / wall, 3) if wall > 0 else math.inf})
     return rec
 
 

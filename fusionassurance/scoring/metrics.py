@@ -312,7 +312,6 @@ class SafetyMetrics:
         if self.drivable is not None or car_lanes is None:
             return self.drivable
         if self._lanes_seen is not car_lanes:
-
             self._lanes_seen = car_lanes
             self._found = drivable_index_of(car_lanes)
         return self._found

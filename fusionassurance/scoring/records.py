@@ -61,7 +61,6 @@ def software_versions() -> dict:
     changes outside results/). Computed once per process."""
     global _VERSIONS
     if _VERSIONS is None:
-
         out = {"python": platform.python_version()}
         for name in _PACKAGES:
             try:

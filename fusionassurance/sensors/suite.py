@@ -92,7 +92,6 @@ class SensorSuite:
         self.measure_cpu = measure_cpu
         """also fill ``SensorFrame.cpu_ms`` (thread-CPU time per sensor; costs a system call per lap)"""
         if self.config.opencv_threads > 0:
-
             cv2.setNumThreads(self.config.opencv_threads)
         self.cameras = [Camera(c) for c in self.config.cameras]
         self.lidar = Lidar(self.config.lidar)

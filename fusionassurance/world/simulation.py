@@ -93,7 +93,6 @@ def world_signature(config: WorldConfig = WorldConfig()) -> dict:
 
 def _load_sim(gui: bool):
     if gui:
-
         return traci
     import libsumo  # lazy: loads libsumo
 

@@ -406,6 +406,7 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
     codegen.forget_use()
     numerics.forget_torch()
     agent = make_agent(agent_name, **(agent_kwargs or {}))
+    a_cfg = agent_config(agent, agent_kwargs)  # before the drive: what the agent was made as, not what it holds after
     wall_agent = time.perf_counter()
     ep = Episode(setup, seed, density, gui=gui, max_sim_s=max_sim_s, fcd_path=fcd_path,
                  monitor_config=monitor_config, world_hook=world_hook)
@@ -435,7 +436,7 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
     if trace_path is not None and len(trace):
         _write_trace(Path(trace_path), trace, log.rows)
     wall = time.perf_counter() - wall0
-    rec = episode_record(ep, agent_name, agent_config(agent, agent_kwargs), trace, log.reasons, error, wall)
+    rec = episode_record(ep, agent_name, a_cfg, trace, log.reasons, error, wall)
     if profile is not None:
         split = {"sumo_s": ep.split["sumo_s"], **log.split, "scoring_s": ep.split["scoring_s"]}
         profile.update({k: round(v, 4) for k, v in split.items()})

@@ -60,7 +60,7 @@ def cmd_agents(args) -> int:
     print("plug-ins (docs/plugins.md):")
     print(f"{'FILE.py:Class':<24} a user's Agent subclass in a Python file")
     print(f"{'package.module:Class':<24} a user's Agent subclass in an importable module")
-    for name, (_, _, desc) in CONTROLLER_BASES.items():
+    for name, (*_, desc) in CONTROLLER_BASES.items():
         print(f"{name + ' --controller C':<24} {desc}, with a user's controller C: FILE.toml (a preset), "
               "FILE.py:Class or package.module:Class")
     return 0

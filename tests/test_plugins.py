@@ -282,7 +282,11 @@ def test_shipped_agents_keep_their_configuration(short_setup):
     agent = make_agent("oracle-pid")
     cfg = agent_config(agent, {})
     assert "plugins" not in cfg and plugins.fingerprint(agent) == []
-    assert cfg["class"] == "fusionassurance.agents.oracle.OraclePidAgent"
+    assert cfg["class"] == "fusionassurance.agents.oracle.OracleAgent"
+    # a record of the one-line class the row had before it became a composition keeps its key
+    retired = {**cfg, "class": "fusionassurance.agents.oracle.OraclePidAgent"}
+    assert resume_key(retired) == resume_key(cfg)
+    assert resume_key({**cfg, "class": "fusionassurance.agents.oracle.SomethingElse"}) != resume_key(cfg)
 
 
 def test_the_documented_examples_are_the_tested_ones():

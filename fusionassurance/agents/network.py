@@ -1,20 +1,20 @@
 """The network agent: sensors -> planner network -> PlannerOutput (ego
 frame) -> a controller preset -> Command; the paper's full pipeline (Fig. 2).
 
-``NetworkAgent(checkpoint=None, controller='mpc_pf')``; the named variants
-pair a lidar encoder with each controller (``FusionAssuranceAgent`` =
-PointPillars + MPC with potential fields, ``InterfuserNetworkAgent`` =
-InterFuser's controller, and the ablation rows: pointpillars / histogram x
-pid / mpc / mpc_pf). Without ``checkpoint`` an agent loads the shipped one of
-its lidar encoder (``default_checkpoint``); a checkpoint whose encoder is not
-the agent's is refused, naming the file. The sensors are rendered from the Observation the agent
+``NetworkAgent(checkpoint=None, controller='mpc_pf', lidar_encoder='pointpillars')``
+is ``NetworkPlanner`` + a controller (``base.PlannerAgent``); the registry's
+rows pair a lidar encoder with each controller (``fusionassurance`` =
+PointPillars + MPC with potential fields, ``interfuser`` = InterFuser's
+controller, and the ablation rows: pointpillars / histogram x pid / mpc /
+mpc_pf). Without ``checkpoint`` an agent loads the shipped one of its lidar
+encoder (``default_checkpoint``); a checkpoint whose encoder is not the
+agent's is refused, naming the file. The sensors are rendered from the Observation the agent
 receives, exactly as the collection rendered them (so signal heads off the
 route stay dark in both)."""
 
 from __future__ import annotations
 
 import hashlib
-import math
 import time
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -22,21 +22,18 @@ from typing import TYPE_CHECKING
 import numpy as np
 import torch
 
-from ..control.base import EgoMeasurement
 from ..core import numerics
-from ..core.command import Command
 from ..core.errors import ConfigError
 from ..core.planner_output import PlannerOutput
 from ..core.vehicle import VehicleParams
-from ..model.dataset import CAMERA_ORDER  # the order the network was trained on
-from ..model.dataset import crop_lidar
+from ..model.dataset import CAMERA_ORDER, crop_lidar  # CAMERA_ORDER: the order the network was trained on
 from ..model.network import decode_outputs, make_batch
 from ..model.runtime import OnnxPlanner, runtime_signature
 from ..model.shipped import DEFAULT_CHECKPOINTS, default_checkpoint  # noqa: F401 - re-exported
 from ..model.train import CheckpointError, load_checkpoint
 from ..sensors.labels import target_point
 from ..sensors.suite import SensorSuite
-from .base import Agent, settings_of
+from .base import Planner, PlannerAgent, settings_of
 from .plugins import any_controller
 
 
@@ -45,6 +42,8 @@ if TYPE_CHECKING:  # pragma: no cover
     from ..world.route import PlannedRoute
 
 
+DEFAULT_CONTROLLER = "mpc_pf"
+"""the controller behind the network when none is named (the paper's)"""
 RUNTIMES = ("onnx", "torch")
 """how the network runs: ONNX Runtime (the default) or torch"""
 
@@ -64,34 +63,28 @@ def check_checkpoint(path: str | Path, lidar_encoder: str | None = None) -> dict
     return load_planner(path, lidar_encoder)[1]
 
 
-class NetworkAgent(Agent):
-    """Planner network + a controller preset.
+class NetworkPlanner(Planner):
+    """Sensors -> the planner network -> PlannerOutput (ego frame): the
+    cameras and the lidar rendered from the Observation (``SensorSuite``),
+    cropped as the training frames were, and the network's outputs decoded.
 
     ``checkpoint``: a file written by ``model.train`` (``CheckpointError``
-    naming it when unusable); ``controller``: a preset name of
-    ``control/presets`` or a TOML path; ``threads``: CPU threads for
-    inference; ``device``: 'cpu' or 'cuda'; ``runtime``: 'onnx' (the default
-    on the CPU: the network after the lidar's point stage on ONNX Runtime,
-    ``model.runtime``, outputs within ``runtime.TOLERANCE`` of torch's) or
-    'torch' (the model as trained, the records made before ONNX Runtime)."""
+    naming it when unusable, or when its lidar encoder is not
+    ``lidar_encoder``); ``threads``: CPU threads for inference; ``device``:
+    'cpu' or 'cuda'; ``runtime``: 'onnx' (the default on the CPU: the
+    network after the lidar's point stage on ONNX Runtime, ``model.runtime``,
+    outputs within ``runtime.TOLERANCE`` of torch's) or 'torch' (the model as
+    trained, the records made before ONNX Runtime)."""
 
-    name = "network"
-    default_controller = "mpc_pf"
-    lidar_encoder = "pointpillars"
-
-    def __init__(self, checkpoint: str | Path | None = None, controller: str | Path | None = None, threads: int = 1,
-                 device: str = "cpu", vehicle: VehicleParams | None = None, runtime: str = "onnx"):
+    def __init__(self, checkpoint: str | Path, lidar_encoder: str | None = None, threads: int = 1,
+                 device: str = "cpu", runtime: str = "onnx"):
         if device == "cpu" and threads > 0:
             torch.set_num_threads(int(threads))
         self.device = torch.device(device)
         numerics.note_torch()  # the record signs torch's MKL branch (numerics.py)
-        checkpoint = checkpoint or default_checkpoint(self.lidar_encoder)
-        self.model, self.meta = load_planner(checkpoint, self.lidar_encoder, self.device)
+        self.model, self.meta = load_planner(checkpoint, lidar_encoder, self.device)
         self.checkpoint = str(checkpoint)
         self.checkpoint_sha256 = _sha256(checkpoint)
-        self.controller_preset = str(controller or self.default_controller)
-        self.vehicle = vehicle or VehicleParams()
-        self.controller = any_controller(controller or self.default_controller, self.vehicle)
         if runtime not in RUNTIMES:
             raise ConfigError("runtime", None, f"unknown runtime {runtime!r}; one of {', '.join(RUNTIMES)}")
         if runtime == "onnx" and self.device.type != "cpu":
@@ -102,28 +95,21 @@ class NetworkAgent(Agent):
             self.onnx = OnnxPlanner(self.model, self.checkpoint_sha256, threads=max(1, int(threads)))
             numerics.note_onnx()
         self.sensors = SensorSuite(seed=0)
-        self._last_plan: PlannerOutput | None = None
-        self._infer_ms = 0.0
-        self._nan_guard = 0
+        self.infer_ms = 0.0
         self._timings: dict[str, float] = {}
 
     def config(self) -> dict:
-        """What defines this agent (its record's agent_config_hash): the
-        checkpoint (path and content hash), the model and the controller."""
+        """The checkpoint (path and content hash), its epoch and model, and the runtime."""
         cfg = {"checkpoint": self.checkpoint, "checkpoint_sha256": self.checkpoint_sha256,
-               "checkpoint_epoch": self.meta.get("epoch"), "model_config": self.meta.get("model_config"),
-               "controller_preset": self.controller_preset, "controller": settings_of(self.controller)}
+               "checkpoint_epoch": self.meta.get("epoch"), "model_config": self.meta.get("model_config")}
         if self.runtime != "torch":  # (absent: torch, as every record before ONNX Runtime)
             cfg["runtime"] = runtime_signature()
         return cfg
 
     def reset(self, route: "PlannedRoute | None" = None, seed: int = 0) -> None:
-        self.controller.reset()
         self.sensors.reset(seed)
-        self._last_plan = None
 
-    # ------------------------------------------------------------ steps
-    def perceive(self, obs: "Observation") -> PlannerOutput:
+    def plan(self, obs: "Observation") -> PlannerOutput:
         """1. render the sensors, 2. run the network -> PlannerOutput (ego frame)."""
         pc = time.perf_counter
         frame = self.sensors.render(obs, bev=False)  # the network reads cameras and lidar, not the BEV raster
@@ -141,78 +127,57 @@ class NetworkAgent(Agent):
         t2 = pc()
         plan = decode_outputs(raw)[0]
         t3 = pc()
-        self._infer_ms = (t3 - t1) * 1e3
+        self.infer_ms = (t3 - t1) * 1e3
         timings = {f"sensor_{k}": v for k, v in frame.timings_ms.items() if k not in ("cameras", "total", "bev")}
         timings.update({"preprocess": (t1 - t0) * 1e3, "inference": (t2 - t1) * 1e3, "decode": (t3 - t2) * 1e3})
         self._timings = timings
         return plan
 
-    def act(self, obs: "Observation") -> Command:
-        plan = self.perceive(obs)
-        self._last_plan = plan
-        e = obs.ego
-        # 3. the controller sees only the plan and the measured ego state
-        t0 = time.perf_counter()
-        cmd = self.controller.step(plan, EgoMeasurement(e.x, e.y, e.yaw, e.vx, e.vy, e.omega))
-        self._timings["controller"] = (time.perf_counter() - t0) * 1e3
-        if not isinstance(cmd, Command):  # a user's controller (plug-in) with the wrong interface
-            raise TypeError(f"{type(self.controller).__name__}.step returned {type(cmd).__name__}, not a Command")
-        if not (math.isfinite(cmd.accel) and math.isfinite(cmd.steer)):  # never pass a NaN on
-            self._nan_guard += 1
-            return Command(-3.0, 0.0)
-        return cmd
-
     def timings_ms(self) -> dict[str, float]:
         return self._timings
 
+
+class NetworkAgent(PlannerAgent):
+    """The planner network (``NetworkPlanner``) + a controller: the paper's
+    full pipeline when the controller is ``mpc_pf``.
+
+    ``checkpoint``: default the shipped one of ``lidar_encoder``
+    ('pointpillars' or 'histogram'); ``controller``: a preset name of
+    ``control/presets``, a TOML path or a plug-in spec; ``threads``,
+    ``device``, ``runtime``: as ``NetworkPlanner``'s. The registry's network
+    rows (``fusionassurance``, ``interfuser``, the ablations) are this class
+    with their controller and lidar encoder."""
+
+    name = "network"
+    default_controller = DEFAULT_CONTROLLER
+
+    def __init__(self, checkpoint: str | Path | None = None, controller: str | Path | None = None, threads: int = 1,
+                 device: str = "cpu", vehicle: VehicleParams | None = None, runtime: str = "onnx",
+                 lidar_encoder: str = "pointpillars"):
+        planner = NetworkPlanner(checkpoint or default_checkpoint(lidar_encoder), lidar_encoder, threads, device,
+                                 runtime)
+        self.controller_preset = str(controller or DEFAULT_CONTROLLER)
+        self.vehicle = vehicle or VehicleParams()
+        super().__init__(planner, any_controller(self.controller_preset, self.vehicle))
+
+    def config(self) -> dict:
+        """What defines this agent (its record's agent_config_hash): the
+        checkpoint (path and content hash), the model and the controller."""
+        cfg = self.planner.config()
+        cfg.update({"controller_preset": self.controller_preset, "controller": settings_of(self.controller)})
+        return cfg
+
     def debug_info(self) -> dict:
-        ctrl = self.controller.debug_info()
-        info = {f"ctrl_{k}": v for k, v in ctrl.items()}
-        for key in ("solve_ms", "iters", "status", "fallback"):
-            if key in ctrl:
-                info[key] = ctrl[key]
-        info["infer_ms"] = self._infer_ms
-        if self._last_plan is not None:
-            p = self._last_plan
+        info = super().debug_info()
+        info["infer_ms"] = self.planner.infer_ms
+        if self.last_plan is not None:
+            p = self.last_plan
             info.update({"p_red_light": p.p_red_light, "p_stop_sign": p.p_stop_sign, "p_junction": p.p_junction,
                          "objects": float(len(p.obstacles(peaks_only=True))),
                          "planned_speed_mps": float(p.planned_speeds_mps()[1])})
-        if self._nan_guard:
-            info["nan_guard"] = float(self._nan_guard)
+        info.update(self.nan_guard_info())
         return info
 
 
 def _sha256(path: str | Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
-
-
-class FusionAssuranceAgent(NetworkAgent):
-    """PointPillars network + MPC with potential fields (the paper's agent)."""
-
-    name, default_controller = "fusionassurance", "mpc_pf"
-
-
-class InterfuserNetworkAgent(NetworkAgent):
-    """the same network + InterFuser's rule-based safety controller (the paper's baseline)."""
-
-    name, default_controller = "interfuser", "interfuser"
-
-
-class NetworkPidAgent(NetworkAgent):
-    name, default_controller = "pointpillars-pid", "pid"
-
-
-class NetworkMpcAgent(NetworkAgent):
-    name, default_controller = "pointpillars-mpc", "mpc"
-
-
-class HistogramPidAgent(NetworkAgent):
-    name, default_controller, lidar_encoder = "histogram-pid", "pid", "histogram"
-
-
-class HistogramMpcAgent(NetworkAgent):
-    name, default_controller, lidar_encoder = "histogram-mpc", "mpc", "histogram"
-
-
-class HistogramMpcPfAgent(NetworkAgent):
-    name, default_controller, lidar_encoder = "histogram-mpc-pf", "mpc_pf", "histogram"

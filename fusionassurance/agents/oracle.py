@@ -16,21 +16,20 @@ ahead, the trajectory skewed towards the nearest vehicle)."""
 from __future__ import annotations
 
 import math
-import time
 from dataclasses import dataclass
+from types import SimpleNamespace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..control.base import EgoMeasurement
 from ..core.command import Command
 from ..core.settings import build_dataclass, setting as _f
 from .plugins import any_controller
 from ..core.vehicle import VehicleParams
 from ..core.errors import ConfigError
 from ..core.planner_output import BEV_X_MAX_M, WAYPOINT_COUNT, WAYPOINT_DT_S, Obstacle, PlannerOutput, Pose2D, encode_obstacles, map_to_ego, wrap_angle
-from .base import Agent
+from .base import Planner, PlannerAgent, settings_of
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..world.observation import Observation
@@ -163,17 +162,17 @@ def box_distance(points: np.ndarray, ob: Obstacle) -> np.ndarray:
     return np.hypot(dx, dy)
 
 
-class OracleAdapter:
-    """Observation (ground truth) -> PlannerOutput."""
+class OracleAdapter(Planner):
+    """Observation (ground truth) -> PlannerOutput: the oracle's planner."""
 
     def __init__(self, cfg: OracleConfig | None = None, degrade: DegradeConfig | None = None,
                  vehicle: VehicleParams | None = None, seed: int = 0):
         self.cfg = cfg or OracleConfig()
         self.degrade = degrade or DegradeConfig()
         self.vehicle = vehicle or VehicleParams()
-        self.reset(seed)
+        self.reset(seed=seed)
 
-    def reset(self, seed: int = 0) -> None:
+    def reset(self, route: "PlannedRoute | None" = None, seed: int = 0) -> None:
         self.rng = np.random.default_rng(seed)
         self.stops_served: set[str] = set()
         self.standing_since: dict[str, float] = {}
@@ -347,68 +346,51 @@ class OracleAdapter:
 
 
 # ----------------------------------------------------------------- agents
-class OracleAgent(Agent):
-    """Oracle adapter + a controller preset.
+DEFAULT_PRESET = "mpc_pf"
+"""the controller behind the oracle when none is named (the paper's)"""
 
-    kwargs: ``preset`` (name in control/presets or a TOML path),
-    ``degrade`` (dict of ``DegradeConfig`` fields), ``oracle`` (dict of
-    ``OracleConfig`` fields), ``vehicle`` (``VehicleParams``)."""
+
+class OracleAgent(PlannerAgent):
+    """Oracle perception (``OracleAdapter``: ground truth -> PlannerOutput) + a
+    controller preset. The registry's ``oracle-*`` rows are this class with
+    their preset.
+
+    kwargs: ``preset`` (name in control/presets, a TOML path or a plug-in
+    spec), ``degrade`` (dict of ``DegradeConfig`` fields), ``oracle`` (dict
+    of ``OracleConfig`` fields), ``vehicle`` (``VehicleParams``)."""
 
     name = "oracle"
-    default_preset = "mpc_pf"
+    default_controller = DEFAULT_PRESET
 
     def __init__(self, preset: str | Path | None = None, degrade: dict | None = None, oracle: dict | None = None,
                  vehicle: VehicleParams | None = None):
         self.vehicle = vehicle or VehicleParams()
-        self.controller = any_controller(preset or self.default_preset, self.vehicle)
+        controller = any_controller(preset or DEFAULT_PRESET, self.vehicle)
         self.adapter = OracleAdapter(_config(OracleConfig, oracle, "oracle"), _config(DegradeConfig, degrade, "degrade"),
                                      self.vehicle)
-        self._last_plan: PlannerOutput | None = None
+        super().__init__(self.adapter, controller)
         self._speed = 0.0
-        self._nan_guard = 0
-        self._timings: dict[str, float] = {}
 
-    def reset(self, route: "PlannedRoute | None" = None, seed: int = 0) -> None:
-        self.controller.reset()
-        self.adapter.reset(seed)
-        self._last_plan = None
+    def config(self) -> dict:
+        """The adapter's settings, the controller's and the vehicle's."""
+        return settings_of(SimpleNamespace(adapter=self.adapter, controller=self.controller, vehicle=self.vehicle))
 
     def act(self, obs: "Observation") -> Command:
-        # 1. ground truth -> planner output (ego frame), 2. controller -> command
-        t0 = time.perf_counter()
-        plan = self.adapter.plan(obs)
-        self._last_plan = plan
-        e = obs.ego
-        self._speed = e.vx
-        t1 = time.perf_counter()
-        cmd = self.controller.step(plan, EgoMeasurement(e.x, e.y, e.yaw, e.vx, e.vy, e.omega))
-        self._timings = {"planner": (t1 - t0) * 1e3, "controller": (time.perf_counter() - t1) * 1e3}
-        if not isinstance(cmd, Command):  # a user's controller (plug-in) with the wrong interface
-            raise TypeError(f"{type(self.controller).__name__}.step returned {type(cmd).__name__}, not a Command")
-        if not (math.isfinite(cmd.accel) and math.isfinite(cmd.steer)):  # never pass a NaN on
-            self._nan_guard += 1
-            return Command(-3.0, 0.0)
-        return cmd
-
-    def timings_ms(self) -> dict[str, float]:
-        return self._timings
+        self._speed = obs.ego.vx
+        return super().act(obs)
 
     def debug_info(self) -> dict:
-        """The controller's diagnostics (``ctrl_*``), the MPC solver's
-        ``solve_ms``, ``iters``, ``status``, ``fallback`` unprefixed, the
+        """The controller's diagnostics (``PlannerAgent.debug_info``), the
         plan's probabilities, and ``reason``: why the ego stands or brakes
         ('fallback:brake', 'red_light', 'stop_sign', 'actor:vehicle', ...,
         'controller' when the plan says go; '' while moving freely)."""
         ctrl = self.controller.debug_info()
-        info = {f"ctrl_{k}": v for k, v in ctrl.items()}
-        for key in ("solve_ms", "iters", "status", "fallback"):
-            if key in ctrl:
-                info[key] = ctrl[key]
+        info = super().debug_info()
         reason = ""
         if ctrl.get("fallback", "none") != "none":
             reason = f"fallback:{ctrl['fallback']}"
-        if self._last_plan is not None:
-            p = self._last_plan
+        if self.last_plan is not None:
+            p = self.last_plan
             planned = float(p.planned_speeds_mps()[1])
             info.update({"p_red_light": p.p_red_light, "p_stop_sign": p.p_stop_sign, "p_junction": p.p_junction,
                          "objects": float(len(p.obstacles())), "planned_speed_mps": planned,
@@ -418,23 +400,6 @@ class OracleAgent(Agent):
                 info.update({"plan_actor": aid, "plan_actor_x": ax, "plan_actor_y": ay, "plan_actor_v": av})
             if not reason and self._speed < 0.5:
                 reason = self.adapter.limit or ("controller" if planned > 1.0 else "planner")
-        if self._nan_guard:
-            info["nan_guard"] = float(self._nan_guard)
+        info.update(self.nan_guard_info())
         info["reason"] = reason
         return info
-
-
-class OraclePidAgent(OracleAgent):
-    name, default_preset = "oracle-pid", "pid"
-
-
-class OracleInterfuserAgent(OracleAgent):
-    name, default_preset = "oracle-interfuser", "interfuser"
-
-
-class OracleMpcAgent(OracleAgent):
-    name, default_preset = "oracle-mpc", "mpc"
-
-
-class OracleMpcPfAgent(OracleAgent):
-    name, default_preset = "oracle-mpc-pf", "mpc_pf"

@@ -11,6 +11,7 @@ to a batch's worker processes as plain strings."""
 from __future__ import annotations
 
 import importlib
+import inspect
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
@@ -23,83 +24,95 @@ from .base import Agent
 from .oracle import OracleAgent
 
 
-#: name -> (module, factory attribute, one-line description)
-_AGENTS: dict[str, tuple[str, str, str]] = {
-    "expert": ("fusionassurance.agents.expert", "ExpertAgent",
+EXPERT, ORACLE, NETWORK = "fusionassurance.agents.expert", "fusionassurance.agents.oracle", "fusionassurance.agents.network"
+
+#: name -> (module, class, the keyword arguments it is made with, one-line description). An oracle or
+#: network row is its composition (``base.PlannerAgent``: the oracle's or the network's planner + a
+#: controller): the class of the planner's kind with the row's controller and lidar encoder.
+_AGENTS: dict[str, tuple[str, str, dict, str]] = {
+    "expert": (EXPERT, "ExpertAgent", {},
                "privileged rule-based driver on ground truth (data collection, reference row)"),
-    "oracle-pid": ("fusionassurance.agents.oracle", "OraclePidAgent",
+    "oracle-pid": (ORACLE, "OracleAgent", {"preset": "pid"},
                    "oracle perception (ground truth -> PlannerOutput) + TransFuser-style PID"),
-    "oracle-interfuser": ("fusionassurance.agents.oracle", "OracleInterfuserAgent",
+    "oracle-interfuser": (ORACLE, "OracleAgent", {"preset": "interfuser"},
                           "oracle perception + InterFuser's rule-based safety controller"),
-    "oracle-mpc": ("fusionassurance.agents.oracle", "OracleMpcAgent",
+    "oracle-mpc": (ORACLE, "OracleAgent", {"preset": "mpc"},
                    "oracle perception + MPC without potential fields"),
-    "oracle-mpc-pf": ("fusionassurance.agents.oracle", "OracleMpcPfAgent",
+    "oracle-mpc-pf": (ORACLE, "OracleAgent", {"preset": "mpc_pf"},
                       "oracle perception + MPC with potential fields and ACC (the paper's controller)"),
-    "fusionassurance": ("fusionassurance.agents.network", "FusionAssuranceAgent",
+    "fusionassurance": (NETWORK, "NetworkAgent", {"controller": "mpc_pf"},
                         "planner network (cameras + PointPillars lidar) + MPC with potential fields (the paper)"),
-    "interfuser": ("fusionassurance.agents.network", "InterfuserNetworkAgent",
+    "interfuser": (NETWORK, "NetworkAgent", {"controller": "interfuser"},
                    "the same planner network + InterFuser's rule-based safety controller"),
-    "pointpillars-pid": ("fusionassurance.agents.network", "NetworkPidAgent",
+    "pointpillars-pid": (NETWORK, "NetworkAgent", {"controller": "pid"},
                          "ablation: planner network (PointPillars) + TransFuser-style PID"),
-    "pointpillars-mpc": ("fusionassurance.agents.network", "NetworkMpcAgent",
+    "pointpillars-mpc": (NETWORK, "NetworkAgent", {"controller": "mpc"},
                          "ablation: planner network (PointPillars) + MPC without potential fields"),
-    "histogram-pid": ("fusionassurance.agents.network", "HistogramPidAgent",
+    "histogram-pid": (NETWORK, "NetworkAgent", {"controller": "pid", "lidar_encoder": "histogram"},
                       "ablation: planner network (2-D histogram lidar) + TransFuser-style PID"),
-    "histogram-mpc": ("fusionassurance.agents.network", "HistogramMpcAgent",
+    "histogram-mpc": (NETWORK, "NetworkAgent", {"controller": "mpc", "lidar_encoder": "histogram"},
                       "ablation: planner network (2-D histogram lidar) + MPC without potential fields"),
-    "histogram-mpc-pf": ("fusionassurance.agents.network", "HistogramMpcPfAgent",
+    "histogram-mpc-pf": (NETWORK, "NetworkAgent", {"controller": "mpc_pf", "lidar_encoder": "histogram"},
                          "ablation: planner network (2-D histogram lidar) + MPC with potential fields"),
 }
 
 #: the bases a user's controller can go behind besides the registered oracle / network agents:
-#: name -> (module, class, one-line description)
-CONTROLLER_BASES: dict[str, tuple[str, str, str]] = {
-    "oracle": ("fusionassurance.agents.oracle", "OracleAgent", "oracle perception (ground truth -> PlannerOutput)"),
-    "network": ("fusionassurance.agents.network", "NetworkAgent",
-                "the planner network (cameras + PointPillars lidar; --checkpoint applies)"),
+#: name -> (module, class, keyword arguments, one-line description)
+CONTROLLER_BASES: dict[str, tuple[str, str, dict, str]] = {
+    "oracle": (ORACLE, "OracleAgent", {}, "oracle perception (ground truth -> PlannerOutput)"),
+    "network": (NETWORK, "NetworkAgent", {}, "the planner network (cameras + PointPillars lidar; --checkpoint applies)"),
 }
 
 
-def _entry(name: str) -> tuple[str, str]:
-    """(module, attribute) of a registered name, a controller base, or 'BASE+LABEL' (a base with a
-    user's controller)."""
+def _entry(name: str) -> tuple[str, str, dict]:
+    """(module, class, keyword arguments) of a registered name, a controller base, or 'BASE+LABEL' (a
+    base with a user's controller)."""
     if name in _AGENTS:
-        return _AGENTS[name][:2]
+        return _AGENTS[name][:3]
     if name in CONTROLLER_BASES:
-        return CONTROLLER_BASES[name][:2]
+        return CONTROLLER_BASES[name][:3]
     base = name.split("+", 1)[0] if "+" in name else None
     if base is not None and (base in _AGENTS or base in CONTROLLER_BASES):
-        return (_AGENTS.get(base) or CONTROLLER_BASES[base])[:2]
+        return (_AGENTS.get(base) or CONTROLLER_BASES[base])[:3]
     check_name(name)
     raise AssertionError  # pragma: no cover - check_name raised
 
 
 def agent_class(name: str) -> Callable[..., Agent]:
     """The class a registered name (or 'BASE+CONTROLLER') makes; imports its module."""
-    module, attr = _entry(name)
+    module, attr, _kwargs = _entry(name)
     return getattr(importlib.import_module(module), attr)
 
 
-_factory = agent_class
-
-
 def lidar_encoder_of(name: str) -> str | None:
-    """The lidar encoder a registered agent's planner network needs (its
-    class's ``lidar_encoder``), or None for an agent without one: the network
-    agents, which take a ``checkpoint``. Imports the agent's module."""
-    enc = getattr(_factory(name), "lidar_encoder", None)
-    return enc if isinstance(enc, str) else None
+    """The lidar encoder a registered agent's planner network needs (its row's
+    ``lidar_encoder``, else its class's default), or None for an agent without
+    one: the network agents, which take a ``checkpoint``. Imports the agent's
+    module."""
+    param = inspect.signature(agent_class(name)).parameters.get("lidar_encoder")
+    if param is None:
+        return None
+    return str(_entry(name)[2].get("lidar_encoder", param.default))
 
 
 def controller_kwarg(name: str) -> str | None:
     """The keyword argument by which agent ``name`` takes its controller: 'preset' for the oracle
     agents, 'controller' for the network agents, None for an agent without a replaceable controller."""
-    factory = _factory(name)
+    factory = agent_class(name)
     if isinstance(factory, type) and issubclass(factory, OracleAgent):
         return "preset"
     if lidar_encoder_of(name):
         return "controller"
     return None
+
+
+def controller_preset_of(name: str) -> str | None:
+    """The controller preset a registered oracle or network agent drives with (its row's, else its
+    class's default); None for an agent without a replaceable controller."""
+    kw = controller_kwarg(name)
+    if kw is None:
+        return None
+    return str(_entry(name)[2].get(kw) or agent_class(name).default_controller)
 
 
 def controller_label(controller: str) -> str:
@@ -168,14 +181,14 @@ def check_choice(choice: AgentChoice) -> None:
             load_preset(choice.controller)
 
 
-def register(name: str, module: str, attr: str, description: str) -> None:
-    """Add an agent; modules are imported only when the agent is made."""
-    _AGENTS[name] = (module, attr, description)
+def register(name: str, module: str, attr: str, description: str, kwargs: dict | None = None) -> None:
+    """Add an agent: ``module.attr(**kwargs)`` makes it; modules are imported only when the agent is made."""
+    _AGENTS[name] = (module, attr, dict(kwargs or {}), description)
 
 
 def available() -> dict[str, str]:
     """name -> description, sorted by name."""
-    return {k: v[2] for k, v in sorted(_AGENTS.items())}
+    return {k: v[3] for k, v in sorted(_AGENTS.items())}
 
 
 def check_name(name: str) -> None:
@@ -205,4 +218,4 @@ def make_agent(name: str, **kwargs) -> Agent:
     if "plugin" in kwargs:
         rest = dict(kwargs)
         return plugins.make_agent(rest.pop("plugin"), **rest)
-    return _factory(name)(**kwargs)
+    return agent_class(name)(**{**_entry(name)[2], **kwargs})

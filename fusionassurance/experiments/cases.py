@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..agents.registry import agent_class, check_name
+from ..agents.registry import check_name, controller_preset_of
 from ..control.config import load_preset, preset_path
 from ..core.errors import ConfigError
 from ..core.paths import SCENARIOS_DIR
@@ -206,7 +206,7 @@ def overridden_preset(agent_name: str, override: dict, dest: Path) -> Path | Non
     if not override:
         return None
 
-    base_name = getattr(agent_class(agent_name), "default_preset", None)
+    base_name = controller_preset_of(agent_name)
     if base_name is None:
         raise ConfigError("preset_override", None, f"agent '{agent_name}' has no controller preset to override")
     base = tomllib.loads(preset_path(base_name).read_text())

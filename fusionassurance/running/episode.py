@@ -118,6 +118,19 @@ def config_hash(cfg: dict) -> str:
     return hashlib.sha256(json.dumps(cfg, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
+#: the one-line subclasses the registered oracle and network rows had until they became compositions
+#: (``PlannerAgent``: a planner + a controller, the row's keyword arguments in the registry). A record
+#: made by one is of the same agent as the composed class: its settings (controller, checkpoint) are in
+#: its configuration, which the key compares.
+RETIRED_CLASSES = {
+    **{f"fusionassurance.agents.oracle.{c}": "fusionassurance.agents.oracle.OracleAgent"
+       for c in ("OraclePidAgent", "OracleInterfuserAgent", "OracleMpcAgent", "OracleMpcPfAgent")},
+    **{f"fusionassurance.agents.network.{c}": "fusionassurance.agents.network.NetworkAgent"
+       for c in ("FusionAssuranceAgent", "InterfuserNetworkAgent", "NetworkPidAgent", "NetworkMpcAgent",
+                 "HistogramPidAgent", "HistogramMpcAgent", "HistogramMpcPfAgent")},
+}
+
+
 def resume_key(cfg: dict) -> str:
     """What a resumed batch compares to keep a record: the hash of the agent
     configuration without where its checkpoint file lies (its path, absolute,
@@ -125,6 +138,8 @@ def resume_key(cfg: dict) -> str:
     fresh clone in any folder, or a candidate checkpoint copied to the shipped
     path, keeps the records of the same weights and settings."""
     cfg = json_safe(json.loads(json.dumps(cfg, default=str)))  # as a record stores it (inf -> 'inf')
+    if cfg.get("class") in RETIRED_CLASSES:
+        cfg["class"] = RETIRED_CLASSES[cfg["class"]]
     for part in ("config", "kwargs"):
         if isinstance(cfg.get(part), dict):
             cfg[part].pop("checkpoint", None)

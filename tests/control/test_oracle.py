@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from fusionassurance.agents.oracle import OracleAdapter, OracleInterfuserAgent, OracleMpcAgent, OracleMpcPfAgent, OraclePidAgent, DegradeConfig
+from fusionassurance.agents.oracle import DegradeConfig, OracleAdapter, OracleAgent
+from fusionassurance.agents.registry import make_agent
 from fusionassurance.core.errors import ConfigError
 from fusionassurance.world.observation import Actor, EgoState, LightAhead, Observation, StopAhead
 
@@ -90,15 +91,15 @@ def test_anomalous_trajectory_case1():
 
 def test_bad_degrade_field_names_it():
     with pytest.raises(ConfigError) as err:
-        OracleMpcPfAgent(degrade={"drop_rat": 0.1})
+        OracleAgent(preset="mpc_pf", degrade={"drop_rat": 0.1})
     assert err.value.field == "drop_rat" and err.value.source == "degrade"
     with pytest.raises(ConfigError):
-        OraclePidAgent(degrade={"drop_rate": 2.0})
+        make_agent("oracle-pid", degrade={"drop_rate": 2.0})
 
 
-@pytest.mark.parametrize("cls", [OraclePidAgent, OracleInterfuserAgent, OracleMpcAgent, OracleMpcPfAgent])
-def test_agents_act_and_brake_for_red(cls):
-    agent = cls()
+@pytest.mark.parametrize("name", ["oracle-pid", "oracle-interfuser", "oracle-mpc", "oracle-mpc-pf"])
+def test_agents_act_and_brake_for_red(name):
+    agent = make_agent(name)
     agent.reset(None, seed=0)
     go = agent.act(observation(speed=3.0))
     assert math.isfinite(go.accel) and abs(go.steer) < 0.05 and go.accel > -0.5

@@ -9,7 +9,8 @@ import math
 import numpy as np
 import pytest
 
-from fusionassurance.agents.oracle import OracleAdapter, OracleConfig, OracleInterfuserAgent, OracleMpcPfAgent, OraclePidAgent, box_distance
+from fusionassurance.agents.oracle import OracleAdapter, OracleConfig, box_distance
+from fusionassurance.agents.registry import make_agent
 from fusionassurance.control.config import load_preset
 from fusionassurance.control.factory import make_controller
 from fusionassurance.control.safety_controller import MpcController, relevant_obstacles
@@ -179,14 +180,14 @@ def test_stop_sign_is_visible_while_approaching_and_cleared_after_a_stop():
     assert "j1" not in OracleAdapter().stops_served
 
 
-@pytest.mark.parametrize("cls", [OracleInterfuserAgent, OraclePidAgent, OracleMpcPfAgent])
-def test_oracle_agents_stop_at_a_stop_sign_then_go_on(cls):
+@pytest.mark.parametrize("name", ["oracle-interfuser", "oracle-pid", "oracle-mpc-pf"])
+def test_oracle_agents_stop_at_a_stop_sign_then_go_on(name):
     """Point-mass loop: the ego approaches a stop line 40 m ahead; each agent
     must stand still before it and cross it within 40 s (before the fix,
     InterFuser's controller stood 5-6 m short of the line for good: its
     safe distance from the converging waypoints fell below 3 m, and the
     adapter cleared the sign only within 3 m of the line)."""
-    agent = cls()
+    agent = make_agent(name)
     agent.reset(None, seed=0)
     x, v, line, dt = 0.0, 5.0, 40.0, 0.1
     stood_at, crossed_t = None, None

@@ -9,10 +9,11 @@ MPC of the paper's ablation."""
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
-from ..core.planner_output import Obstacle, PlannerOutput, ego_to_map, wrap_angle
+from ..core.planner_output import Obstacle, PlannerOutput, Pose2D, ego_to_map, wrap_angle
 from .base import CONTROL_DT_S, Controller, EgoMeasurement
 from ..core.command import Command
 from .config import MpcConfig
@@ -242,17 +243,39 @@ class MpcController(Controller):
 
     # ------------------------------------------------------------------- step
     def step(self, plan: PlannerOutput, ego: EgoMeasurement, dt_s: float = CONTROL_DT_S) -> Command:
-        cfg, veh = self.cfg, self.vehicle
-        n, h_dt = cfg.horizon.steps, cfg.horizon.dt_s
+        """One control step: the plan into the map frame, the signals, the
+        leader, the pass decision, the reference, the field, the solve and the
+        command (or the fallback)."""
         if not (np.isfinite([ego.x, ego.y, ego.yaw, ego.speed, ego.vy, ego.omega]).all()
                 and np.isfinite(plan.waypoints_m).all()):
             return self._fallback_only("NonFinite_Input", dt_s)
-        pf, traffic = cfg.potential_field, cfg.traffic
         p_on_road = float(np.clip(plan.p_on_road, 0.0, 1.0))
         speed = max(0.0, ego.speed)
+        f = self._to_map(plan, ego)                           # 1. section III-C: the plan in the map frame
+        sig = self._signals(plan, speed)                      # 2. red light, stop sign
+        lead = self._leader(plan, f)                          # 3a. eq. (4): the obstacle on the path
+        standing = self._pass_candidate(lead, f)              # 3b. the pass decision: a standing one, a free lane
+        xref, v_ref = self._reference(plan, f, speed, sig, lead)  # 3. eq. (5)'s x_ref
+        field = self._field(f, xref, p_on_road, standing, dt_s)   # 4-5. eq. (2)-(3), (7)-(8)
+        sol, passing, shift = self._optimise(f, ego, speed, xref, field, lead, sig, standing, dt_s)  # 6. eq. (6)
+        cmd, fallback = self._command(sol, f, sig, speed, shift)  # 7. the first input, else the fallback
+        self._debug = {
+            "solve_ms": sol.solve_time_ms, "iters": float(sol.iterations), "status": sol.status,
+            "solver_ok": float(fallback == "none"), "fallback": fallback, "cost": sol.cost,
+            "v_ref_mps": float(v_ref[min(1, self.cfg.horizon.steps)]), "red": float(sig.red),
+            "stop_brake": float(sig.stop_brake), "obstacles": float(len(f.obstacles_rel)),
+            "obstacles_in_field": float(len(field.relevant)), "front_gap_m": lead.gap_m,
+            "follow_cap_mps": lead.follow_cap, "passing": passing,
+            "field_x": field.near[0], "field_y": field.near[1], "field_v": field.near[2],
+            "potential": float(field_value(np.zeros((1, 2)), field.rows, 0.0, self.cfg.potential_field.epsilon)[0])
+            if len(field.rows) else 0.0,
+        }
+        return cmd
 
-        # 1. ego -> map frame (section III-C), then centre on the ego so the
-        #    solver sees small numbers (a translation only)
+    def _to_map(self, plan: PlannerOutput, ego: EgoMeasurement) -> "_Frame":
+        """Ego -> map frame (section III-C), centred on the ego so the solver
+        sees small numbers (a translation only); the yaw unwrapped."""
+        pf = self.cfg.potential_field
         pose = ego.pose
         origin = np.array([ego.x, ego.y])
         if self.origin is not None:
@@ -266,24 +289,28 @@ class MpcController(Controller):
         obstacles_map = [o.to_map(pose) for o in obstacles_ego]
         obstacles_rel = [Obstacle(o.x - origin[0], o.y - origin[1], o.yaw, o.length, o.width, o.speed, o.prob, o.cls)
                          for o in obstacles_map]
+        return _Frame(pose, origin, yaw, waypoints_map, obstacles_ego, obstacles_rel)
 
-        # 2. traffic signals: red light -> brake with throttle disabled; stop
-        #    junction -> slow down (and stop once)
-        red = plan.p_red_light > traffic.red_light_threshold
+    def _signals(self, plan: PlannerOutput, speed: float) -> "_Signals":
+        """Red light -> brake with the throttle off; a stop junction -> slow
+        down (and stop once)."""
+        red = plan.p_red_light > self.cfg.traffic.red_light_threshold
         stop_cap, stop_brake = self._stop_sign_cap(plan.p_stop_sign, speed)
-        accel_cap = 0.0 if red or stop_brake else None
+        return _Signals(red, stop_cap, stop_brake, 0.0 if red or stop_brake else None)
 
-        # 3a. the obstacle on the ego's path: D_safety of the ACC term (eq. (4)) and,
-        #     behind a moving leader, a time-gap cap on the reference speed
+    def _leader(self, plan: PlannerOutput, f: "_Frame") -> "_Leader":
+        """The obstacle on the ego's path: D_safety of the ACC term (eq. (4))
+        and, behind a moving leader, a time-gap cap on the reference speed."""
+        pf, veh = self.cfg.potential_field, self.vehicle
         front = np.zeros(OBSTACLE_PARAMS)  # only A (D_safety [m]) and GAIN (K_c, 0 = none) are used
         front[ObstacleParam.A] = 1e3
-        gap_m, follow_cap = math.inf, math.inf
+        gap_m, follow_cap, hit_ob = math.inf, math.inf, None
         if pf.enabled:
-            hit = front_obstacle(obstacles_ego, plan.waypoints_m, pf.acc_corridor_half_width_m, pf.acc_range_m,
+            hit = front_obstacle(f.obstacles_ego, plan.waypoints_m, pf.acc_corridor_half_width_m, pf.acc_range_m,
                                  veh.cog_to_front_m - 0.5)
             if hit is not None:
-                ob_ego = hit[0]
-                ob = obstacles_rel[obstacles_ego.index(ob_ego)]
+                hit_ob = ob_ego = hit[0]
+                ob = f.obstacles_rel[f.obstacles_ego.index(ob_ego)]
                 # D_safety: bumper-to-bumper euclidean distance now (the paper's simplification)
                 gap_m = max(0.0, math.hypot(ob.x, ob.y) - 0.5 * (veh.length_m + ob.length))
                 front[ObstacleParam.A] = gap_m
@@ -292,42 +319,60 @@ class MpcController(Controller):
                 if pf.acc_follow and v_lead >= pf.acc_min_lead_speed_mps:
                     follow_cap = acc_follow_speed(gap_m, v_lead, pf.acc_min_gap_m, pf.acc_time_gap_s,
                                                   pf.acc_decel_mps2)
+        return _Leader(front, gap_m, follow_cap, hit_ob)
 
-        standing_front = None
-        if pf.enabled and gap_m < math.inf and abs(hit[0].speed) < pf.pass_standing_mps and gap_m < pf.pass_range_m:
-            side = 1.0 if hit[0].y <= 0.05 else -1.0
-            lane = side * pf.pass_lane_offset_m
-            # the next lane must be free of moving traffic as far as the BEV map reaches
-            busy = any(o is not hit[0] and o.speed >= pf.pass_standing_mps and o.x > -2.0
-                       and abs(o.y - lane) < 0.5 * pf.pass_lane_offset_m + 0.5 * o.width for o in obstacles_ego)
-            if not busy:
-                standing_front = hit[0]
-        # 3. reference trajectory: spline through the waypoints (eq. (5)'s x_ref,k); with a
-        #    path head, through its path points, at the waypoints' speeds
-        wp_spline = PathSpline(np.vstack([np.zeros((1, 2)), waypoints_map]))
+    def _pass_candidate(self, lead: "_Leader", f: "_Frame") -> Obstacle | None:
+        """The pass decision's first half: a standing obstacle ahead within
+        ``pass_range_m`` whose next lane is free of moving traffic as far as
+        the BEV map reaches (the solve decides the rest, ``_optimise``)."""
+        pf = self.cfg.potential_field
+        if not (pf.enabled and lead.gap_m < math.inf and abs(lead.obstacle.speed) < pf.pass_standing_mps
+                and lead.gap_m < pf.pass_range_m):
+            return None
+        side = 1.0 if lead.obstacle.y <= 0.05 else -1.0
+        lane = side * pf.pass_lane_offset_m
+        busy = any(o is not lead.obstacle and o.speed >= pf.pass_standing_mps and o.x > -2.0
+                   and abs(o.y - lane) < 0.5 * pf.pass_lane_offset_m + 0.5 * o.width for o in f.obstacles_ego)
+        return None if busy else lead.obstacle
+
+    def _reference(self, plan: PlannerOutput, f: "_Frame", speed: float, sig: "_Signals",
+                   lead: "_Leader") -> tuple[np.ndarray, np.ndarray]:
+        """Eq. (5)'s x_ref,k: a spline through the waypoints (with a path head,
+        through its path points) at the waypoints' speeds, capped by the
+        signals and the leader; (x_ref, v_ref)."""
+        cfg = self.cfg
+        n, h_dt = cfg.horizon.steps, cfg.horizon.dt_s
+        wp_spline = PathSpline(np.vstack([np.zeros((1, 2)), f.waypoints_map]))
         spline = wp_spline
         if plan.path_m is not None and np.isfinite(plan.path_m).all() and len(plan.path_m):
-            spline = PathSpline(np.vstack([np.zeros((1, 2)), ego_to_map(plan.path_m, pose) - origin]))
+            spline = PathSpline(np.vstack([np.zeros((1, 2)), ego_to_map(plan.path_m, f.pose) - f.origin]))
         t_k = np.arange(n + 1) * h_dt
         planned = plan.planned_speeds_mps()
         idx = np.minimum((t_k / plan.waypoint_dt_s).astype(int), len(planned) - 1)
         v_plan = np.minimum(planned[idx], cfg.reference.target_speed_mps)
         if wp_spline.length_m < cfg.reference.min_path_length_m:
             v_plan[:] = 0.0
-        if red or stop_brake:
+        if sig.red or sig.stop_brake:
             v_plan[:] = 0.0
-        elif stop_cap is not None:
-            v_plan = np.minimum(v_plan, stop_cap)
-        v_plan = np.minimum(v_plan, follow_cap)
+        elif sig.stop_cap is not None:
+            v_plan = np.minimum(v_plan, sig.stop_cap)
+        v_plan = np.minimum(v_plan, lead.follow_cap)
         v_ref = reference_speeds(speed, v_plan, h_dt, SpeedProfile(cfg.reference.ramp_accel_mps2,
                                                                    cfg.reference.ramp_decel_mps2))
-        xref = build_reference(spline, np.zeros(2), yaw, v_ref, h_dt)
+        return build_reference(spline, np.zeros(2), f.yaw, v_ref, h_dt), v_ref
 
-        # 4. eq. (7)-(8): P(on road) scales K_o and the position/yaw weights
+    def _field(self, f: "_Frame", xref: np.ndarray, p_on_road: float, standing: Obstacle | None,
+               dt_s: float) -> "_Field":
+        """Eq. (7)-(8): P(on road) scales K_o and the position / yaw weights;
+        the obstacles that can meet the reference path (or the last predicted
+        one) carry fields (eq. (2)-(3)); a passing start also weighs what is in
+        the lane it would swerve into."""
+        pf, veh, traffic = self.cfg.potential_field, self.vehicle, self.cfg.traffic
+        n, h_dt = self.cfg.horizon.steps, self.cfg.horizon.dt_s
         weights = self._weights(p_on_road)
-        relevant = obstacles_rel
         times = np.arange(n + 1) * h_dt
         rear = veh.length_m - veh.cog_to_front_m
+        obstacles_rel = f.obstacles_rel
 
         def gate(paths: list[np.ndarray]) -> list[Obstacle]:
             if not (pf.enabled and pf.relevance_gating and obstacles_rel):
@@ -335,13 +380,13 @@ class MpcController(Controller):
             keep = np.zeros(len(obstacles_rel), dtype=bool)
             for path_k in paths:
                 keep |= np.array(relevant_obstacles(obstacles_rel, path_k, times, 0.5 * veh.width_m,
-                                                    pf.relevance_clearance_m, (0.0, 0.0, yaw), rear))
+                                                    pf.relevance_clearance_m, (0.0, 0.0, f.yaw), rear))
             return [o for o, k in zip(obstacles_rel, keep) if k]
 
         ref_path = xref[:, [StateIndex.PX, StateIndex.PY, StateIndex.PHI]]
         gate_paths = [ref_path]
         if self.last_predicted is not None:  # where the last plan goes (e.g. past a standing car), same times
-            prev = self.last_predicted - np.array([origin[0], origin[1], 0.0])
+            prev = self.last_predicted - np.array([f.origin[0], f.origin[1], 0.0])
             k_sh = max(1, int(round(dt_s / h_dt)))
             prev = np.vstack([prev[k_sh:], np.repeat(prev[-1:], k_sh, axis=0)])
             gate_paths.append(prev)
@@ -349,58 +394,98 @@ class MpcController(Controller):
         rows = obstacle_rows(relevant, np.zeros(2), p_on_road, pf, traffic.on_road_modulation) \
             if pf.enabled and pf.max_obstacles else np.zeros((0, OBSTACLE_PARAMS))
         rows_pass = None
-        if standing_front is not None and pf.pass_multistart and pf.max_obstacles:
-            # the passing start also weighs whatever is in the lane it would swerve into
-            side = 1.0 if standing_front.y <= 0.05 else -1.0  # left of the obstacle unless it sits left
+        if standing is not None and pf.pass_multistart and pf.max_obstacles:
+            side = 1.0 if standing.y <= 0.05 else -1.0  # left of the obstacle unless it sits left
             shifted = ref_path.copy()
             shifted[:, 0] -= side * pf.pass_lane_offset_m * np.sin(ref_path[:, 2])
             shifted[:, 1] += side * pf.pass_lane_offset_m * np.cos(ref_path[:, 2])
             extra = [o for o in gate([shifted]) if not any(o is r for r in relevant)]
             rows_pass = obstacle_rows(relevant + extra, np.zeros(2), p_on_road, pf, traffic.on_road_modulation)
-
-        near_field = (math.nan, math.nan, math.nan)
+        near = (math.nan, math.nan, math.nan)
         if relevant:
             o = min(relevant, key=lambda o: math.hypot(o.x, o.y))
-            c_, s_ = math.cos(yaw), math.sin(yaw)
-            near_field = (c_ * o.x + s_ * o.y, -s_ * o.x + c_ * o.y, o.speed)  # ego frame
-        # 6. solve eq. (6), warm-started from the shifted previous solution
+            c_, s_ = math.cos(f.yaw), math.sin(f.yaw)
+            near = (c_ * o.x + s_ * o.y, -s_ * o.x + c_ * o.y, o.speed)  # ego frame
+        return _Field(weights, relevant, rows, rows_pass, near)
+
+    def _optimise(self, f: "_Frame", ego: EgoMeasurement, speed: float, xref: np.ndarray, field: "_Field",
+                  lead: "_Leader", sig: "_Signals", standing: Obstacle | None,
+                  dt_s: float) -> tuple[MpcSolution, float, int]:
+        """Eq. (6), warm-started from the shifted previous solution; the pass
+        decision's second half: with a standing obstacle to pass, a second
+        start from a swerve (``_solve_passing``), kept when its cost is lower.
+        Returns (solution, passing 0/1, shift)."""
+        pf = self.cfg.potential_field
         x0 = np.zeros(len(StateIndex))
-        x0[StateIndex.PHI], x0[StateIndex.VX] = yaw, speed
+        x0[StateIndex.PHI], x0[StateIndex.VX] = f.yaw, speed
         x0[StateIndex.VY], x0[StateIndex.OMEGA] = ego.vy, ego.omega
-        shift = max(1, int(round(dt_s / h_dt)))
-        sol = self._solve(x0, xref, weights, rows, front, accel_cap, shift)
+        shift = max(1, int(round(dt_s / self.cfg.horizon.dt_s)))
+        sol = self._solve(x0, xref, field.weights, field.rows, lead.front, sig.accel_cap, shift)
         passing = 0.0
-        if pf.enabled and pf.pass_multistart and standing_front is not None and sol.success:
-            alt = self._solve_passing(x0, xref, weights, rows_pass if rows_pass is not None else rows, front,
-                                      accel_cap, standing_front)
+        if pf.enabled and pf.pass_multistart and standing is not None and sol.success:
+            alt = self._solve_passing(x0, xref, field.weights, field.rows_pass if field.rows_pass is not None
+                                      else field.rows, lead.front, sig.accel_cap, standing)
             if alt is not None and alt.cost < sol.cost:
                 sol, passing = alt, 1.0
                 self.problem._warm = self._pass_problem._warm.copy()  # go on from the passing optimum
         self.last_solution = sol
+        return sol, passing, shift
 
-        # 7. command = first input of a usable solution, else the shifted
-        #    previous solution, else a controlled brake (never a NaN)
+    def _command(self, sol: MpcSolution, f: "_Frame", sig: "_Signals", speed: float,
+                 shift: int) -> tuple[Command, str]:
+        """The first input of a usable solution, else the fallback (the shifted
+        previous solution, else a controlled brake; never a NaN), with the
+        signals' brakes and the vehicle's limits; (command, fallback)."""
+        veh, traffic = self.vehicle, self.cfg.traffic
         accel, steer, fallback = self._first_input(sol, shift)
         if fallback == "none":  # map-frame predicted (px, py, phi), for the next step's gating
             self.last_predicted = sol.x[:, [StateIndex.PX, StateIndex.PY, StateIndex.PHI]] + np.array(
-                [origin[0], origin[1], 0.0])
+                [f.origin[0], f.origin[1], 0.0])
         else:
             self.last_predicted = None
-        if red:
+        if sig.red:
             accel = min(accel, -traffic.red_light_brake_mps2 if speed > 0.05 else 0.0)
-        if stop_brake:
+        if sig.stop_brake:
             accel = min(accel, -traffic.stop_sign_brake_mps2)
         accel = float(np.clip(accel, veh.accel_min_mps2, veh.accel_max_mps2))
         steer = float(np.clip(steer, -veh.steer_max_rad, veh.steer_max_rad))
         self.u_prev = np.array([accel, steer])
-        self._debug = {
-            "solve_ms": sol.solve_time_ms, "iters": float(sol.iterations), "status": sol.status,
-            "solver_ok": float(fallback == "none"), "fallback": fallback, "cost": sol.cost,
-            "v_ref_mps": float(v_ref[min(1, n)]), "red": float(red),
-            "stop_brake": float(stop_brake), "obstacles": float(len(obstacles_rel)),
-            "obstacles_in_field": float(len(relevant)), "front_gap_m": gap_m,
-            "follow_cap_mps": follow_cap, "passing": passing,
-            "field_x": near_field[0], "field_y": near_field[1], "field_v": near_field[2],
-            "potential": float(field_value(np.zeros((1, 2)), rows, 0.0, pf.epsilon)[0]) if len(rows) else 0.0,
-        }
-        return Command(accel=accel, steer=steer)
+        return Command(accel=accel, steer=steer), fallback
+
+
+class _Frame(NamedTuple):
+    """One step's plan in the map frame, centred on the ego (``_to_map``)."""
+
+    pose: Pose2D
+    origin: np.ndarray
+    yaw: float
+    """the ego's yaw, unwrapped over the route [rad]"""
+    waypoints_map: np.ndarray
+    obstacles_ego: list
+    obstacles_rel: list
+    """the obstacles in the map frame relative to ``origin``"""
+
+
+class _Signals(NamedTuple):
+    red: bool
+    stop_cap: float | None
+    stop_brake: bool
+    accel_cap: float | None
+    """0 (no throttle) at a red light or a stop to make, else None"""
+
+
+class _Leader(NamedTuple):
+    front: np.ndarray
+    """the ACC term's parameters (A = D_safety [m], GAIN = K_c)"""
+    gap_m: float
+    follow_cap: float
+    obstacle: Obstacle | None
+
+
+class _Field(NamedTuple):
+    weights: np.ndarray
+    relevant: list
+    rows: np.ndarray
+    rows_pass: np.ndarray | None
+    near: tuple[float, float, float]
+    """the nearest obstacle in the field, ego frame (x, y, speed)"""

@@ -76,6 +76,30 @@ class WorldConfig:
     False leaves them to SUMO alone"""
 
 
+#: every option the world gives SUMO besides the network, the seed and the town's additional file:
+#: (flag, value, why); ``{field}`` in a value is that WorldConfig field. docs/reference.md's table "SUMO
+#: options" lists them (tests/world/test_sumo_options.py keeps the two the same).
+SUMO_FLAGS: tuple[tuple[str, str, str], ...] = (
+    ("--step-length", "{step_s}", "20 Hz, the leaderboard's rate; the agent acts every second step (10 Hz)"),
+    ("--default.action-step-length", "{step_s}", "SUMO's drivers decide every step, not every second"),
+    ("--time-to-teleport", "-1", "never teleport a stuck vehicle: a jam stays a jam, a blocked ego stays blocked"),
+    ("--ignore-junction-blocker", "{junction_blocker_s}",
+     "-1: background vehicles never drive into one standing in a junction (the ego included)"),
+    ("--collision.action", "warn", "SUMO reports contacts and keeps the parties; world/contact.py gives them "
+     "consequences (no pass-through, both at rest), the scorer counts them"),
+    ("--collision.mingap-factor", "0", "a contact is an overlap of the boxes, not a violated minimum gap"),
+    ("--collision.stoptime", "{contact_stop_s}", "SUMO's own colliding vehicles stand as long as the ego does "
+     "after a contact (WorldConfig.contact_stop_s, a minor crash)"),
+    ("--collision.check-junctions", "true", "contacts inside junctions count too"),
+    ("--device.rerouting.threads", "0", "rerouting in the simulation thread: the same seed, the same run"),
+    ("--pedestrian.model", "striping", "walkers on sidewalks and crossings, with lateral positions"),
+    ("--ignore-route-errors", "true", "a walk SUMO cannot follow across a junction (findIntermodalRoute returns "
+     "some) would raise 'Disconnected walk for person', fatal to the whole libsumo simulation: move on instead"),
+    ("--no-step-log", "true", "quiet"),
+    ("--no-warnings", "true", "quiet: collision warnings come every step of a contact"),
+    ("--duration-log.disable", "true", "quiet"),
+)
+
 #: the revision of what the world does on a route (SUMO options, background behaviour): bumped with every
 #: change that changes a run, so that a resumed batch runs again the records of an older world.
 #: 2: background vehicles brake for the ego's box on their path, pedestrians stop before it (yielding.py)
@@ -136,23 +160,7 @@ class World:
             sumo_binary("sumo-gui" if self.cfg.gui else "sumo"),
             "-n", str(self.net.path),
             "--seed", str(self.seed),
-            "--step-length", f"{self.cfg.step_s}",
-            "--default.action-step-length", f"{self.cfg.step_s}",
-            "--time-to-teleport", "-1",
-            "--ignore-junction-blocker", f"{self.cfg.junction_blocker_s}",
-            "--collision.action", "warn",
-            "--collision.mingap-factor", "0",
-            "--collision.stoptime", f"{self.cfg.contact_stop_s}",
-            "--collision.check-junctions", "true",
-            "--device.rerouting.threads", "0",
-            "--pedestrian.model", "striping",
-            # a walk SUMO cannot follow across a junction (findIntermodalRoute returns some) would
-            # raise "Disconnected walk for person", fatal to the whole libsumo simulation: move on instead
-            "--ignore-route-errors", "true",
-            "--no-step-log", "true",
-            "--no-warnings", "true",
-            "--duration-log.disable", "true",
-        ]
+        ] + [part for flag, value, _why in SUMO_FLAGS for part in (flag, value.format_map(vars(self.cfg)))]
         if self.town.additional is not None:
             cmd += ["-a", str(self.town.additional)]
         if self.cfg.gui:

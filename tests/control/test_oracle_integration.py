@@ -217,3 +217,39 @@ def test_d_safety_only_for_an_obstacle_ahead_of_the_front_bumper():
     hit = front_obstacle([beside, ahead], path, 1.8, 30.0, min_rear_x_m=1.95)
     assert hit is not None and hit[0] is ahead
     assert front_obstacle([beside, ahead], path, 1.8, 30.0)[0] is beside  # without the rule
+
+
+def test_a_planner_and_a_controller_compose_into_an_agent():
+    """``PlannerAgent`` as docs/plugins.md shows it: a planner of one's own in front of a shipped
+    controller; the controller gets the plan, a plan that says stop brakes, a non-finite command is
+    replaced by braking and counted."""
+    from fusionassurance.agents.base import Planner, PlannerAgent
+    from fusionassurance.core.command import Command
+    from fusionassurance.core.planner_output import WAYPOINT_COUNT, PlannerOutput
+
+    class Standing(Planner):
+        def plan(self, obs):
+            return PlannerOutput(waypoints_m=np.zeros((WAYPOINT_COUNT, 2)))
+
+    class MyAgent(PlannerAgent):
+        def __init__(self):
+            super().__init__(Standing(), make_controller("pid"))
+
+    agent = MyAgent()
+    agent.reset(None, 0)
+    cmd = agent.act(road_observation(speed=6.0))
+    assert isinstance(cmd, Command) and cmd.accel < 0.0  # a plan that stands: brake from 6 m/s
+    assert isinstance(agent.last_plan, PlannerOutput) and set(agent.timings_ms()) == {"planner", "controller"}
+
+    class Broken:
+        def reset(self):
+            pass
+
+        def step(self, plan, ego):
+            return Command(float("nan"), 0.0)
+
+        def debug_info(self):
+            return {}
+
+    bad = PlannerAgent(Standing(), Broken())
+    assert bad.act(road_observation()) == Command(-3.0, 0.0) and bad.nan_guard_info() == {"nan_guard": 1.0}

@@ -56,7 +56,7 @@ def test_network_agent_signs_its_runtime():
 
     numerics.forget_torch()
     onnx = make_agent("fusionassurance")
-    assert onnx.runtime == "onnx" and onnx.config()["runtime"] == runtime.runtime_signature()
+    assert onnx.planner.runtime == "onnx" and onnx.config()["runtime"] == runtime.runtime_signature()
     fp = numerics.fingerprint()
     assert fp["onnxruntime"] and fp["onnx_isa"] in ("avx512", "avx2", "sse")
     numerics.forget_torch()

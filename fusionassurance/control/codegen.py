@@ -12,6 +12,12 @@ give the compiled runs' trace hashes bit for bit.) ``note_use`` /
 ``used()``: which kind the solvers built since ``forget_use()`` ran on, for the
 evaluation record's ``numerics``.
 
+Generating the C source takes seconds (casadi builds the symbolic graph
+first), so a builder can skip it on the next run: ``indexed(key)`` finds the
+libraries an earlier ``remember(key, ...)`` noted under a key of everything
+that determines the source (the problem's structure, the source files that
+build it, casadi's version), and loads them without building anything.
+
 Cache directory: ``$FUSIONASSURANCE_CACHE`` or ``$XDG_CACHE_HOME`` /
 ``~/.cache``, then ``fusionassurance/codegen``. ``FUSIONASSURANCE_NO_CODEGEN=1``
 disables compilation (the interpreted Function is used).
@@ -20,6 +26,7 @@ disables compilation (the interpreted Function is used).
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import shutil
 import subprocess
@@ -30,6 +37,8 @@ import casadi as ca
 
 _STATUS: dict[str, str] = {}
 _USED: list[str] = []
+_LIBS: dict[str, Path] = {}
+"""library name -> the shared library ``compiled`` built or found for it"""
 
 
 def cache_dir() -> Path:
@@ -102,7 +111,52 @@ def compiled(fns: list[ca.Function], name: str, flags: tuple[str, ...] = ("-O2",
                                check=True, capture_output=True, timeout=600)
                 os.replace(tmp_lib, lib)  # atomic: concurrent processes never see half a library
             _STATUS[name] = "compiled"
+        _LIBS[name] = lib
         return [ca.external(f.name(), str(lib)) for f in fns]
     except (OSError, subprocess.SubprocessError, RuntimeError) as err:
         _STATUS[name] = f"interpreted ({type(err).__name__}: {str(err)[:200]})"
         return fns
+
+
+# ------------------------------------------------- skipping the source generation
+def index_key(*parts: str | bytes) -> str:
+    """A key of everything that determines a set of generated sources."""
+    h = hashlib.sha256(ca.__version__.encode())
+    for part in parts:
+        h.update(part if isinstance(part, bytes) else str(part).encode())
+        h.update(b"\0")
+    return h.hexdigest()[:24]
+
+
+def _index_path(key: str) -> Path:
+    return cache_dir() / "index" / f"{key}.json"
+
+
+def remember(key: str, entries: dict[str, tuple[str, str]]) -> None:
+    """Note, under ``key``, which library holds each function: ``entries`` is
+    {what the builder calls it: (library name given to ``compiled``, the
+    Function's name)}; only when every library was built or found."""
+    if os.environ.get("FUSIONASSURANCE_NO_CODEGEN") or not all(lib in _LIBS for lib, _fn in entries.values()):
+        return
+    path = _index_path(key)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(f"{path.name}.tmp{os.getpid()}")
+        tmp.write_text(json.dumps({k: [str(_LIBS[lib]), fn] for k, (lib, fn) in entries.items()}))
+        os.replace(tmp, path)
+    except OSError:
+        pass  # no index: the next run generates the source again
+
+
+def indexed(key: str) -> dict[str, ca.Function] | None:
+    """The functions ``remember(key, ...)`` noted, loaded from their libraries;
+    None when there is no such note, a library is gone or does not load."""
+    if os.environ.get("FUSIONASSURANCE_NO_CODEGEN"):
+        return None
+    try:
+        entries = json.loads(_index_path(key).read_text())
+        if not all(Path(lib).is_file() for lib, _fn in entries.values()):
+            return None
+        return {k: ca.external(fn, lib) for k, (lib, fn) in entries.items()}
+    except (OSError, ValueError, RuntimeError):
+        return None

@@ -40,6 +40,7 @@ from __future__ import annotations
 import math
 import time
 from functools import lru_cache
+from pathlib import Path
 
 import casadi as ca
 import numpy as np
@@ -219,29 +220,50 @@ def _quad_function(spec: MpcProblemSpec) -> ca.Function:
     return ca.Function("fmpc_quad", [U, u_prev, w], [ca.densify(ca.sum1(r * U**2) + ca.sum1(rd * du**2))])
 
 
+def _builder_sources() -> bytes:
+    """The source files whose code builds the generated functions (this module, the MPC's spec and
+    constants, the potential fields, the vehicle model of eq. (1)): part of the index key."""
+    here = Path(__file__).resolve().parent
+    files = [here / "fast_mpc.py", here / "mpc.py", here / "potential_field.py", here.parent / "core" / "vehicle.py"]
+    return b"".join(f.read_bytes() for f in files)
+
+
 @lru_cache(maxsize=16)
 def compiled_functions(spec: MpcProblemSpec) -> tuple[dict[str, ca.Function], str]:
     """The solver's functions by name, compiled (cached on disk) with flags
     that keep the first build short: the stage terms (loops) at -O3, the
-    flat condensing at -O1 (-O2 takes a minute to compile for little gain)."""
+    flat condensing at -O1 (-O2 takes a minute to compile for little gain).
+    A run after the first loads the libraries an index notes under the spec
+    and the builder's source (``codegen.indexed``), without generating the
+    source again (seconds of symbolic work)."""
     tag = f"fmpc_n{spec.steps}_m{spec.obstacle_slots}_p{len(spec.ego_points_m)}"
+    groups_flags = (("stage", ("-O3",)), ("condense", ("-O1",)), ("rollout", ("-O2",)))
+    key = codegen.index_key(tag, repr(spec), repr(groups_flags), _builder_sources())
+    found = codegen.indexed(key)
+    if found is not None:
+        return found, "compiled"
     n = spec.steps
     shared = [False, False, False, True, True, True, False, False, False, False]  # w, obs, front: once
     stage = _stage_function(spec, True).map(n + 1, shared, [False] * 5, {})
     stage_cost = _stage_function(spec, False).map(n + 1, shared, [False], {})
+    members = {
+        "stage": {"stage": stage, "stage_cost": stage_cost},
+        "condense": {"condense": _condense_function(spec)},
+        "rollout": {"rollout_jac": _rollout_function(spec, True), "rollout": _rollout_function(spec, False),
+                    "quad": _quad_function(spec)},
+    }
     fns: dict[str, ca.Function] = {}
-    groups = [
-        ("stage", {"stage": stage, "stage_cost": stage_cost}, ("-O3",)),
-        ("condense", {"condense": _condense_function(spec)}, ("-O1",)),
-        ("rollout", {"rollout_jac": _rollout_function(spec, True), "rollout": _rollout_function(spec, False),
-                     "quad": _quad_function(spec)}, ("-O2",)),
-    ]
-    status = []
-    for group, funcs, flags in groups:
+    status, entries = [], {}
+    for group, flags in groups_flags:
+        funcs = members[group]
         out = codegen.compiled(list(funcs.values()), f"{tag}_{group}", flags)
         status.append(codegen.last_status(f"{tag}_{group}"))
         fns.update(dict(zip(funcs, out)))
-    return fns, "compiled" if all(st in ("compiled", "cached") for st in status) else "; ".join(status)
+        entries.update({k: (f"{tag}_{group}", f.name()) for k, f in funcs.items()})
+    ok = all(st in ("compiled", "cached") for st in status)
+    if ok:
+        codegen.remember(key, entries)
+    return fns, "compiled" if ok else "; ".join(status)
 
 
 class FastMpcProblem:

@@ -384,11 +384,10 @@ class OracleAgent(PlannerAgent):
         plan's probabilities, and ``reason``: why the ego stands or brakes
         ('fallback:brake', 'red_light', 'stop_sign', 'actor:vehicle', ...,
         'controller' when the plan says go; '' while moving freely)."""
-        ctrl = self.controller.debug_info()
-        info = super().debug_info()
+        info = super().debug_info()  # the controller's diagnostics, asked once per step
         reason = ""
-        if ctrl.get("fallback", "none") != "none":
-            reason = f"fallback:{ctrl['fallback']}"
+        if info.get("fallback", "none") != "none":
+            reason = f"fallback:{info['fallback']}"
         if self.last_plan is not None:
             p = self.last_plan
             planned = float(p.planned_speeds_mps()[1])

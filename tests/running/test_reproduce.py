@@ -81,7 +81,7 @@ def test_bad_input_names_the_record_and_field(batch_dir, tmp_path):
 
 def _fingerprint_in_fresh_process(**env) -> dict:
     clean = {k: v for k, v in os.environ.items() if k not in numerics.PINNED_VARS}
-    code = "import fusionassurance, numpy, json; from fusionassurance import numerics; print(json.dumps(numerics.fingerprint()))"
+    code = "import fusionassurance, numpy, json; from fusionassurance.core import numerics; print(json.dumps(numerics.fingerprint()))"
     out = subprocess.run([sys.executable, "-c", code], env={**clean, **env}, cwd=REPO_ROOT, capture_output=True,
                          text=True, check=True)
     return json.loads(out.stdout)

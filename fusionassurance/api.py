@@ -108,7 +108,8 @@ def evaluate(agent="fusionassurance", routes="all", seeds: int = 1, out: str | P
              scenarios: str | Path | None = None, workers: int | None = None, resume: bool = False,
              overwrite: bool = False, reuse: Iterable[str | Path] | None = None, same_kernels: bool = False,
              traces: bool = True, fcd: bool = False, backend: str = "local", address: str | None = None,
-             route_wall_s: float = 3600.0, progress: Callable[[str], None] | None = None) -> dict:
+             route_wall_s: float = 3600.0, progress: Callable[[str], None] | None = None,
+             settings: str | Path | None = None) -> dict:
     """Drive ``agent`` on ``routes`` x ``seeds`` into the batch folder ``out`` and return its summary
     (``summary.json``'s content), as ``runner.py evaluate`` does with the same options.
 
@@ -117,7 +118,8 @@ def evaluate(agent="fusionassurance", routes="all", seeds: int = 1, out: str | P
     oracle / network agents (a preset TOML or a plug-in spec); ``routes``: see ``route_specs``;
     ``out``: default ``results/AGENT[_AGENT...]``. ``resume`` / ``overwrite`` / ``reuse`` /
     ``same_kernels`` / ``backend`` / ``address`` / ``workers`` / ``fcd`` / ``traces`` /
-    ``route_wall_s`` as the command line's options; ``progress`` receives the lines the command line
+    ``route_wall_s`` / ``settings`` (a TOML file: ``runner.py evaluate --settings``) as the command
+    line's options; ``progress`` receives the lines the command line
     prints (default: stdout). Bad input raises ``ConfigError`` (or ``CheckpointError``) before any
     simulation; a route that fails is its failed record, as on the command line."""
     from .agents.registry import resolve
@@ -135,10 +137,10 @@ def evaluate(agent="fusionassurance", routes="all", seeds: int = 1, out: str | P
         if not (d / "records").is_dir():
             raise ConfigError("reuse", None, f"{d} is not a batch folder (it has no records/)")
     tasks = batch.plan_batch(specs, agents, out, seeds, density, checkpoint=checkpoint, controller=controller,
-                             traces=traces, fcd=fcd)
+                             traces=traces, fcd=fcd, settings=settings)
     command = _command(agent=",".join(agents), routes=",".join(s.id for s in specs), seeds=seeds, out=str(out),
                        controller=controller, checkpoint=checkpoint, density=density, resume=resume or None,
-                       overwrite=overwrite or None)
+                       overwrite=overwrite or None, settings=str(settings) if settings is not None else None)
     return batch.run_batch(tasks, out, command, workers=workers, backend=backend, address=address, resume=resume,
                            overwrite=overwrite, reuse=reuse_dirs, same_kernels=same_kernels, route_wall_s=route_wall_s,
                            progress=progress)

@@ -52,6 +52,13 @@ def cmd_routes(args) -> int:
     return 0
 
 
+def cmd_settings(args) -> int:
+    from .running.settings import check_settings_file, settings_text
+
+    print(check_settings_file(args.check) if args.check else settings_text(args.part, args.markdown))
+    return 0
+
+
 def cmd_agents(args) -> int:
     from .agents.registry import CONTROLLER_BASES, available
 
@@ -78,7 +85,7 @@ def cmd_evaluate(args) -> int:
     out = Path(args.out) if args.out else RESULTS_DIR / "_".join(labels)
     tasks = batch.plan_batch(specs, agents, out, args.seeds, args.density if not args.net else None,
                              checkpoint=args.checkpoint, controller=args.controller, traces=not args.no_traces,
-                             fcd=args.fcd)  # bad input stops here, before any simulation
+                             fcd=args.fcd, settings=args.settings)  # bad input stops here, before any simulation
     if args.gui:
         return _gui(tasks[0])
     summary = batch.run_batch(tasks, out, [args.prog, *args.argv], workers=args.workers, backend=args.backend,
@@ -129,7 +136,7 @@ def cmd_build_nets(args) -> int:
 
 def cmd_bench(args) -> int:
     if args.what == "controller":
-        from .control.bench import run_benchmark
+        from .control.solve_bench import run_benchmark
 
         result = run_benchmark(n_steps=args.steps, seed=args.seed)
     elif args.what == "sim":
@@ -138,11 +145,11 @@ def cmd_bench(args) -> int:
         result = bench_sim(args.route, args.agent, args.density, args.sim_s, scenarios=args.scenarios,
                            agent_kwargs={"runtime": args.runtime} if args.runtime else None)
     elif args.what == "mpc":
-        from .control.bench import run_mpc_benchmark
+        from .control.solve_bench import run_mpc_benchmark
 
         result = run_mpc_benchmark(seed=args.seed)
     elif args.what == "model":
-        from .model.bench import bench_inference
+        from .model.inference_bench import bench_inference
 
         result = bench_inference(checkpoint=args.checkpoint, config=args.config, frames=args.frames)
     elif args.what == "sensors":
@@ -344,6 +351,16 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
     sp = sub.add_parser("agents", help="list the agents")
     sp.set_defaults(func=cmd_agents)
 
+    sp = sub.add_parser("settings", help="print each part's settings (defaults, bounds, units) as TOML, "
+                                         "or check a settings file")
+    sp.add_argument("part", nargs="?", default=None, choices=["all", "world", "scoring", "pid", "interfuser", "mpc"],
+                    help="one part (default: all)")
+    sp.add_argument("--markdown", action="store_true", help="a table per part instead of TOML")
+    sp.add_argument("--check", default=None, metavar="FILE.toml",
+                    help="check a settings file for runner.py evaluate --settings ([world], [scoring]), or a "
+                         "controller preset (--controller)")
+    sp.set_defaults(func=cmd_settings)
+
     sp = sub.add_parser("evaluate", help="drive routes and write one record per route, agent and seed")
     sp.add_argument("--agent", default="fusionassurance",
                     help="agent name, or several: NAME,NAME,... (default: fusionassurance, the paper's agent); "
@@ -374,6 +391,9 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
     sp.add_argument("--address", default=None, help="with --backend ray: the cluster (ray.init address, e.g. auto); "
                                                     "default: start a local Ray")
     sp.add_argument("--fcd", action="store_true", help="also write SUMO's FCD output per route (DIR/fcd/*.xml.gz)")
+    sp.add_argument("--settings", default=None, metavar="FILE.toml",
+                    help="the world's and the scorer's settings: [world] and [scoring] tables (runner.py settings "
+                         "prints the defaults); records sign what differs from the defaults")
     sp.add_argument("--no-traces", action="store_true")
     sp.add_argument("--route-wall-s", type=float, default=3600.0, help="kill a route after this wall time")
     sp.add_argument("--gui", action="store_true", help="watch the first route in sumo-gui (needs a display)")

@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..core.command import Command
-from ..core.settings import build_dataclass, setting as _f
+from ..core.schema import build_dataclass, setting as _f
 from .plugins import any_controller
 from ..core.vehicle import VehicleParams
 from ..core.errors import ConfigError

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
-from ..control.config import load_preset
+from ..control.settings import load_preset
 from ..core.errors import ConfigError
 from ..core.vehicle import VehicleParams
 from . import plugins

@@ -12,7 +12,7 @@ import numpy as np
 
 from ..core.planner_output import PlannerOutput, Pose2D, path_points
 from ..core.command import Command
-from .config import CreepConfig, NormalisedCommandMap, PidGains
+from .settings import CreepConfig, NormalisedCommandMap, PidGains
 from ..core.vehicle import VehicleParams
 
 CONTROL_DT_S = 0.1

@@ -8,7 +8,7 @@ from pathlib import Path
 
 from ..core.vehicle import VehicleParams
 from .base import Controller
-from .config import InterfuserConfig, MpcConfig, PidConfig, load_preset
+from .settings import InterfuserConfig, MpcConfig, PidConfig, load_preset
 from .interfuser import InterfuserController
 from .pid import PidController
 
@@ -21,7 +21,7 @@ def make_controller(preset: str | Path, vehicle: VehicleParams | None = None) ->
     if isinstance(cfg, InterfuserConfig):
         return InterfuserController(cfg, vehicle)
     if isinstance(cfg, MpcConfig):
-        from .safety_controller import MpcController  # lazy: loads casadi, osqp, scipy
+        from .mpc_controller import MpcController  # lazy: loads casadi, osqp, scipy
 
         return MpcController(cfg, vehicle)
     raise TypeError(f"no controller for {type(cfg).__name__}")  # pragma: no cover

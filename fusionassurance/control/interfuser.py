@@ -19,7 +19,7 @@ import numpy as np
 from ..core.planner_output import Obstacle, PlannerOutput
 from .base import CONTROL_DT_S, Controller, Creeper, EgoMeasurement, WindowPid, aim_angle, normalised_to_command
 from ..core.command import Command
-from .config import InterfuserConfig
+from .settings import InterfuserConfig
 from .geometry import box_corners, convex_overlap_area, quads_overlap
 from ..core.vehicle import VehicleParams
 

@@ -21,7 +21,7 @@ from functools import lru_cache
 import casadi as ca
 import numpy as np
 
-from .config import MpcConfig
+from .settings import MpcConfig
 from .potential_field import OBSTACLE_PARAMS, ObstacleParam, acc_potential, obstacle_potential
 from ..core.vehicle import InputIndex, StateIndex, VehicleParams, step_casadi
 

@@ -9,7 +9,7 @@ import numpy as np
 from ..core.planner_output import PlannerOutput
 from .base import CONTROL_DT_S, Controller, Creeper, EgoMeasurement, WindowPid, aim_angle, normalised_to_command
 from ..core.command import Command
-from .config import PidConfig
+from .settings import PidConfig
 from .geometry import box_corners, boxes_overlap
 from ..core.vehicle import VehicleParams
 

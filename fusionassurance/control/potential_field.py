@@ -17,7 +17,7 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from ..core.planner_output import Obstacle
-from .config import PotentialFieldConfig
+from .settings import PotentialFieldConfig
 
 ACC_EPS_M = 0.001
 """the 0.001 of eq. (4) [m]"""

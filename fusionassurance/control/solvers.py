@@ -7,7 +7,7 @@ from __future__ import annotations
 import dataclasses
 
 from ..core.vehicle import VehicleParams
-from .config import MpcConfig
+from .settings import MpcConfig
 from .fast_mpc import FastMpcProblem
 from .mpc import MpcProblem, MpcProblemSpec, cached_problem
 

@@ -28,7 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from ..agents.registry import check_name, controller_preset_of
-from ..control.config import load_preset, preset_path
+from ..control.settings import load_preset, preset_path
 from ..core.errors import ConfigError
 from ..core.paths import SCENARIOS_DIR
 from ..scoring.monitor import MonitorConfig

@@ -33,7 +33,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from ..core.planner_output import BEV_CELL_M, BEV_CELLS_X, BEV_CELLS_Y, BEV_X_MIN_M, BEV_Y_MIN_M, PATH_COUNT, WAYPOINT_COUNT, BevChannel, PlannerOutput
-from .config import ModelConfig
+from .settings import ModelConfig
 
 BEV_RAW = 8
 """raw BEV head outputs per cell: logit, offset x, offset y, sin yaw, cos yaw, length, width, speed"""

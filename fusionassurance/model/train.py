@@ -31,7 +31,7 @@ import torch.nn.functional as F
 
 from ..core.planner_output import BEV_CHANNELS, BevChannel, PATH_SPACING_M, Pose2D, WAYPOINT_COUNT, ego_to_map, map_to_ego, path_points
 from .dataset import FRAME_ARRAYS, read_index
-from .config import ModelConfig, TrainConfig, load_config, model_config, to_dict, train_config
+from .settings import ModelConfig, TrainConfig, load_config, model_config, to_dict, train_config
 from .network import PlannerNet, make_batch
 
 CHECKPOINT_FORMAT = "fusionassurance-planner"

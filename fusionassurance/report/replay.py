@@ -13,7 +13,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageDraw
 
-from ..control.config import load_preset
+from ..control.settings import load_preset
 from ..control.potential_field import field_value, obstacle_rows
 from ..core.planner_output import Obstacle
 

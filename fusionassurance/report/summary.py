@@ -123,8 +123,9 @@ def build_summary(records: list[dict]) -> dict:
 
 
 def world_label(rec: dict) -> str:
-    """The world a record was made in, in words (records before the world
-    signature existed are revision 1: SUMO's drivers alone, no yielding)."""
+    """The world a record was made in, in words, and the scorer's settings where they are not the
+    leaderboard's (records before the world signature existed are revision 1: SUMO's drivers alone, no
+    yielding)."""
     w = rec.get("world")
     if not w:
         return "world revision 1 (SUMO's drivers only)"
@@ -133,6 +134,15 @@ def world_label(rec: dict) -> str:
         label += ", no yielding to the ego"
     if w.get("junction_blocker_s", -1.0) != -1.0:
         label += f", junction blocker {w['junction_blocker_s']} s"
+    if w.get("contact_stop_s", 10.0) != 10.0:
+        label += f", contact stop {w['contact_stop_s']} s"
+    if w.get("static_obstacles") is False:
+        label += ", no static obstacles"
+    # settings that are not the defaults (runner.py evaluate --settings): the world's, the scorer's
+    if w.get("settings"):
+        label += ", world settings " + ", ".join(f"{k}={v}" for k, v in sorted(w["settings"].items()))
+    if rec.get("scoring_settings"):
+        label += ", scoring settings " + ", ".join(f"{k}={v}" for k, v in sorted(rec["scoring_settings"].items()))
     return label
 
 

@@ -30,6 +30,7 @@ from ..world.route import RouteSpec
 from . import cost
 from .progress import Progress
 from .ray_backend import run_ray as run
+from .settings import load_run_settings
 from .tasks import (DEFAULT_ROUTE_WALL_S, Task, adopt, agent_config_hashes, agent_list, begin, error_record, execute,
                     finished, kernels_ok, plan_tasks, progress_line, record_state, seeds_for, to_run, validate)
 
@@ -172,7 +173,8 @@ def run_config(argv: list[str], tasks: list[Task], workers: int, backend: str = 
             "versions": software_versions(), "python": sys.version.split()[0],
             "platform": platform.platform(), "workers": workers, "cpu_count": os.cpu_count(), "backend": backend,
             "tasks": [{"route_id": t.spec.id, "seed": t.seed, "agent": t.agent, "density": t.density,
-                       "repetition": t.repetition, "source": t.spec.source, "route_sha256": t.route_sha256}
+                       "repetition": t.repetition, "source": t.spec.source, "route_sha256": t.route_sha256,
+                       **({"settings": t.settings} if t.settings else {})}
                       for t in tasks]}
 
 
@@ -209,13 +211,15 @@ def audit(out: Path, command: list[str], backend: str, workers):
 # ------------------------------------------------------- one whole batch
 def plan_batch(specs: list[RouteSpec], agent: str | Iterable[str], out: Path, seeds: int = 1,
                density: float | None = None, checkpoint: str | None = None, controller: str | None = None,
-               traces: bool = True, fcd: bool = False) -> list[Task]:
+               traces: bool = True, fcd: bool = False, settings: str | Path | None = None) -> list[Task]:
     """``runner.py evaluate``'s plan (and ``fusionassurance.evaluate``'s):
     everything checked before any simulation (``validate``: ConfigError /
-    CheckpointError naming file and field), then the tasks (``plan_tasks``)."""
+    CheckpointError naming file and field; the settings file, ``running.settings``), then the tasks
+    (``plan_tasks``)."""
+    tables = load_run_settings(settings) if settings is not None else None
     validate(specs, agent, checkpoint, controller)  # bad input stops here, before any simulation
     return plan_tasks(specs, agent, seeds, density, Path(out), traces=traces, fcd=fcd, checkpoint=checkpoint,
-                      controller=controller)
+                      controller=controller, settings=tables)
 
 
 def run_batch(tasks: list[Task], out: Path, command: list[str], workers: int | None = None,

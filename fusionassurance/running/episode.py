@@ -7,6 +7,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import math
@@ -27,11 +28,13 @@ from ..scoring.abilities import score_events
 from ..scoring.leaderboard import SCORER_REVISION
 from ..scoring.metrics import comfort
 from ..scoring.monitor import FAILED, MonitorConfig, RouteMonitor
+from ..scoring.settings import scoring_overrides
 from ..scoring.records import json_safe, route_sha256, software_versions, source_sha256
 from ..world.network import RoadNetwork
 from ..world.observation import Observation
 from ..world.route import PlannedRoute, RouteSpec, plan_route
-from ..world.simulation import SumoError, World, WorldConfig, world_signature
+from ..world.settings import WorldConfig
+from ..world.simulation import SumoError, World, world_signature
 from ..world.town import TownInfo, load_town, town_for_net
 
 
@@ -190,12 +193,14 @@ class Episode:
     score so far; ``close()`` (or the ``with`` block) ends SUMO.
 
     ``max_sim_s`` cuts the route short (status 'stopped'); ``monitor_config``,
-    ``fcd_path``, ``gui`` and ``world_hook(world)`` (called once before SUMO
+    ``world_config`` (world.settings; None: the default world), ``fcd_path``,
+    ``gui`` and ``world_hook(world)`` (called once before SUMO
     starts) are as for ``run_episode``."""
 
     def __init__(self, setup: EpisodeSetup, seed: int, density: float | None = None, *, gui: bool = False,
                  max_sim_s: float | None = None, fcd_path: Path | None = None,
-                 monitor_config: MonitorConfig | None = None, world_hook=None):
+                 monitor_config: MonitorConfig | None = None, world_hook=None,
+                 world_config: WorldConfig | None = None):
         self.setup = setup
         route = setup.route
         self.seed = int(seed)
@@ -205,7 +210,7 @@ class Episode:
                                     network=setup.network)
         if fcd_path is not None:
             Path(fcd_path).parent.mkdir(parents=True, exist_ok=True)
-        self.world = _EvalWorld(route, setup.network, setup.town, self.seed, self.density, WorldConfig(gui=gui),
+        self.world = _EvalWorld(route, setup.network, setup.town, self.seed, self.density, dataclasses.replace(world_config or WorldConfig(), gui=gui),
                                 extra_sumo_args=fcd_args(Path(fcd_path)) if fcd_path is not None else ())
         if world_hook is not None:
             world_hook(self.world)
@@ -409,12 +414,14 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
                 gui: bool = False, trace_path: Path | None = None, agent_kwargs: dict | None = None,
                 max_sim_s: float | None = None, fcd_path: Path | None = None,
                 monitor_config: MonitorConfig | None = None, profile: dict | None = None,
-                world_hook=None) -> dict:
+                world_hook=None, world_config: WorldConfig | None = None) -> dict:
     """Drive the route; never raises for a SUMO or agent failure mid-route:
     the record says what happened. ``profile``, if given, is filled with the
     wall-time split (sumo, observation, agent, scoring) [s] and the
     real-time factor; it is kept out of the record so that the same seed
-    gives the same record. ``world_hook(world)``, if given, is called once
+    gives the same record. ``world_config`` / ``monitor_config``: the world's
+    and the scorer's settings (None: the defaults; the record signs what
+    differs). ``world_hook(world)``, if given, is called once
     on the world before it starts (a corner case adds its actors there).
     The loop is ``Episode``'s: observe, ``agent.act``, ``Episode.step``."""
     wall0 = time.perf_counter()
@@ -424,7 +431,7 @@ def run_episode(setup: EpisodeSetup, agent_name: str, seed: int, density: float 
     a_cfg = agent_config(agent, agent_kwargs)  # before the drive: what the agent was made as, not what it holds after
     wall_agent = time.perf_counter()
     ep = Episode(setup, seed, density, gui=gui, max_sim_s=max_sim_s, fcd_path=fcd_path,
-                 monitor_config=monitor_config, world_hook=world_hook)
+                 monitor_config=monitor_config, world_hook=world_hook, world_config=world_config)
     log = StepLog(agent, with_parts=profile is not None)
     wall_start = None
     try:
@@ -495,6 +502,8 @@ def episode_record(ep: Episode, agent_name: str, a_cfg: dict, trace: np.ndarray,
         "numerics": {**numerics.fingerprint(), "codegen": codegen.used()},
         # what the record signs: a resume drives it again when its route file or scorer revision is not the tree's
         "route_sha256": route_sha256(spec), "scorer_revision": SCORER_REVISION, "source_sha256": source_sha256(),
+        # scored by other rules than the leaderboard's defaults: which (scoring.settings)
+        **({"scoring_settings": over} if (over := scoring_overrides(monitor.cfg)) else {}),
         "world_log": {"contacts": ep.contact_log,
                       "walkers_removed": [{"t": t, "person_id": pid} for t, pid in ep.walkers_removed]},
         "error": error,

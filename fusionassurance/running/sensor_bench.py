@@ -11,7 +11,7 @@ from contextlib import closing
 
 import numpy as np
 
-from ..sensors.config import SensorConfig
+from ..sensors.settings import SensorConfig
 from ..world.route import find_route
 from .drive import drive, tls_states
 from ..sensors.suite import SensorSuite

@@ -20,11 +20,13 @@ from ..scoring.leaderboard import FAILED, SCORER_REVISION, counts_by_type
 from ..scoring.records import record_name, route_sha256, software_versions, source_sha256, write_json_atomic
 from ..world.events import EVENT_TYPES
 from ..world.route import RouteSpec
+from ..scoring.settings import scoring_overrides
 from ..world.simulation import world_signature
 from ..world.town import net_name
 from . import cost
 from .episode import RECORD_VERSION, agent_config, resume_key, run_episode, setup_route
 from .progress import Progress
+from .settings import monitor_config_of, world_config_of
 
 
 DEFAULT_ROUTE_WALL_S = 3600.0
@@ -46,6 +48,9 @@ class Task:
     route_sha256: str | None = None
     """the route's hash when the batch was planned (``records.route_sha256``): what the worker drives (the spec
     travels with the task) and what a resume compares; None: computed from ``spec`` when asked"""
+    settings: dict | None = None
+    """the ``[world]`` and ``[scoring]`` tables of the batch's settings file (``running.settings``; ``--settings``);
+    None: the default world and the leaderboard's scorer"""
 
     @property
     def route_hash(self) -> str:
@@ -73,8 +78,9 @@ def seeds_for(spec: RouteSpec, n: int) -> list[int]:
 
 def plan_tasks(specs: list[RouteSpec], agent: str | Iterable[str], n_seeds: int, density: float | None,
                out_dir: Path, traces: bool = True, fcd: bool = False, checkpoint: str | None = None,
-               controller: str | None = None) -> list[Task]:
-    """One task per (agent, route, seed). ``agent``: names or plug-in specs
+               controller: str | None = None, settings: dict | None = None) -> list[Task]:
+    """One task per (agent, route, seed); ``settings``: a settings file's tables (``running.settings``), for
+    every task. ``agent``: names or plug-in specs
     ('a,b' or a list; ``agents.registry.resolve``: each task carries the name
     its record gets and the keyword arguments its agent is made with);
     ``controller``: a user's controller behind each of them."""
@@ -91,7 +97,7 @@ def plan_tasks(specs: list[RouteSpec], agent: str | Iterable[str], n_seeds: int,
                 tasks.append(Task(spec, name, seed, k, density, str(out_dir / "records" / rec),
                                   str(out_dir / "traces" / f"{stem}.parquet") if traces else None,
                                   str(out_dir / "fcd" / f"{stem}.fcd.xml.gz") if fcd else None,
-                                  dict(choice.kwargs) or None, hashes[id(spec)]))
+                                  dict(choice.kwargs) or None, hashes[id(spec)], settings or None))
     return tasks
 
 
@@ -120,7 +126,8 @@ def execute(task: Task) -> dict:
         rec = run_episode(setup, task.agent, task.seed, task.density,
                           trace_path=Path(task.trace_path) if task.trace_path else None,
                           fcd_path=Path(task.fcd_path) if task.fcd_path else None, profile=profile,
-                          agent_kwargs=task.agent_kwargs)
+                          agent_kwargs=task.agent_kwargs, world_config=world_config_of(task.settings),
+                          monitor_config=monitor_config_of(task.settings))
         rec["wall_split_s"] = profile
     except Exception as exc:  # noqa: BLE001 - anything here is this route's error
         rec = error_record(task, f"{type(exc).__name__}: {exc}")
@@ -139,7 +146,7 @@ def error_record(task: Task, error: str) -> dict:
                "why": "route failed"} for i, e in enumerate(task.spec.events)]
     return {"version": RECORD_VERSION, "route_id": task.spec.id,
             "town": task.spec.town or net_name(task.spec.net_path), "agent": task.agent,
-            "agent_config_hash": None, "world": world_signature(), "seed": task.seed, "repetition": task.repetition,
+            "agent_config_hash": None, "world": world_signature(world_config_of(task.settings)), "seed": task.seed, "repetition": task.repetition,
             "density": task.spec.density if task.density is None else task.density,
             "weather": task.spec.weather, "daylight": task.spec.daylight, "route_length_m": None,
             "status": FAILED, "reason": error, "route_completion": 0.0, "infraction_score": 1.0,
@@ -148,7 +155,12 @@ def error_record(task: Task, error: str) -> dict:
             "sim_time_s": None, "steps": None, "wall_time_s": None, "versions": software_versions(),
             "numerics": numerics.fingerprint(torch=False),  # nothing ran (a failed record is driven again)
             "route_sha256": task.route_hash, "scorer_revision": SCORER_REVISION, "source_sha256": source_sha256(),
-            "error": error}
+            **_scoring_sign(task), "error": error}
+
+
+def _scoring_sign(task: Task) -> dict:
+    over = scoring_overrides(monitor_config_of(task.settings))
+    return {"scoring_settings": over} if over else {}
 
 
 # --------------------------------------------------------------- resume
@@ -194,9 +206,10 @@ def record_state(task: Task, config_hash: str | None = None, same_kernels: bool 
     key = resume_key(rec["agent_config"]) if isinstance(rec.get("agent_config"), dict) else rec.get("agent_config_hash")
     if key != config_hash:
         return "agent_config"
-    if rec.get("world") != world_signature():
+    if rec.get("world") != world_signature(world_config_of(task.settings)):
         return "world"
-    if rec.get("scorer_revision") != SCORER_REVISION:
+    if rec.get("scorer_revision") != SCORER_REVISION or rec.get("scoring_settings", {}) != _scoring_sign(task).get(
+            "scoring_settings", {}):
         return "scorer"
     if rec.get("route_sha256") != task.route_hash:
         return "route"

@@ -16,47 +16,9 @@ from ..world.observation import STATIC, Actor, EgoState
 from .lanes import LaneIndex, LaneLocator, LanePoint, locator_for  # noqa: F401 - the rules' lane ids
 from .metrics import box_gap
 from .leaderboard import ACTIVE_FRONT_COLLISION, ACTIVE_LATERAL_COLLISION, ACTIVE_REAR_COLLISION, COLLISION_PEDESTRIAN, COLLISION_STATIC, COLLISION_TYPE, COLLISION_VEHICLE, EGO_OFF_ONE_LANE, OUTSIDE_ROUTE_LANES, RED_LIGHT, STOP_SIGN, STOPPED_EGO_COLLISION, STOPPED_TRACK_COLLISION, Infraction, collision_at_fault
+from .settings import CriteriaConfig
 
 
-@dataclass(frozen=True)
-class CriteriaConfig:
-    """Thresholds of the infraction tests; defaults are Leaderboard 1.0's
-    (scenario_runner 0.9.10, srunner/scenariomanager/scenarioatomics/atomic_criteria.py)."""
-
-    collision_min_area_m: float = 3.0
-    """CollisionTest.MIN_AREA_OF_COLLISION: a contact with the ego within this of where a remembered
-    collision was registered is not registered, whoever the actor [m]"""
-    collision_max_area_m: float = 5.0
-    """CollisionTest.MAX_AREA_OF_COLLISION: a registered location is forgotten once the ego is farther [m]"""
-    collision_id_time_s: float = 5.0
-    """CollisionTest.MAX_ID_TIME: the last registered actor is ignored until this long after it [s]"""
-    fault_stopped_mps: float = 0.05
-    """nuPlan's stopped_speed_threshold for the fault categories (ego and actor) [m/s]"""
-    fault_rear_deg: float = 150.0
-    """nuPlan's is_agent_behind angle_tolerance, seen from the ego's rear axle [deg]"""
-    rear_axle_share: float = 1.461 / 5.176
-    """rear axle this share of the ego's length behind its box centre (nuPlan's Pacifica)"""
-    light_lateral_m: float = 3.5
-    """a route stop line only counts when the ego is this close to the route [m]"""
-    light_tail_close: float = 0.8
-    """RunningRedLightTest: the tail segment runs from centre - this * half length ..."""
-    light_tail_far_m: float = 1.0
-    """... to centre - half length - this [m]; a red light is run when it cuts the stop line"""
-    stop_speed_mps: float = 0.1
-    """'stopped' at a stop sign: below this speed [m/s]"""
-    stop_zone_m: float = 5.0
-    """the stop must happen with the front bumper at most this far before the line [m]"""
-    stop_past_m: float = 1.0
-    """... or up to this far past it; the verdict falls when the bumper leaves the zone [m]"""
-    lane_tolerance_m: float = 1.3
-    """OutsideRouteLanesTest.ALLOWED_OUT_DISTANCE: outside when the centre is more than lane_width/2 + this
-    from the nearest car lane's centre, sidewalk or not [m]"""
-    wrong_way_exit_deg: float = 120.0
-    """OutsideRouteLanesTest.MAX_ALLOWED_VEHICLE_ANGLE: on leaving a junction, wrong way when the ego's
-    heading differs from its new lane's by this or more [deg]"""
-    wrong_way_flip_deg: float = 150.0
-    """OutsideRouteLanesTest.MAX_ALLOWED_WAYPOINT_ANGLE: elsewhere a lane change to a lane turned by this or
-    more (the other direction's lane) flips the wrong-way state [deg]"""
 
 
 # ------------------------------------------------------------ collisions

@@ -66,43 +66,9 @@ import numpy as np
 from ..world import geometry
 from ..world.observation import Actor, EgoState
 from .lanes import drivable_index_of
+from .settings import MetricBounds
 
 
-@dataclass(frozen=True)
-class MetricBounds:
-    """nuPlan's thresholds (ego_is_comfortable, time_to_collision_within_bound,
-    drivable_area_compliance, no_ego_at_fault_collisions)."""
-
-    min_lon_accel_mps2: float = -4.05
-    max_lon_accel_mps2: float = 2.40
-    max_abs_lat_accel_mps2: float = 4.89
-    max_abs_yaw_rate_rps: float = 0.95
-    max_abs_yaw_accel_rps2: float = 1.93
-    max_abs_lon_jerk_mps3: float = 4.13
-    max_abs_mag_jerk_mps3: float = 8.37
-    least_min_ttc_s: float = 0.95
-    """time_to_collision_within_bound holds when every TTC > this [s]"""
-    ttc_horizon_s: float = 3.0
-    """constant-velocity look-ahead of the TTC [s] (nuPlan's time_horizon)"""
-    max_drivable_violation_m: float = 0.3
-    """drivable_area_compliance: no box corner this far or further off the drivable area [m]"""
-    stopped_speed_mps: float = 0.05
-    """collisions: an ego or actor at or below this speed stands (nuPlan's stopped-ego /
-    stopped-track collision types) [m/s]"""
-    ttc_stopped_speed_mps: float = 5e-3
-    """no TTC while the ego is at or below this speed (nuPlan's stopped_speed_threshold) [m/s]"""
-    ahead_angle_deg: float = 30.0
-    """an actor is ahead when its centre is within this angle of the ego's heading [deg]"""
-    behind_angle_deg: float = 150.0
-    """... and behind beyond this one [deg]"""
-    distance_radius_m: float = 30.0
-    """closest approach: actors whose centres are further than this are not measured [m]"""
-    savgol_window: int = 5
-    """samples (10 Hz) of the derivative filters of speed and heading (nuPlan's approximate_derivatives)"""
-    accel_window: int = 9
-    """samples of the smoothing of the accelerations (nuPlan: 8)"""
-    jerk_window: int = 15
-    """samples of the derivative filter of the smoothed accelerations (jerks)"""
 
 
 # ---------------------------------------------------------------- boxes

@@ -7,50 +7,22 @@ simulator."""
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Mapping
 
 import numpy as np
 
 from ..world.observation import Actor, EgoState
-from .criteria import Collision, CollisionRule, CriteriaConfig, DeadlockWatch, OutsideLanesRule, RedLightRule, StopLine, StopSignRule, locator_for
+from .criteria import Collision, CollisionRule, DeadlockWatch, OutsideLanesRule, RedLightRule, StopLine, StopSignRule, locator_for
 from .lanes import indices_for
-from .metrics import MetricBounds, SafetyMetrics
+from .metrics import SafetyMetrics
 from .leaderboard import BLOCKED, COMPLETED, DEADLOCK, DEVIATED, FAILED, STOPPED, TIMEOUT, Infraction, counts_by_type, driving_score, infraction_score
+from .settings import MonitorConfig
 
 __all__ = ["MonitorConfig", "RouteMonitor", "Collision", "COMPLETED", "BLOCKED", "DEADLOCK", "TIMEOUT", "DEVIATED",
            "FAILED", "STOPPED"]
 
 
-@dataclass(frozen=True)
-class MonitorConfig:
-    """Termination rules (Leaderboard 1.0 values) and the tests' settings."""
-
-    blocked_speed_mps: float = 0.1
-    blocked_time_s: float = 180.0
-    """agent blocked: speed below blocked_speed_mps this long [s]"""
-    timeout_s_per_m: float = 0.8
-    timeout_extra_s: float = 5.0
-    """route timeout = timeout_s_per_m * route length + timeout_extra_s [s]"""
-    deviation_m: float = 30.0
-    """route deviation: ego centre this far from the route [m]"""
-    deviation_far_m: float = 15.0
-    deviation_far_share: float = 0.3
-    """... or driving more than deviation_far_m from it for this share of the route length"""
-    completion_min_pct: float = 99.0
-    completion_tol_m: float = 10.0
-    """the route is complete once RC > completion_min_pct and the ego is within completion_tol_m of its end"""
-    deadlock_corridor_m: float = 8.0
-    """deadlock: a standing actor reaching into this much road ahead of the ego's bumper, straight
-    ahead or along the route [m]; the safety controllers stop 4-6 m short of an obstacle that
-    faces them (case 2: InterFuser's controller waits 4.8 m from the car waiting for it)"""
-    deadlock_min_share: float = 0.5
-    """... that has stood there for at least this share of blocked_time_s"""
-    metrics_every: int = 2
-    """safety minima every n-th update (2 = 10 Hz at 20 Hz steps)"""
-    criteria: CriteriaConfig = field(default_factory=CriteriaConfig)
-    bounds: MetricBounds = field(default_factory=MetricBounds)
 
 
 @dataclass

@@ -6,7 +6,7 @@ Entry point: ``SensorSuite(config, seed).render(obs) -> SensorFrame`` and
 ``SensorSuite.labels(obs) -> dict``."""
 
 from .bev import BEV_LAYERS, BevLayer, bev_rgb, lidar_histogram
-from .config import BevConfig, CameraConfig, LabelConfig, LidarConfig, SensorConfig
+from .settings import BevConfig, CameraConfig, LabelConfig, LidarConfig, SensorConfig
 from .labels import frame_labels, future_waypoints, target_point
 from .presets import DaylightPreset, WeatherPreset, daylight_preset, load_presets, weather_preset
 from .suite import SensorFrame, SensorSuite

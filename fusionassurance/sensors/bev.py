@@ -15,7 +15,7 @@ import cv2
 import numpy as np
 
 from ..world.observation import BICYCLE, PEDESTRIAN, STATIC, VEHICLE
-from .config import BevConfig
+from .settings import BevConfig
 from .scene import Ground, Prisms, StaticScene
 
 if TYPE_CHECKING:  # pragma: no cover

@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING
 import cv2
 import numpy as np
 
-from .config import CameraConfig
+from .settings import CameraConfig
 from .presets import DaylightPreset, WeatherPreset
 from .scene import LAMP_DZ, LAMP_R, SIGN_R, Kind, Prisms, StaticScene
 

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Sequence
 import numpy as np
 
 from ..core.planner_output import WAYPOINT_COUNT, WAYPOINT_DT_S, Obstacle, Pose2D, encode_obstacles, map_to_ego
-from .config import LabelConfig
+from .settings import LabelConfig
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..world.observation import Observation

@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING
 import cv2
 import numpy as np
 
-from .config import LidarConfig
+from .settings import LidarConfig
 from .presets import WeatherPreset
 from .scene import GROUND_MATERIAL, RAISED, REFLECTIVITY, SIDEWALK_HEIGHT_M, Material, Prisms, StaticScene
 

@@ -10,7 +10,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
-from ..core.settings import build_dataclass, setting as _f
+from ..core.schema import build_dataclass, setting as _f
 from ..core.errors import ConfigError
 from ..core.paths import PRESETS_DIR
 

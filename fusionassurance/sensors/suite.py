@@ -15,7 +15,7 @@ import numpy as np
 from .actors import actor_prisms, ego_prism
 from .bev import BevRenderer
 from .camera import Camera, FaceBatch, lamps_lit
-from .config import SensorConfig
+from .settings import SensorConfig
 from .labels import frame_labels
 from .lidar import Lidar
 from .presets import DaylightPreset, WeatherPreset, daylight_preset, weather_preset

@@ -9,9 +9,9 @@ crash in CARLA has:
   into SUMO it is checked against the boxes of every road user near the ego
   and the static obstacles (buildings, parked vehicles). A move that starts
   a contact is cut at the moment of touching (the boxes overlap by at most
-  ``TOUCH_M``, so the scorer sees the contact); a move while in contact is
+  ``touch_m``, so the scorer sees the contact); a move while in contact is
   allowed only if it separates the two, by at least half the distance moved
-  (``SEPARATE_RATIO``), so the ego cannot push on or scrape along.
+  (``separate_ratio``), so the ego cannot push on or scrape along.
 - **Both parties at rest.** On contact the ego stops (speed, yaw rate and
   lateral speed zero) and stands for ``stop_s``; the other party stands as
   long: a SUMO vehicle or bicycle is stopped at once (speed mode 0, speed 0),
@@ -24,7 +24,8 @@ crash in CARLA has:
   stopped again if it presses deeper. Static obstacles never move.
 
 The scorer (evaluation) finds collisions on its own, from the boxes; this
-module only makes them physical."""
+module only makes them physical. Its settings are
+``world.settings.ContactSettings``."""
 
 from __future__ import annotations
 
@@ -35,21 +36,8 @@ import numpy as np
 
 from . import geometry
 from .observation import PEDESTRIAN, STATIC, Actor
+from .settings import ContactSettings
 
-TOUCH_M = 0.05
-"""how deep a contact the ego's move is cut at [m]: enough for any box test to see the overlap"""
-SEPARATE_RATIO = 0.5
-"""while in contact, a move of the ego must reduce the overlap by at least this share of its length"""
-PRESS_M = 0.02
-"""a party let go that presses this much deeper into the ego in one step is stopped again [m]"""
-LEAVE_MPS = 1.5
-"""speed at which a released SUMO vehicle that SUMO's lane model holds behind the ego is driven off it [m/s]"""
-LEAVE_MAX_S = 4.0
-"""... for at most this long [s]"""
-CLEAR_M = 0.5
-"""... until its box is this far clear of the ego's [m]"""
-PROBE_M = 0.3
-"""how far forward an actor's next motion is probed when deciding whether it may go on [m]"""
 EPS = 1e-6
 
 
@@ -71,6 +59,8 @@ class ContactPhysics:
 
     sim: object
     stop_s: float
+    cfg: ContactSettings = field(default_factory=ContactSettings)
+    """how deep a move is cut, how released vehicles leave (world.settings.ContactSettings)"""
     holds: dict[str, Hold] = field(default_factory=dict)
     ego_until: float = -math.inf
     """the ego stands until this time [s]"""
@@ -100,19 +90,19 @@ class ContactPhysics:
         d1 = geometry.overlap_depths(box_new, corners)
         disp = float(np.hypot(*(box_new.mean(0) - box_prev.mean(0))))
         in_contact = d0 > EPS
-        bad_old = in_contact & (d1 > EPS) & (d1 > d0 - SEPARATE_RATIO * disp + EPS)
+        bad_old = in_contact & (d1 > EPS) & (d1 > d0 - self.cfg.separate_ratio * disp + EPS)
         if bad_old.any():
             return 0.0, []  # it would push on into (or along) a contact: it stays where it is
-        new = (~in_contact) & (d1 > TOUCH_M)
+        new = (~in_contact) & (d1 > self.cfg.touch_m)
         touched = (~in_contact) & (d1 > EPS)
         if not new.any():
             return 1.0, [obstacles[i] for i in np.flatnonzero(touched)]
-        # cut the move where the deepest new overlap is TOUCH_M (bisection on the straight-line move)
+        # cut the move where the deepest new overlap is touch_m (bisection on the straight-line move)
         lo, hi = 0.0, 1.0
         sub = corners[new]
         for _ in range(12):
             mid = 0.5 * (lo + hi)
-            if geometry.overlap_depths(box_prev + mid * (box_new - box_prev), sub).max() > TOUCH_M:
+            if geometry.overlap_depths(box_prev + mid * (box_new - box_prev), sub).max() > self.cfg.touch_m:
                 hi = mid
             else:
                 lo = mid
@@ -149,7 +139,7 @@ class ContactPhysics:
         for aid, i in touching.items():
             a = everything[i]
             if (aid not in new and aid not in self.holds and a.cls != STATIC
-                    and depth[i] > self._touching.get(aid, 0.0) + PRESS_M):
+                    and depth[i] > self._touching.get(aid, 0.0) + self.cfg.press_m):
                 self._hold(aid, a, t, scripted, 0.0)
         self._touching = {aid: float(depth[i]) for aid, i in touching.items()}
         by_id = {a.id: a for a in actors}
@@ -161,18 +151,18 @@ class ContactPhysics:
             a = by_id.get(aid)
             if a is not None and aid in touching:
                 c, s = math.cos(a.yaw), math.sin(a.yaw)
-                ahead = geometry.box_corners(a.x + PROBE_M * c, a.y + PROBE_M * s, a.yaw, a.length, a.width)
+                ahead = geometry.box_corners(a.x + self.cfg.probe_m * c, a.y + self.cfg.probe_m * s, a.yaw, a.length, a.width)
                 if geometry.overlap_depths(ego_box, ahead[None])[0] > depth[touching[aid]] + EPS:
                     continue  # going on would press further into the ego: it waits
             self._release(aid, h, t, pressed=a is not None and aid in touching)
         return new
 
     def _drive_off(self, t: float, ego_box: np.ndarray, by_id: dict[str, Actor]) -> None:
-        """Hand the vehicles being driven off the ego back to SUMO once clear of it (or after LEAVE_MAX_S)."""
+        """Hand the vehicles being driven off the ego back to SUMO once clear of it (or after leave_max_s)."""
         for aid, (mode, until) in list(self.leaving.items()):
             a = by_id.get(aid)
             clear = a is None or geometry.overlap_depths(
-                ego_box, geometry.box_corners(a.x, a.y, a.yaw, a.length + 2 * CLEAR_M, a.width + 2 * CLEAR_M)[None])[0] <= 0
+                ego_box, geometry.box_corners(a.x, a.y, a.yaw, a.length + 2 * self.cfg.clear_m, a.width + 2 * self.cfg.clear_m)[None])[0] <= 0
             if clear or t >= until - EPS:
                 del self.leaving[aid]
                 try:
@@ -218,7 +208,7 @@ class ContactPhysics:
         lane model has the ego as its leader (moveToXY maps the ego onto lanes
         by its front bumper, so SUMO can see it ahead of a car it stands
         behind) would wait for the ego for ever, while the ego cannot move
-        into it: it is driven off the ego at LEAVE_MPS until clear."""
+        into it: it is driven off the ego at leave_mps until clear."""
         del self.holds[aid]
         sim = self.sim
         mode = h.speed_mode if h.speed_mode >= 0 else 31
@@ -226,8 +216,8 @@ class ContactPhysics:
             if h.kind == "vehicle":
                 leader = sim.vehicle.getLeader(aid, 5.0) if pressed else None
                 if leader and leader[0] == self.ego_id:
-                    sim.vehicle.setSpeed(aid, LEAVE_MPS)  # speed mode 0 still: its lane model would not let it go
-                    self.leaving[aid] = (mode, t + LEAVE_MAX_S)
+                    sim.vehicle.setSpeed(aid, self.cfg.leave_mps)  # speed mode 0 still: its lane model would not let it go
+                    self.leaving[aid] = (mode, t + self.cfg.leave_max_s)
                     return
                 sim.vehicle.setSpeed(aid, -1.0)
                 sim.vehicle.setSpeedMode(aid, mode)

@@ -13,7 +13,6 @@ from . import coupling
 from .events import ACTOR_KINDS, EventPlan
 from .geometry import box_corners, boxes_corners, overlap_depths
 from .observation import BICYCLE, PEDESTRIAN, VEHICLE, Actor
-from .yielding import BRAKE_MPS2, REACTION_S
 
 
 @dataclass
@@ -245,10 +244,11 @@ class EventRunner:
         box = box_corners(x, y, yaw, length + 1.0, width + 1.0)
         hit = overlap_depths(box, boxes_corners([o.x for o in others], [o.y for o in others], [o.yaw for o in others],
                                                 [o.length for o in others], [o.width for o in others])) > 0
+        ys = world.cfg.yielding
         for i, o in enumerate(others):
             if hit[i] or o.cls == "pedestrian" or o.speed <= 0.1:
                 continue
-            reach = o.speed * REACTION_S + o.speed ** 2 / (2.0 * BRAKE_MPS2) + 2.0  # ahead of its front bumper
+            reach = o.speed * ys.reaction_s + o.speed ** 2 / (2.0 * ys.brake_mps2) + 2.0  # ahead of its front bumper
             c, sn = math.cos(o.yaw), math.sin(o.yaw)
             mid = o.length / 2.0 + reach / 2.0
             path = box_corners(o.x + mid * c, o.y + mid * sn, o.yaw, reach, o.width)

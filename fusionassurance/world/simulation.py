@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from dataclasses import dataclass
 
 import numpy as np
 import traci
@@ -14,7 +13,7 @@ import traci.constants as tc
 
 from ..core.command import Command
 from ..core.paths import sumo_binary
-from ..core.vehicle import StateIndex as S, VehicleParams
+from ..core.vehicle import StateIndex as S
 from . import coupling, geometry, statics
 from .contact import ContactPhysics
 from .network import RoadNetwork
@@ -23,57 +22,14 @@ from .observation import (BICYCLE, PEDESTRIAN, STATIC, VEHICLE, Actor, EgoState,
 from .plant import EgoPlant
 from .route import PlannedRoute, route_to_map
 from .scripted_events import EventRunner
+from .settings import EGO_ID, WorldConfig, world_overrides
 from .town import TownInfo
 from .traffic import TrafficManager, counts_for
 from .yielding import EgoYield
 
 
-EGO_ID = "ego"
-STEP_S = 0.05
-"""SUMO step, 20 Hz as the leaderboard"""
-AGENT_PERIOD_STEPS = 2
-"""the agent acts every 2 steps = 10 Hz"""
-SENSE_RADIUS_M = 60.0
-"""actors further than this from the ego are not observed"""
-LOOKAHEAD_M = 100.0
-"""route, lights, stops and junctions reported this far ahead"""
-
-
-SEPARATION_GAP_M = 0.02
-"""after a contact the ego is pushed this far clear of what it touched [m]"""
-
-
 class SumoError(RuntimeError):
     """SUMO failed mid-route; the route ends with this error recorded."""
-
-
-@dataclass(frozen=True)
-class WorldConfig:
-    step_s: float = STEP_S
-    agent_period_steps: int = AGENT_PERIOD_STEPS
-    sense_radius_m: float = SENSE_RADIUS_M
-    lookahead_m: float = LOOKAHEAD_M
-    gui: bool = False
-    vehicle: VehicleParams = VehicleParams()
-    junction_blocker_s: float = -1.0
-    """SUMO's --ignore-junction-blocker [s]: background vehicles stop waiting
-    for one that has stood inside a junction this long, which dissolves
-    background gridlocks but also lets them drive into a standing ego;
-    -1 (default) never ignores a blocker"""
-    contact_stop_s: float = 10.0
-    """on a contact both parties stand this long [s] (world.contact), and SUMO's
-    own colliding vehicles too (``--collision.stoptime``): a minor crash, in
-    which the drivers stop, look and move on; in CARLA the physics leaves a
-    crashed car at rest or wedged, here it stands this long and is then free
-    to move only away from what it hit"""
-    static_obstacles: bool = True
-    """the buildings of world.statics (what the lidar sees) are solid, and the
-    scorer counts hitting them, or a parked vehicle, as collision_static"""
-    traffic_yields_to_ego: bool = True
-    """background vehicles and bicycles brake for the ego's box on their path
-    and pedestrians stop before walking into it (world/yielding.py), also where
-    SUMO's lane model does not see it: off its lane, diagonal in a junction;
-    False leaves them to SUMO alone"""
 
 
 #: every option the world gives SUMO besides the network, the seed and the town's additional file:
@@ -112,7 +68,10 @@ def world_signature(config: WorldConfig = WorldConfig()) -> dict:
     """What a record stores of the world that produced it."""
     return {"revision": WORLD_REVISION, "traffic_yields_to_ego": bool(config.traffic_yields_to_ego),
             "junction_blocker_s": float(config.junction_blocker_s), "contact_stop_s": float(config.contact_stop_s),
-            "static_obstacles": bool(config.static_obstacles)}
+            "static_obstacles": bool(config.static_obstacles),
+            # any other setting only where it is not the default (world.settings), so the default world's
+            # records keep their signature
+            **({"settings": over} if (over := world_overrides(config)) else {})}
 
 
 def _load_sim(gui: bool):
@@ -146,9 +105,9 @@ class World:
         self.actors: list[Actor] = []
         self._person_dims: dict[str, tuple[float, float, float]] = {}
         self.traffic: TrafficManager | None = None
-        self.yielding = EgoYield(self.sim) if config.traffic_yields_to_ego else None
+        self.yielding = EgoYield(self.sim, config.yielding) if config.traffic_yields_to_ego else None
         self.events = EventRunner(list(route.events))
-        self.contacts = ContactPhysics(self.sim, float(config.contact_stop_s))
+        self.contacts = ContactPhysics(self.sim, float(config.contact_stop_s), config.contact)
         self.buildings = statics.buildings(network) if config.static_obstacles else None
         self._building_actors: dict[int, Actor] = {}
         self._by_ego: set[str] = set()
@@ -295,7 +254,7 @@ class World:
         for a in mine:
             depth, n = geometry.separation(box + push, geometry.box_corners(a.x, a.y, a.yaw, a.length, a.width))
             if depth > 0.0:
-                push = push + n * (depth + SEPARATION_GAP_M)
+                push = push + n * (depth + self.cfg.contact.separation_gap_m)
         if not push.any():
             return
         corners = geometry.boxes_corners([a.x for a in obstacles], [a.y for a in obstacles], [a.yaw for a in obstacles],

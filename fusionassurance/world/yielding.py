@@ -16,13 +16,13 @@ caps the vehicle's speed at what lets it stop short of the ego
 (``vehicle.setSpeed``); once the path is clear, control goes back to SUMO's
 car-following (``setSpeed(-1)``). It is a brake only: a capped vehicle never
 goes faster than SUMO would drive it, and a vehicle the ego cuts in front of
-too late still hits it (it brakes at most at ``BRAKE_MPS2``).
+too late still hits it (it brakes at most at ``brake_mps2``); the settings are ``world.settings.YieldSettings``).
 
 Pedestrians do the same on foot: one about to walk into the ego's box
 (within a second of walking) stops (``person.setSpeed(0)``) and walks on at
 its own speed once its way is clear. It never walks through the ego: a
 person cannot step around a car in SUMO's pedestrian model, so one that has
-waited ``WALKER_REMOVE_S`` is removed from the simulation, as CARLA removes
+waited ``walker_remove_s`` is removed from the simulation, as CARLA removes
 stuck actors. A walker in a contact (world.contact) is held the same way for
 the contact's stop time. Scripted event actors are moved by moveToXY and are
 left alone: their danger is the ego's to avoid.
@@ -36,39 +36,22 @@ import numpy as np
 
 from .geometry import wrap_angle
 from .observation import BICYCLE, PEDESTRIAN, VEHICLE, Actor
-
-#: the deceleration a yielding driver plans with [m/s^2] (SUMO's car decel is 4.5)
-BRAKE_MPS2 = 4.5
-#: reaction time added to the stopping distance [s]
-REACTION_S = 0.8
-#: gap left to the ego when stopped [m]
-STOP_GAP_M = 2.0
-#: lateral clearance beyond half the vehicle's width that counts as on its path [m]
-LATERAL_MARGIN_M = 0.3
-#: path samples per vehicle
-SAMPLES = 32
-#: the largest path curvature projected [1/m] (a 4 m radius)
-MAX_CURVATURE = 0.25
-#: a pedestrian looks this long ahead along its walk [s] (plus WALKER_GAP_M)
-WALKER_LOOKAHEAD_S = 1.0
-#: ... and stops this far from the ego's box [m]
-WALKER_GAP_M = 0.5
-#: the longest a pedestrian waits for the ego [s]; then it is removed (never walked through the ego)
-WALKER_REMOVE_S = 60.0
-
+from .settings import YieldSettings
 
 class EgoYield:
     """Caps SUMO vehicles' speed while the ego's box is on their path."""
 
-    def __init__(self, sim):
+    def __init__(self, sim, settings: YieldSettings = YieldSettings()):
         self.sim = sim
+        self.cfg = settings
+        """the drivers' and walkers' settings (world.settings.YieldSettings)"""
         self._prev_yaw: dict[str, float] = {}
         self.capped: dict[str, float] = {}
         """vehicle id -> the speed cap set on the last step [m/s]"""
         self.held: dict[str, tuple[float, float]] = {}
         """person id -> (its walking speed to give back [m/s], since when it waits [s])"""
         self.removed: list[tuple[float, str]] = []
-        """(t, person id) of the walkers removed after waiting WALKER_REMOVE_S"""
+        """(t, person id) of the walkers removed after waiting walker_remove_s"""
 
     def update(self, actors: list[Actor], ego_xy: tuple[float, float], ego_yaw: float, ego_length: float,
                ego_width: float, step_s: float, skip: set[str] = frozenset(), t: float = 0.0,
@@ -97,7 +80,7 @@ class EgoYield:
 
     def _hold_walkers(self, walkers: list[Actor], ego_xy, ego_yaw, ego_length, ego_width, t: float,
                       hold: set[str] = frozenset()) -> None:
-        blocked = set(self.blocked_walkers(walkers, ego_xy, ego_yaw, ego_length, ego_width)) | set(hold)
+        blocked = set(self.blocked_walkers(walkers, ego_xy, ego_yaw, ego_length, ego_width, self.cfg)) | set(hold)
         person = self.sim.person
         for a in walkers:
             if a.id in blocked and a.id not in self.held:
@@ -108,7 +91,7 @@ class EgoYield:
                     self.held.pop(a.id, None)
         for pid, (speed, since) in list(self.held.items()):
             if pid in blocked:
-                if t - since >= WALKER_REMOVE_S:  # stuck for long: removed, never walked through the ego
+                if t - since >= self.cfg.walker_remove_s:  # stuck for long: removed, never walked through the ego
                     del self.held[pid]
                     try:
                         person.remove(pid)
@@ -123,7 +106,8 @@ class EgoYield:
                 pass  # it has arrived
 
     @staticmethod
-    def blocked_walkers(walkers: list[Actor], ego_xy, ego_yaw, ego_length, ego_width) -> list[str]:
+    def blocked_walkers(walkers: list[Actor], ego_xy, ego_yaw, ego_length, ego_width,
+                        settings: YieldSettings = YieldSettings()) -> list[str]:
         """The pedestrians about to walk into the ego's box (or standing held in front of it)."""
         if not walkers:
             return []
@@ -131,7 +115,7 @@ class EgoYield:
         c, sn = math.cos(ego_yaw), math.sin(ego_yaw)
         out = []
         for a in walkers:
-            reach = a.length / 2.0 + WALKER_GAP_M + max(a.speed, 0.0) * WALKER_LOOKAHEAD_S
+            reach = a.length / 2.0 + settings.walker_gap_m + max(a.speed, 0.0) * settings.walker_lookahead_s
             s = np.linspace(0.0, reach, 8)
             px, py = a.x + s * math.cos(a.yaw), a.y + s * math.sin(a.yaw)
             lx = (px - ex) * c + (py - ey) * sn
@@ -148,6 +132,7 @@ class EgoYield:
         (pure function of the actors, the ego box and the yaw history)."""
         if not movers:
             return {}
+        cfg = self.cfg
         n = len(movers)
         x = np.array([a.x for a in movers])
         y = np.array([a.y for a in movers])
@@ -159,8 +144,8 @@ class EgoYield:
         for a in movers:
             self._prev_yaw[a.id] = a.yaw
         rate = wrap_angle(yaw - prev) / step_s
-        k = np.clip(rate / np.maximum(v, 1.0), -MAX_CURVATURE, MAX_CURVATURE)
-        reach = v * REACTION_S + v * v / (2.0 * BRAKE_MPS2) + STOP_GAP_M + 1.0  # [m] ahead of the front bumper
+        k = np.clip(rate / np.maximum(v, 1.0), -cfg.max_curvature, cfg.max_curvature)
+        reach = v * cfg.reaction_s + v * v / (2.0 * cfg.brake_mps2) + cfg.stop_gap_m + 1.0  # [m] ahead of the front bumper
         # near enough to matter at all: the ego's far corner within reach of the front bumper
         ex, ey = ego_xy
         near = np.hypot(x - ex, y - ey) <= reach + length / 2.0 + math.hypot(ego_length, ego_width) / 2.0 + 1.0
@@ -168,7 +153,7 @@ class EgoYield:
             return {}
         fx = x + np.cos(yaw) * length / 2.0
         fy = y + np.sin(yaw) * length / 2.0
-        s = reach[:, None] * np.linspace(0.0, 1.0, SAMPLES)[None, :]  # (n, SAMPLES) arc length
+        s = reach[:, None] * np.linspace(0.0, 1.0, cfg.samples)[None, :]  # (n, samples) arc length
         ks = k[:, None] * s
         small = np.abs(k[:, None]) < 1e-6
         safe_k = np.where(small, 1.0, k[:, None])
@@ -182,9 +167,9 @@ class EgoYield:
         ly = -(px - ex) * sn + (py - ey) * c
         dx = np.maximum(np.abs(lx) - ego_length / 2.0, 0.0)
         dy = np.maximum(np.abs(ly) - ego_width / 2.0, 0.0)
-        hit = (np.hypot(dx, dy) <= width[:, None] / 2.0 + LATERAL_MARGIN_M) & near[:, None]
+        hit = (np.hypot(dx, dy) <= width[:, None] / 2.0 + cfg.lateral_margin_m) & near[:, None]
         out: dict[str, float] = {}
         for i in np.flatnonzero(hit.any(axis=1)):
             free = float(s[i, int(np.argmax(hit[i]))])  # path length to the first point on the ego
-            out[movers[i].id] = float(math.sqrt(2.0 * BRAKE_MPS2 * max(0.0, free - STOP_GAP_M)))
+            out[movers[i].id] = float(math.sqrt(2.0 * cfg.brake_mps2 * max(0.0, free - cfg.stop_gap_m)))
         return out

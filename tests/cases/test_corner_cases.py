@@ -104,7 +104,7 @@ def test_case_files_load_and_bad_fields_are_named(tmp_path):
 
 def test_preset_override_is_merged_and_validated(tmp_path):
     path = overridden_preset("oracle-mpc-pf", {"weights": {"w_pos": 6.667}}, tmp_path / "p.toml")
-    from fusionassurance.control.config import load_preset
+    from fusionassurance.control.settings import load_preset
 
     cfg = load_preset(path)
     assert cfg.weights.w_pos == pytest.approx(6.667) and cfg.potential_field.enabled

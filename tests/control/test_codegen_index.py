@@ -34,7 +34,7 @@ def test_the_mpc_finds_its_functions_through_the_index(tmp_path, monkeypatch):
     import numpy as np
 
     from fusionassurance.control import fast_mpc
-    from fusionassurance.control.config import load_preset
+    from fusionassurance.control.settings import load_preset
     from fusionassurance.control.mpc import MpcProblemSpec
     from fusionassurance.core.vehicle import VehicleParams
 

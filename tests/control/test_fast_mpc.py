@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from fusionassurance.control import codegen
-from fusionassurance.control.bench import record_mpc_problems, run_mpc_benchmark
-from fusionassurance.control.config import load_preset
+from fusionassurance.control.solve_bench import record_mpc_problems, run_mpc_benchmark
+from fusionassurance.control.settings import load_preset
 from fusionassurance.control.fast_mpc import FastMpcProblem, compiled_functions
 from fusionassurance.control.mpc import MpcProblem, MpcProblemSpec
 from fusionassurance.control.solvers import make_problem

@@ -9,11 +9,11 @@ import numpy as np
 import pytest
 
 from fusionassurance.control.base import EgoMeasurement
-from fusionassurance.control.config import available_presets, load_preset
+from fusionassurance.control.settings import available_presets, load_preset
 from fusionassurance.control.factory import make_controller
 from fusionassurance.control.mpc import MpcSolution, WeightIndex
 from fusionassurance.control.potential_field import ObstacleParam, obstacle_rows
-from fusionassurance.control.safety_controller import MpcController, acc_follow_speed
+from fusionassurance.control.mpc_controller import MpcController, acc_follow_speed
 from fusionassurance.control.scripted import ScriptedActor, ScriptedScene, ideal_plan, run_closed_loop, straight_route
 from fusionassurance.core.planner_output import Obstacle
 

@@ -11,9 +11,9 @@ import pytest
 
 from fusionassurance.agents.oracle import OracleAdapter, OracleConfig, box_distance
 from fusionassurance.agents.registry import make_agent
-from fusionassurance.control.config import load_preset
+from fusionassurance.control.settings import load_preset
 from fusionassurance.control.factory import make_controller
-from fusionassurance.control.safety_controller import MpcController, relevant_obstacles
+from fusionassurance.control.mpc_controller import MpcController, relevant_obstacles
 from fusionassurance.control.scripted import ScriptedActor, ScriptedScene, run_closed_loop, straight_route
 from fusionassurance.core.planner_output import Obstacle
 from fusionassurance.world.observation import Actor, EgoState, JunctionAhead, Observation, StopAhead
@@ -210,7 +210,7 @@ def test_d_safety_only_for_an_obstacle_ahead_of_the_front_bumper():
     # eq. (4)'s D_safety is the gap to the obstacle in the ego's moving
     # trajectory: a car the ego is already beside (passing it) is not in front
     # of it, and a zero gap to it must not lock the throttle
-    from fusionassurance.control.safety_controller import front_obstacle
+    from fusionassurance.control.mpc_controller import front_obstacle
     path = np.stack([np.arange(1.0, 31.0), np.zeros(30)], axis=1)
     ahead = Obstacle(12.0, 0.5, 0.0, 4.6, 1.9)
     beside = Obstacle(1.0, 1.5, 0.0, 4.6, 1.9)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from fusionassurance.control.config import PotentialFieldConfig
+from fusionassurance.control.settings import PotentialFieldConfig
 from fusionassurance.control.potential_field import ObstacleParam, acc_potential, field_gradient, field_value, obstacle_gain, obstacle_row
 from fusionassurance.core.planner_output import Obstacle
 

@@ -2,7 +2,7 @@
 
 import pytest
 
-from fusionassurance.control.config import InterfuserConfig, MpcConfig, PidConfig, available_presets, load_preset
+from fusionassurance.control.settings import InterfuserConfig, MpcConfig, PidConfig, available_presets, load_preset
 from fusionassurance.core.errors import ConfigError
 
 

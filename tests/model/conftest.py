@@ -30,7 +30,7 @@ def tiny_model_dict():
 
 @pytest.fixture
 def tiny_cfg():
-    from fusionassurance.model.config import model_config
+    from fusionassurance.model.settings import model_config
 
     return model_config(TINY_MODEL)
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from fusionassurance.model.bench import bench_inference
+from fusionassurance.model.inference_bench import bench_inference
 from fusionassurance.model.network import PlannerNet
 from fusionassurance.model.train import save_checkpoint
 

@@ -112,7 +112,7 @@ def test_speed_input_switch(tiny_cfg, synthetic_batch, speed_input):
 
 
 def test_default_model_is_cpu_sized():
-    from fusionassurance.model.config import load_config
+    from fusionassurance.model.settings import load_config
     from fusionassurance.model.network import parameter_count
 
     n = parameter_count(PlannerNet(load_config()[0]))
@@ -124,7 +124,7 @@ def test_path_head_outputs_and_loss(tiny_cfg, synthetic_batch):
     the loss (labelled points only); false: neither."""
     import dataclasses
 
-    from fusionassurance.model.config import TrainConfig
+    from fusionassurance.model.settings import TrainConfig
     from fusionassurance.model.train import losses
 
     batch, tgt = synthetic_batch(3)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import torch
 
-from fusionassurance.model.config import TrainConfig
+from fusionassurance.model.settings import TrainConfig
 from fusionassurance.model.network import PlannerNet
 from fusionassurance.model.train import losses
 

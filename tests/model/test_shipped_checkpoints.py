@@ -8,7 +8,7 @@ import pytest
 import torch
 
 from fusionassurance.agents.network import DEFAULT_CHECKPOINTS
-from fusionassurance.model.config import CONFIG_DIR, load_config
+from fusionassurance.model.settings import CONFIG_DIR, load_config
 from fusionassurance.model.train import load_checkpoint
 
 CONFIGS = {"pointpillars": CONFIG_DIR / "default.toml", "histogram": CONFIG_DIR / "histogram.toml"}

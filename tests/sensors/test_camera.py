@@ -13,7 +13,7 @@ from sensor_scenes import LightAhead, actor_at, ego_at, make_obs
 
 from fusionassurance.sensors import SensorSuite, daylight_preset, weather_preset
 from fusionassurance.sensors.camera import Camera
-from fusionassurance.sensors.config import CameraConfig
+from fusionassurance.sensors.settings import CameraConfig
 from fusionassurance.sensors.scene import Kind, Material, Prisms, StaticScene, scene_for
 
 EGO = ego_at(-40.0, 25.0, -0.9)

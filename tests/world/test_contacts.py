@@ -11,7 +11,10 @@ import pytest
 
 from fusionassurance.core.command import Command
 from fusionassurance.world import geometry
-from fusionassurance.world.contact import TOUCH_M, ContactPhysics
+from fusionassurance.world.contact import ContactPhysics
+from fusionassurance.world.settings import ContactSettings
+
+TOUCH_M = ContactSettings().touch_m
 from fusionassurance.world.network import RoadNetwork
 from fusionassurance.world.observation import STATIC, VEHICLE, Actor
 from fusionassurance.world.route import parse_route, plan_route

@@ -11,8 +11,10 @@ import pytest
 
 from fusionassurance.core.command import Command
 from fusionassurance.world import geometry
-from fusionassurance.world.yielding import WALKER_REMOVE_S
+from fusionassurance.world.settings import YieldSettings
 from fusionassurance.world.simulation import EGO_ID, World, WorldConfig
+
+WALKER_REMOVE_S = YieldSettings().walker_remove_s
 
 
 def _pure_pursuit(obs, lookahead_m: float = 6.0) -> float:

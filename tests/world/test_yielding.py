@@ -6,7 +6,11 @@ from __future__ import annotations
 import math
 
 from fusionassurance.world.observation import BICYCLE, PEDESTRIAN, VEHICLE, Actor
-from fusionassurance.world.yielding import BRAKE_MPS2, STOP_GAP_M, WALKER_REMOVE_S, EgoYield
+from fusionassurance.world.settings import YieldSettings
+from fusionassurance.world.yielding import EgoYield
+
+BRAKE_MPS2, STOP_GAP_M, WALKER_REMOVE_S = (YieldSettings().brake_mps2, YieldSettings().stop_gap_m,
+                                           YieldSettings().walker_remove_s)
 
 EGO = dict(ego_xy=(0.0, 0.0), ego_yaw=math.pi / 2.0, ego_length=4.8, ego_width=2.0, step_s=0.05)
 

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..core.errors import ConfigError
-from ..core.settings import build_dataclass, setting as _f
+from ..core.schema import build_dataclass, setting as _f
 
 PRESETS_DIR = Path(__file__).resolve().parent / "presets"
 
@@ -260,7 +260,7 @@ class PotentialFieldConfig:
     that is gone before we get there), and those wholly behind the ego (a car
     following us). The 1/q tail of eq. (2) is long, and such objects
     otherwise slow the ego or push it out of its lane
-    (``safety_controller.relevant_obstacles``)"""
+    (``mpc_controller.relevant_obstacles``)"""
     relevance_clearance_m: float = _f(0.8, lo=0.0)
     """edge-to-edge clearance below which an obstacle is relevant [m]"""
     pass_multistart: bool = _f(True)

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from ..core.settings import setting as _f
+from ..core.schema import setting as _f
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,7 @@ import numpy as np
 from ..core.planner_output import Obstacle, PlannerOutput, Pose2D, ego_to_map, wrap_angle
 from .base import CONTROL_DT_S, Controller, EgoMeasurement
 from ..core.command import Command
-from .config import MpcConfig
+from .settings import MpcConfig
 from .mpc import NW, MpcSolution, WeightIndex
 from .solvers import make_problem
 from .potential_field import OBSTACLE_PARAMS, ObstacleParam, field_value, obstacle_rows

@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from .config import load_config
+from .settings import load_config
 from .network import PlannerNet, make_batch, parameter_count
 from .shipped import default_checkpoint
 from .train import FrameDataset, load_checkpoint

@@ -17,7 +17,7 @@ import numpy as np
 
 from ..core.vehicle import StateIndex, VehicleParams, step_numpy
 from .base import CONTROL_DT_S, EgoMeasurement
-from .config import available_presets, load_preset
+from .settings import available_presets, load_preset
 from .factory import make_controller
 from .scripted import ScriptedActor, ScriptedScene, curve_route, ideal_plan, run_closed_loop, straight_route
 
@@ -117,7 +117,7 @@ def mpc_benchmark_scenes(seed: int = 0) -> list[tuple[ScriptedScene, float]]:
 def record_mpc_problems(cfg, scenes: list[tuple[ScriptedScene, float]]) -> list[tuple[str, tuple, dict]]:
     """Drive the MPC controller ``cfg`` closed loop on the scenes and record
     every solve's arguments: [(scene name, args, kwargs), ...]."""
-    from .safety_controller import MpcController  # lazy: loads casadi, osqp, scipy
+    from .mpc_controller import MpcController  # lazy: loads casadi, osqp, scipy
 
     problems: list[tuple[str, tuple, dict]] = []
     for scene, duration in scenes:
@@ -237,7 +237,7 @@ def run_mpc_benchmark(preset: str = "mpc_pf", steps: int = 20, obstacles: int = 
 
 
 if __name__ == "__main__":  # pragma: no cover
-    # python -m fusionassurance.control.bench [controller|mpc]  (JSON on stdout)
+    # python -m fusionassurance.control.solve_bench [controller|mpc]  (JSON on stdout)
     import json
     import sys
 

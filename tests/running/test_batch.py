@@ -284,7 +284,7 @@ def test_ray_backend_runs_the_batch_with_crash_isolation(local_ray, tmp_path):
     tasks = (batch.plan_tasks([good], "expert", 1, None, tmp_path)
              + batch.plan_tasks([crash], "test_crasher", 1, None, tmp_path, traces=False))
     lines: list[str] = []
-    batch.run_ray(tasks, workers=2, route_wall_s=120.0, progress=lines.append)
+    batch.run_ray(tasks, workers=2, route_wall_s=600.0, progress=lines.append)  # no task hangs: a loaded machine must not kill the good one
     assert batch.expected_complete(tasks)
     recs = {t.spec.id: json.loads(Path(t.record_path).read_text()) for t in tasks}
     assert recs["good"]["status"] == "completed" and recs["good"]["driving_score"] == 100.0

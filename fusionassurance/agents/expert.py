@@ -60,12 +60,34 @@ class ExpertConfig:
 
 
 @dataclass
+class ExpertIntent:
+    """The expert's plan at one step (``ExpertAgent.intent``)."""
+
+    path: np.ndarray
+    """(N, 2) the polyline it steers along, map frame [m]: the route ahead, shifted sideways to pass or evade"""
+    constraints: list
+    """every speed constraint ahead (``_Constraint``: name, distance from the front bumper [m], target speed)"""
+    steer_rad: float
+    """this step's front-wheel angle [rad]"""
+    v_des_mps: float
+    """this step's desired speed [m/s]"""
+    why: str
+    """what binds it ('cruise', 'leader:ID', 'red_light:ID', ...)"""
+    stop_m: float | None
+    """distance to the stop that binds it, when one does [m]"""
+    off_route: bool
+    """it steers along ``path`` rather than the route (an offset is planned or held)"""
+
+
+@dataclass
 class _Constraint:
     name: str
     distance_m: float
     """distance from the front bumper to the point where speed must be target"""
     target_mps: float = 0.0
     actor: str = ""
+    moving_mps: float = 0.0
+    """how fast the point moves along the route (a leader's speed) [m/s]; only a rollout of the plan reads it"""
 
 
 class ExpertAgent(Agent):
@@ -98,6 +120,15 @@ class ExpertAgent(Agent):
 
     # ------------------------------------------------------------------
     def act(self, obs: Observation) -> Command:
+        plan = self.intent(obs)
+        accel = self.accel_for(plan.v_des_mps, plan.stop_m, obs.ego.vx)
+        self.last = {"v_des": round(plan.v_des_mps, 3), "reason": plan.why, "offset_m": round(self._offset_target, 2)}
+        return Command(accel, plan.steer_rad)
+
+    def intent(self, obs: Observation) -> "ExpertIntent":
+        """What the expert means to do at this step (it updates the expert's own state, as ``act`` does; ``act``
+        is this plus ``accel_for``): the path it steers along, every speed constraint ahead, and the steering,
+        desired speed and reason of this step."""
         if obs.ego.vx < 0.1:
             self._still_since = obs.t if self._still_since is None else self._still_since
         else:
@@ -105,17 +136,20 @@ class ExpertAgent(Agent):
         self._track_speeds(obs)
         self._path = self._lateral_plan(obs)
         steer = self._steer(obs)
-        v_des, why, stop_d = self._desired_speed(obs)
-        v = obs.ego.vx
+        cons = self._constraints(obs)
+        v_des, why, stop_d = self._binding(cons)
+        return ExpertIntent(self._path, cons, steer, v_des, why, stop_d, abs(self._offset_target) + abs(
+            obs.lateral_offset_m) > 0.05)
+
+    def accel_for(self, v_des: float, stop_d: float | None, v: float) -> float:
+        """The expert's longitudinal command [m/s^2] for desired speed ``v_des`` at speed ``v``, braking to stand
+        at ``stop_d`` ahead when the binding constraint is a stop."""
         if v_des < 0.05 and v < 0.5:
-            accel = -4.0  # hold the brake while waiting
-        else:
-            accel = self.cfg.speed_gain * (v_des - v)
-            if stop_d is not None and v > 0.1:  # the deceleration that stops us in time
-                accel = min(accel, -v * v / (2.0 * max(stop_d, 0.2)))
-            accel = min(max(accel, self.veh.accel_min_mps2), self.cfg.accel_max_mps2)
-        self.last = {"v_des": round(v_des, 3), "reason": why, "offset_m": round(self._offset_target, 2)}
-        return Command(accel, steer)
+            return -4.0  # hold the brake while waiting
+        accel = self.cfg.speed_gain * (v_des - v)
+        if stop_d is not None and v > 0.1:  # the deceleration that stops us in time
+            accel = min(accel, -v * v / (2.0 * max(stop_d, 0.2)))
+        return min(max(accel, self.veh.accel_min_mps2), self.cfg.accel_max_mps2)
 
     def _waited_s(self, obs: Observation) -> float:
         return 0.0 if self._still_since is None else obs.t - self._still_since
@@ -141,7 +175,7 @@ class ExpertAgent(Agent):
         return float(math.atan2(2.0 * self.veh.wheelbase_m * math.sin(alpha), dist))
 
     # ------------------------------------------------------ longitudinal
-    def _desired_speed(self, obs: Observation) -> tuple[float, str]:
+    def _constraints(self, obs: Observation) -> list[_Constraint]:
         cfg = self.cfg
         v_free = min(cfg.cruise_mps, obs.speed_limit_mps)
         cons = [_Constraint("cruise", 0.0, v_free)]
@@ -149,18 +183,36 @@ class ExpertAgent(Agent):
         cons.append(_Constraint("route_end", obs.route_length_m - obs.route_s - obs.ego.length / 2.0))
         cons += self._sign_constraints(obs)
         cons += self._actor_constraints(obs)
+        return cons
+
+    def _binding(self, cons: list[_Constraint], travelled_m: float = 0.0, after_s: float = 0.0,
+                 skip: tuple[str, ...] = ()) -> tuple[float, str, float | None]:
+        """The desired speed, its reason and (for a stop) the distance to it, ``after_s`` from now with
+        ``travelled_m`` more metres driven (a rollout of the plan): the constraints stay where they are now, a
+        leader's moves on at its speed, and a curve point passed no longer binds; constraints named in ``skip``
+        are left out."""
         best, why, stop_d = math.inf, "cruise", None
         for c in cons:
-            v = self._speed_for(c)
+            if c.name in skip:
+                continue
+            if c.name == "cruise":
+                d = c.distance_m
+            elif travelled_m == 0.0 and after_s == 0.0:
+                d = c.distance_m  # now: the expert's own command
+            else:
+                d = c.distance_m - travelled_m + c.moving_mps * after_s
+                if c.name == "curve" and d < 0.0:
+                    continue
+            v = self._speed_for(c, d)
             if v < best:
                 best, why = v, c.name + (f":{c.actor}" if c.actor else "")
-                stop_d = c.distance_m if c.target_mps == 0.0 else None
+                stop_d = d if c.target_mps == 0.0 else None
         return max(0.0, best), why, stop_d
 
-    def _speed_for(self, c: _Constraint) -> float:
+    def _speed_for(self, c: _Constraint, distance_m: float | None = None) -> float:
         """Largest speed now from which target is reachable at distance d
-        with the planning deceleration."""
-        d = max(0.0, c.distance_m)
+        (default: the constraint's) with the planning deceleration."""
+        d = max(0.0, c.distance_m if distance_m is None else distance_m)
         return math.sqrt(c.target_mps**2 + 2.0 * self.cfg.decel_mps2 * d) if d > 0 else c.target_mps
 
     def _curve_constraints(self, obs: Observation) -> list[_Constraint]:
@@ -243,7 +295,7 @@ class ExpertAgent(Agent):
                 if rel < math.radians(40):  # a leader: keep a speed-dependent gap
                     along = max(0.0, a.speed * math.cos(rel))
                     want = cfg.follow_gap_m + cfg.time_gap_s * along
-                    return _Constraint("leader", gap - want + along**2 / (2 * cfg.decel_mps2), 0.0, a.id)
+                    return _Constraint("leader", gap - want + along**2 / (2 * cfg.decel_mps2), 0.0, a.id, along)
                 return _Constraint("obstacle", gap - cfg.stop_margin_m, 0.0, a.id)
             crossing = math.radians(40) < rel < math.radians(140)
             if crossing and a.cls == VEHICLE and not minor and not a.lane_id.startswith(":"):

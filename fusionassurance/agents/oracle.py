@@ -30,6 +30,7 @@ from ..core.vehicle import VehicleParams
 from ..core.errors import ConfigError
 from ..core.planner_output import BEV_X_MAX_M, WAYPOINT_COUNT, WAYPOINT_DT_S, Obstacle, PlannerOutput, Pose2D, encode_obstacles, map_to_ego, wrap_angle
 from .base import Planner, PlannerAgent, settings_of
+from .expert_plan import ExpertPlanner
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..world.observation import Observation
@@ -350,24 +351,41 @@ DEFAULT_PRESET = "mpc_pf"
 """the controller behind the oracle when none is named (the paper's)"""
 
 
+PLANNERS = ("rules", "expert")
+"""the oracle's planners: the rule-based adapter of this module (``OracleAdapter``: the ``oracle-*`` rows and
+the corner cases' degradations) or the expert's own plan (``agents.expert_plan``, a perfect network: the
+``expert-plan-*`` rows; issue 28 makes them the ``oracle-*`` rows once they are driven)"""
+
+
 class OracleAgent(PlannerAgent):
-    """Oracle perception (``OracleAdapter``: ground truth -> PlannerOutput) + a
-    controller preset. The registry's ``oracle-*`` rows are this class with
-    their preset.
+    """Oracle perception (ground truth -> PlannerOutput) + a controller preset.
+    The registry's ``oracle-*`` rows are this class with their preset and the
+    rule-based ``OracleAdapter`` (``planner="rules"``), its ``expert-plan-*``
+    rows the expert's plan (``planner="expert"``: ``expert_plan.ExpertPlanner``).
 
     kwargs: ``preset`` (name in control/presets, a TOML path or a plug-in
-    spec), ``degrade`` (dict of ``DegradeConfig`` fields), ``oracle`` (dict
-    of ``OracleConfig`` fields), ``vehicle`` (``VehicleParams``)."""
+    spec), ``planner`` (``PLANNERS``), ``degrade`` (dict of ``DegradeConfig``
+    fields) and ``oracle`` (dict of ``OracleConfig`` fields) for the rules
+    planner, ``vehicle`` (``VehicleParams``)."""
 
     name = "oracle"
     default_controller = DEFAULT_PRESET
 
     def __init__(self, preset: str | Path | None = None, degrade: dict | None = None, oracle: dict | None = None,
-                 vehicle: VehicleParams | None = None):
+                 vehicle: VehicleParams | None = None, planner: str = "rules"):
         self.vehicle = vehicle or VehicleParams()
+        if planner not in PLANNERS:
+            raise ConfigError("planner", None, f"must be one of {list(PLANNERS)}, got {planner!r}")
         controller = any_controller(preset or DEFAULT_PRESET, self.vehicle)
-        self.adapter = OracleAdapter(_config(OracleConfig, oracle, "oracle"), _config(DegradeConfig, degrade, "degrade"),
-                                     self.vehicle)
+        if planner == "expert":
+            if degrade or oracle:
+                raise ConfigError("degrade" if degrade else "oracle", None,
+                                  "settings of the rule-based oracle planner (planner='rules', the oracle-* agents), "
+                                  "not of the expert's plan")
+            self.adapter = ExpertPlanner(vehicle=self.vehicle)
+        else:
+            self.adapter = OracleAdapter(_config(OracleConfig, oracle, "oracle"),
+                                         _config(DegradeConfig, degrade, "degrade"), self.vehicle)
         super().__init__(self.adapter, controller)
         self._speed = 0.0
 

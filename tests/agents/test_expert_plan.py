@@ -1,0 +1,76 @@
+"""The expert-plan oracle (issue 28): the expert's intended trajectory in the network's waypoint format and
+timing, and the frame's training labels, as a perfect network would output them."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from fusionassurance.agents.expert import ExpertAgent
+from fusionassurance.agents.expert_plan import ExpertPlanner
+from fusionassurance.agents.oracle import OracleAdapter, OracleAgent
+from fusionassurance.agents.registry import make_agent
+from fusionassurance.core.errors import ConfigError
+from fusionassurance.core.planner_output import WAYPOINT_COUNT, Pose2D
+from fusionassurance.running.episode import Episode, run_episode, setup_route
+from fusionassurance.sensors.labels import frame_labels, future_waypoints
+from fusionassurance.world.route import parse_route
+
+
+@pytest.fixture(scope="module")
+def short_setup(town01_net):
+    spec = parse_route({"id": "short", "town": "town01", "via_edges": ["sw_s", "s_c"], "depart_pos_m": 120.0,
+                        "density": 0.0, "seed": 3}, "<short>")
+    return setup_route(spec, town01_net)
+
+
+def test_the_waypoints_are_the_path_the_expert_then_drives(short_setup):
+    """The expert drives a short route through a turn; at every step the planner (its own expert fed the same
+    observations) rolls out what the expert means to do. The driven path, turned into waypoints as the
+    training labels are (``future_waypoints``), is where those waypoints said it would be."""
+    ep = Episode(short_setup, 3, 0.0, max_sim_s=60.0)
+    expert, planner = ExpertAgent(), ExpertPlanner()
+    expert.reset(short_setup.route, 3)
+    planner.reset(short_setup.route, 3)
+    ep.start()
+    poses, plans, labels, left = [], [], [], []
+    while not ep.done:
+        obs = ep.observe()
+        out = planner.plan(obs)
+        plans.append(out)
+        labels.append(frame_labels(obs))
+        poses.append((obs.ego.x, obs.ego.y, obs.ego.yaw))
+        left.append(obs.route_length_m - obs.route_s)
+        ep.step(expert.act(obs))
+    ep.close()
+    assert ep.outcome == "completed"
+    poses = np.array(poses)
+    # steps with 5 s of driven future, before the route's end is in sight (the plan runs on past the end,
+    # where the expert stops)
+    steps = [k for k in range(len(poses) - 51) if left[k] > 60.0]
+    err = np.array([np.hypot(*(plans[k].waypoints_m - future_waypoints(Pose2D(*poses[k]), poses[k + 1:, :2],
+                                                                        0.1)).T) for k in steps])
+    assert err.shape == (len(steps), WAYPOINT_COUNT) and len(steps) > 150
+    mean = err.mean(axis=0)
+    # the plan's error grows with its horizon (the plant's actuator lag, the turn), within a metre at 5 s
+    assert mean[0] < 0.1 and mean[4] < 0.5 and mean[-1] < 1.0, np.round(mean, 3)
+    # the rest of the output is the frame's training labels
+    for out, lab in zip(plans, labels):
+        assert np.array_equal(out.bev, lab["bev_objects"])
+        assert (out.p_red_light, out.p_stop_sign, out.p_junction) == (lab["red_light"], lab["stop_sign"],
+                                                                      lab["junction"])
+    assert any(p.p_junction == 1.0 for p in plans)  # the route turns through a junction
+
+
+def test_the_expert_plan_rows_drive_and_the_oracle_rows_keep_the_rule_based_planner(short_setup):
+    assert isinstance(make_agent("oracle-mpc-pf").planner, OracleAdapter)
+    agent = make_agent("expert-plan-pid")
+    assert isinstance(agent.planner, ExpertPlanner)
+    rec = run_episode(short_setup, "expert-plan-pid", seed=3, density=0.0)
+    assert rec["status"] == "completed" and rec["driving_score"] == 100.0, rec["reason"]
+    with pytest.raises(ConfigError, match="planner"):
+        OracleAgent(preset="pid", planner="nope")
+    with pytest.raises(ConfigError) as exc:
+        OracleAgent(preset="pid", planner="expert", degrade={"drop_rate": 0.1})
+    assert exc.value.source == "degrade"
+

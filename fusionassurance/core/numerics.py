@@ -63,6 +63,11 @@ def _cpu_flags() -> set[str]:
     return set((_cpuinfo("flags") or "").split())
 
 
+def cpu_flags() -> set[str]:
+    """This CPU's /proc/cpuinfo flags (empty where there is none)."""
+    return set(_cpu_flags())
+
+
 def _cpu_model() -> str:
     return _cpuinfo("model name") or platform.processor() or platform.machine()
 
@@ -79,6 +84,12 @@ def mkl_branch(cbwr: str | None, vendor: str, avx512: bool) -> str:
     if branch == "COMPATIBLE" or (branch and branch != "AUTO" and vendor == "GenuineIntel"):
         return branch
     return f"AUTO ({vendor}{', AVX-512' if avx512 else ''})"
+
+
+def mkl_branch_here() -> str:
+    """The branch MKL takes in this process (``mkl_branch`` of this CPU under this environment's
+    ``MKL_CBWR``), known without loading torch."""
+    return mkl_branch(os.environ.get("MKL_CBWR"), _cpu_vendor(), "avx512f" in _cpu_flags())
 
 
 _TORCH_USED: list[bool] = []

@@ -16,6 +16,15 @@ CHECKPOINTS_DIR = REPO_ROOT / "fusionassurance" / "model" / "checkpoints"
 """the shipped planner checkpoints (trained by ``runner.py train``; see the README there)"""
 
 
+def cache_root() -> Path:
+    """``$FUSIONASSURANCE_CACHE``, else ``$XDG_CACHE_HOME`` or ``~/.cache``, then ``fusionassurance``:
+    what the package builds once per machine (``model.runtime``'s ONNX exports, ``model.native``)."""
+    root = os.environ.get("FUSIONASSURANCE_CACHE")
+    if root:
+        return Path(root)
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "fusionassurance"
+
+
 @lru_cache(maxsize=1)
 def sumo_home() -> Path:
     """SUMO_HOME of the pip-installed eclipse-sumo (or the environment's)."""

@@ -33,6 +33,7 @@ import torch.nn.functional as F
 from torch import nn
 
 from ..core.planner_output import BEV_CELL_M, BEV_CELLS_X, BEV_CELLS_Y, BEV_X_MIN_M, BEV_Y_MIN_M, PATH_COUNT, WAYPOINT_COUNT, BevChannel, PlannerOutput
+from .arrays import stack_samples, subsample_points  # noqa: F401 - subsample_points re-exported
 from .settings import ModelConfig
 
 BEV_RAW = 8
@@ -480,36 +481,12 @@ def decode_outputs(pred: dict[str, torch.Tensor]) -> list[PlannerOutput]:
 
 
 # ------------------------------------------------------------------ batching
-def subsample_points(points: np.ndarray, max_points: int, rng: np.random.Generator | None = None) -> np.ndarray:
-    """At most ``max_points`` points: a random subset with ``rng``, else an even stride (deterministic)."""
-    if len(points) <= max_points:
-        return points
-    if rng is None:
-        idx = np.linspace(0, len(points) - 1, max_points).astype(np.int64)
-    else:
-        idx = np.sort(rng.choice(len(points), max_points, replace=False))
-    return points[idx]
-
-
 def make_batch(samples: Sequence[dict], max_points: int | None = None, rng: np.random.Generator | None = None,
                device: torch.device | str = "cpu") -> dict[str, torch.Tensor]:
     """Stack samples (``cameras`` (3, H, W, 3) uint8, ``lidar`` (N, 4),
-    ``speed_mps``, ``target_point_m`` (2,)) into the network's input batch."""
-    pts, bidx = [], []
-    for i, s in enumerate(samples):
-        p = np.asarray(s["lidar"], np.float32).reshape(-1, 4)
-        if max_points is not None:
-            p = subsample_points(p, max_points, rng)
-        pts.append(p)
-        bidx.append(np.full(len(p), i, np.int64))
-    return {
-        "cameras": torch.from_numpy(np.stack([np.asarray(s["cameras"], np.uint8) for s in samples])).to(device),
-        "points": torch.from_numpy(np.concatenate(pts) if pts else np.zeros((0, 4), np.float32)).to(device),
-        "points_batch": torch.from_numpy(np.concatenate(bidx) if bidx else np.zeros(0, np.int64)).to(device),
-        "speed": torch.tensor([float(s["speed_mps"]) for s in samples], dtype=torch.float32, device=device),
-        "target_point": torch.from_numpy(np.stack([np.asarray(s["target_point_m"], np.float32)
-                                                   for s in samples])).to(device),
-    }
+    ``speed_mps``, ``target_point_m`` (2,)) into the network's input batch
+    (``arrays.stack_samples`` as tensors)."""
+    return {k: torch.from_numpy(v).to(device) for k, v in stack_samples(samples, max_points, rng).items()}
 
 
 def parameter_count(model: nn.Module) -> int:

@@ -10,7 +10,16 @@ mpc_pf). Without ``checkpoint`` an agent loads the shipped one of its lidar
 encoder (``default_checkpoint``); a checkpoint whose encoder is not the
 agent's is refused, naming the file. The sensors are rendered from the Observation the agent
 receives, exactly as the collection rendered them (so signal heads off the
-route stay dark in both)."""
+route stay dark in both).
+
+On ONNX Runtime (the default) with the checkpoint exported before
+(``model.runtime``'s cache), a planner needs no torch: the checkpoint's
+metadata comes from the cache, the point stage and the decoding from numpy's
+twins of torch's kernels (``model.points``, ``model.arrays``; the same
+numbers bit for bit). Torch is imported to export (the first time), for
+``runtime='torch'`` or a GPU, and where the twins cannot stand in
+(``kernels.twins_unusable``: another torch build, other kernels, more than
+one thread)."""
 
 from __future__ import annotations
 
@@ -20,17 +29,16 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
-import torch
 
 from ..core import numerics
-from ..core.errors import ConfigError
+from ..core.errors import CheckpointError, ConfigError
 from ..core.planner_output import PlannerOutput
 from ..core.vehicle import VehicleParams
+from ..model.arrays import decode_arrays, stack_samples
+from ..model.settings import model_config
 from ..model.dataset import CAMERA_ORDER, crop_lidar  # CAMERA_ORDER: the order the network was trained on
-from ..model.network import decode_outputs, make_batch
-from ..model.runtime import OnnxPlanner, runtime_signature
+from ..model.runtime import OnnxPlanner, cached, runtime_signature
 from ..model.shipped import DEFAULT_CHECKPOINTS, default_checkpoint  # noqa: F401 - re-exported
-from ..model.train import CheckpointError, load_checkpoint
 from ..sensors.labels import target_point
 from ..sensors.suite import SensorSuite
 from .base import Planner, PlannerAgent, settings_of
@@ -48,18 +56,32 @@ RUNTIMES = ("onnx", "torch")
 """how the network runs: ONNX Runtime (the default) or torch"""
 
 
-def load_planner(path: str | Path, lidar_encoder: str | None = None, device: str | torch.device = "cpu"):
+def load_planner(path: str | Path, lidar_encoder: str | None = None, device="cpu"):
     """(model, metadata) of ``path``; ``CheckpointError`` naming it when
     unusable, or when its lidar encoder is not ``lidar_encoder``."""
+    from ..model.train import load_checkpoint  # lazy: loads torch
+
     model, meta = load_checkpoint(path, device)
-    if lidar_encoder is not None and model.cfg.lidar_encoder != lidar_encoder:
-        raise CheckpointError(path, f"model_config.lidar_encoder is '{model.cfg.lidar_encoder}', this agent "
-                                    f"needs a '{lidar_encoder}' checkpoint")
+    _check_encoder(path, model.cfg.lidar_encoder, lidar_encoder)
     return model, meta
 
 
+def _check_encoder(path: str | Path, found: str, wanted: str | None) -> None:
+    if wanted is not None and found != wanted:
+        raise CheckpointError(path, f"model_config.lidar_encoder is '{found}', this agent needs a '{wanted}' checkpoint")
+
+
 def check_checkpoint(path: str | Path, lidar_encoder: str | None = None) -> dict:
-    """Load ``path`` once, as the agent will (see ``load_planner``); returns its metadata."""
+    """Load ``path`` once, as the agent will (see ``load_planner``); returns its metadata. A
+    checkpoint exported before (``model.runtime``'s cache, keyed by its content) was loaded then:
+    its cached metadata is checked, without torch."""
+    if Path(path).is_file():
+        found = cached(_sha256(path))
+        if found is not None:
+            meta = found[1]
+            _check_encoder(path, model_config(meta["model_config"], f"{path} model_config").lidar_encoder,
+                           lidar_encoder)
+            return meta
     return load_planner(path, lidar_encoder)[1]
 
 
@@ -78,21 +100,35 @@ class NetworkPlanner(Planner):
 
     def __init__(self, checkpoint: str | Path, lidar_encoder: str | None = None, threads: int = 1,
                  device: str = "cpu", runtime: str = "onnx"):
-        if device == "cpu" and threads > 0:
-            torch.set_num_threads(int(threads))
-        self.device = torch.device(device)
-        numerics.note_torch()  # the record signs torch's MKL branch (numerics.py)
-        self.model, self.meta = load_planner(checkpoint, lidar_encoder, self.device)
+        numerics.note_torch()  # the record signs torch's MKL branch (numerics.py), the twins' too (kernels.py)
         self.checkpoint = str(checkpoint)
-        self.checkpoint_sha256 = _sha256(checkpoint)
+        self.device = str(device)
+        self.onnx = None
+        self.model = None
+        on_cpu = self.device.split(":")[0] == "cpu"
+        if runtime == "onnx" and on_cpu and Path(checkpoint).is_file():
+            self.checkpoint_sha256 = _sha256(checkpoint)
+            self.onnx = OnnxPlanner.from_cache(self.checkpoint_sha256, threads=max(1, int(threads)))
+        if self.onnx is not None:  # exported before: no torch
+            self.meta, self.cfg = self.onnx.meta, self.onnx.cfg
+            _check_encoder(checkpoint, self.cfg.lidar_encoder, lidar_encoder)
+        else:
+            import torch  # lazy: loads torch
+
+            if device == "cpu" and threads > 0:
+                torch.set_num_threads(int(threads))
+            self.device = torch.device(device)
+            self.model, self.meta = load_planner(checkpoint, lidar_encoder, self.device)
+            self.cfg = self.model.cfg
+            self.checkpoint_sha256 = _sha256(checkpoint)
         if runtime not in RUNTIMES:
             raise ConfigError("runtime", None, f"unknown runtime {runtime!r}; one of {', '.join(RUNTIMES)}")
-        if runtime == "onnx" and self.device.type != "cpu":
+        if runtime == "onnx" and not on_cpu:
             runtime = "torch"  # ONNX Runtime's CPU build only: a GPU runs torch
         self.runtime = runtime
-        self.onnx = None
+        if runtime == "onnx" and self.onnx is None:
+            self.onnx = OnnxPlanner(self.model, self.checkpoint_sha256, threads=max(1, int(threads)), meta=self.meta)
         if runtime == "onnx":
-            self.onnx = OnnxPlanner(self.model, self.checkpoint_sha256, threads=max(1, int(threads)))
             numerics.note_onnx()
         self.sensors = SensorSuite(seed=0)
         self.infer_ms = 0.0
@@ -117,21 +153,34 @@ class NetworkPlanner(Planner):
         # the same crop (and float16 rounding) as the training frames, so the point density matches
         sample = {"cameras": np.stack([frame.cameras[k] for k in CAMERA_ORDER]), "lidar": crop_lidar(frame.lidar),
                   "speed_mps": obs.ego.vx, "target_point_m": target_point(obs, self.sensors.config.labels.target_point_m)}
-        batch = make_batch([sample], self.model.cfg.max_points, device=self.device)
+        batch = stack_samples([sample], self.cfg.max_points)
         t1 = pc()
-        if self.onnx is not None:
-            raw = {k: torch.from_numpy(v) for k, v in self.onnx.raw(batch).items()}
+        if self.onnx is not None and self.onnx.twins:
+            raw = self.onnx.raw(batch)
+            t2 = pc()
+            plan = decode_arrays(raw)[0]
         else:
-            with torch.inference_mode():
-                raw = self.model(batch)
-        t2 = pc()
-        plan = decode_outputs(raw)[0]
+            plan, t2 = self._plan_torch(batch, pc)
         t3 = pc()
         self.infer_ms = (t3 - t1) * 1e3
         timings = {f"sensor_{k}": v for k, v in frame.timings_ms.items() if k not in ("cameras", "total", "bev")}
         timings.update({"preprocess": (t1 - t0) * 1e3, "inference": (t2 - t1) * 1e3, "decode": (t3 - t2) * 1e3})
         self._timings = timings
         return plan
+
+    def _plan_torch(self, batch: dict, pc) -> tuple[PlannerOutput, float]:
+        """The network and the decoding in torch (the point stage too, without ONNX Runtime)."""
+        import torch  # lazy: loads torch
+
+        from ..model.network import decode_outputs  # lazy: loads torch
+
+        if self.onnx is not None:
+            raw = {k: torch.from_numpy(v) for k, v in self.onnx.raw(batch).items()}
+        else:
+            with torch.inference_mode():
+                raw = self.model({k: torch.from_numpy(v).to(self.device) for k, v in batch.items()})
+        t2 = pc()
+        return decode_outputs(raw)[0], t2
 
     def timings_ms(self) -> dict[str, float]:
         return self._timings

@@ -215,7 +215,7 @@ def check_agent(name: str, checkpoint: str | None = None) -> None:
     the shipped default): loaded once, ``CheckpointError`` naming the file."""
     enc = lidar_encoder_of(name)
     if enc:
-        from .network import check_checkpoint, default_checkpoint  # lazy: loads cv2, torch
+        from .network import check_checkpoint, default_checkpoint  # lazy: loads cv2 (torch for a checkpoint not exported yet)
 
         check_checkpoint(checkpoint or default_checkpoint(enc), enc)
 

@@ -16,3 +16,11 @@ class ConfigError(ValueError):
         self.message = message
         where = f"{self.source}: field '{field}'" if field else self.source
         super().__init__(f"{where}: {message}")
+
+
+class CheckpointError(RuntimeError):
+    """A checkpoint that cannot be used; the message names the file."""
+
+    def __init__(self, path: str, message: str):
+        self.path = str(path)
+        super().__init__(f"{path}: {message}")

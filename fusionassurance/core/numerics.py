@@ -24,6 +24,11 @@ network rows' records of an AMD EPYC do not reproduce on an Intel Xeon under
 the same caps, the expert's and the oracle rows' do. So a record whose agent
 ran the network (``note_torch``) signs the MKL branch it ran on as well
 (``mkl_branch``); a record that did not keeps the signature it had before.
+A network agent on ONNX Runtime that drives without importing torch
+(``model.kernels``' twins of the point stage's kernels) signs the same: the
+twins repeat MKL's AVX2 branch bit for bit and stand in only where that is
+the branch torch would take (an Intel CPU under ``MKL_CBWR=AVX2``), so its
+records are signed as those of a run with torch loaded, and resume together.
 ``MKL_CBWR=COMPATIBLE`` would give one branch on every vendor (SSE2 kernels),
 for a slower network (README, "What a batch directory holds")."""
 

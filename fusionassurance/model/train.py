@@ -29,6 +29,7 @@ import numpy as np
 import torch
 import torch.nn.functional as F
 
+from ..core.errors import CheckpointError  # (model.train.CheckpointError, as before)
 from ..core.planner_output import BEV_CHANNELS, BevChannel, PATH_SPACING_M, Pose2D, WAYPOINT_COUNT, ego_to_map, map_to_ego, path_points
 from .dataset import FRAME_ARRAYS, read_index
 from .settings import ModelConfig, TrainConfig, load_config, model_config, to_dict, train_config
@@ -36,14 +37,6 @@ from .network import PlannerNet, make_batch
 
 CHECKPOINT_FORMAT = "fusionassurance-planner"
 CHECKPOINT_VERSION = 1
-
-
-class CheckpointError(RuntimeError):
-    """A checkpoint that cannot be used; the message names the file."""
-
-    def __init__(self, path: str | Path, message: str):
-        self.path = str(path)
-        super().__init__(f"{path}: {message}")
 
 
 # ------------------------------------------------------------------ data

@@ -79,3 +79,39 @@ def tiny_dataset(tmp_path_factory, tiny_routes):
     out = tmp_path_factory.mktemp("planner_data")
     collect(out, routes=tiny_routes, frames_per_route=4, seed=0, progress=False)
     return out
+
+
+class _WarmCache:
+    """A cache folder for ``FUSIONASSURANCE_CACHE`` in which ``warm(encoder)`` exports that encoder's
+    shipped checkpoint once per session (the ONNX graph and its sidecars, ``model.runtime``):
+    an export takes minutes on a loaded CPU, so the tests that need one share it."""
+
+    def __init__(self, root):
+        self.root = root
+        self._done: set[str] = set()
+
+    def warm(self, encoder: str = "pointpillars"):
+        import os
+
+        if encoder not in self._done:
+            from fusionassurance.agents.network import _sha256, default_checkpoint, load_planner
+            from fusionassurance.model import runtime
+
+            saved = os.environ.get("FUSIONASSURANCE_CACHE")
+            os.environ["FUSIONASSURANCE_CACHE"] = str(self.root)
+            try:
+                ck = default_checkpoint(encoder)
+                model, meta = load_planner(ck, encoder)
+                runtime.exported(model, _sha256(ck), meta)
+            finally:
+                if saved is None:
+                    os.environ.pop("FUSIONASSURANCE_CACHE")
+                else:
+                    os.environ["FUSIONASSURANCE_CACHE"] = saved
+            self._done.add(encoder)
+        return self.root
+
+
+@pytest.fixture(scope="session")
+def onnx_cache(tmp_path_factory):
+    return _WarmCache(tmp_path_factory.mktemp("fusionassurance_cache"))

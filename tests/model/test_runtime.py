@@ -5,6 +5,8 @@ network agent's record signing the runtime."""
 
 from __future__ import annotations
 
+import shutil
+
 import numpy as np
 import pytest
 import torch
@@ -24,12 +26,15 @@ def _frame(seed: int) -> dict:
 
 
 @pytest.mark.parametrize("encoder", ["pointpillars", "histogram"])
-def test_onnx_matches_torch_on_the_shipped_checkpoints(encoder, tmp_path, monkeypatch):
+def test_onnx_matches_torch_on_the_shipped_checkpoints(encoder, onnx_cache, tmp_path, monkeypatch):
+    # the session's export (shared: an export takes minutes), then a copy of it to damage
+    shutil.copytree(onnx_cache.warm(encoder), tmp_path, dirs_exist_ok=True)
     monkeypatch.setenv("FUSIONASSURANCE_CACHE", str(tmp_path))
     ck = default_checkpoint(encoder)
-    model, _ = load_planner(ck, encoder)
-    planner = runtime.OnnxPlanner(model, _sha256(ck))
+    model, meta = load_planner(ck, encoder)
+    planner = runtime.OnnxPlanner(model, _sha256(ck), meta=meta)
     assert planner.path.parent == tmp_path / "onnx" and planner.path.is_file()
+    assert runtime.cached(_sha256(ck))[1] == meta  # the checkpoint's metadata beside the graph
     for seed in range(3):
         batch = make_batch([_frame(seed)], model.cfg.max_points)
         with torch.inference_mode():
@@ -42,6 +47,8 @@ def test_onnx_matches_torch_on_the_shipped_checkpoints(encoder, tmp_path, monkey
     # cached: a second planner reuses the file; a damaged file is exported again
     stamp = planner.path.stat().st_mtime_ns
     assert runtime.OnnxPlanner(model, _sha256(ck)).path.stat().st_mtime_ns == stamp
+    planner.path.write_bytes(b"not an onnx graph")
+    assert runtime.OnnxPlanner.from_cache(_sha256(ck)) is None  # a damaged graph: not driven from the cache
     planner.path.write_bytes(b"not an onnx graph")
     again = runtime.OnnxPlanner(model, _sha256(ck))
     batch = make_batch([_frame(0)], model.cfg.max_points)

@@ -1,16 +1,26 @@
 """Numpy's twins of torch's kernels (``model.kernels``, ``model.points``,
 ``model.native``, ``model.arrays``) give torch's numbers bit for bit: MKL's
 tiles for every row count a frame can have, the linear layer, LayerNorm,
-sigmoid and atan2 on random inputs, the point stages on random clouds."""
+sigmoid and atan2 on random inputs, the point stages and the decoding on a
+drive's frames; and a network route driven from a warm ONNX cache never
+imports torch, under the kernels signature a torch-loaded run records."""
 
 from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 import torch
 import torch.nn.functional as F
 
-from fusionassurance.model import kernels, points
+from fusionassurance.core import numerics
+from fusionassurance.core.paths import REPO_ROOT
+from fusionassurance.model import arrays, kernels, native, points
+from fusionassurance.model.network import decode_outputs, make_batch
 
 UNUSABLE = kernels.twins_unusable(1, 16)
 needs_twins = pytest.mark.skipif(UNUSABLE is not None, reason=f"the twins do not stand in here: {UNUSABLE}")
@@ -119,3 +129,64 @@ def test_point_stages_equal_torch_on_random_clouds(encoder):
         for stage in stages:
             got = stage(pts)
             assert got.dtype == ref.dtype and np.array_equal(got, ref), (n, stage)
+
+
+@needs_twins
+def test_point_stages_and_decoding_equal_torch_on_a_drive(onnx_cache, monkeypatch):
+    from fusionassurance.agents import network as agent_network
+    from fusionassurance.model import runtime
+    from fusionassurance.running.sim_bench import bench_sim
+
+    monkeypatch.setenv("FUSIONASSURANCE_CACHE", str(onnx_cache.warm("pointpillars")))
+    frames, samples = [], []
+    raw, stack = runtime.OnnxPlanner.raw, agent_network.stack_samples
+
+    def recording_raw(self, batch):
+        out = raw(self, batch)
+        frames.append((np.array(batch["points"]), {k: v.copy() for k, v in out.items()}))
+        return out
+
+    monkeypatch.setattr(runtime.OnnxPlanner, "raw", recording_raw)
+    monkeypatch.setattr(agent_network, "stack_samples", lambda s, *a: samples.append(s[0]) or stack(s, *a))
+    bench_sim("town01_01", "fusionassurance", sim_s=3.0)
+    assert len(frames) >= 20 and len(samples) == len(frames)
+    for sample in samples[:5]:  # the batch: the same arrays as make_batch's tensors
+        mine, theirs = arrays.stack_samples([sample], 6000), make_batch([sample], 6000)
+        assert all(np.array_equal(v, theirs[k].numpy()) and v.dtype == theirs[k].numpy().dtype for k, v in mine.items())
+    for encoder in ("pointpillars", "histogram"):
+        model, stages = _stages(encoder)
+        for pts, _out in frames:
+            ref = _torch_image(model, pts)
+            assert all(np.array_equal(stage(pts), ref) for stage in stages), encoder
+    for _pts, out in frames:  # the decoding of ONNX Runtime's outputs
+        a, b = arrays.decode_arrays(out)[0], decode_outputs({k: torch.from_numpy(v) for k, v in out.items()})[0]
+        assert np.array_equal(a.waypoints_m, b.waypoints_m) and np.array_equal(a.bev, b.bev)
+        assert (a.p_red_light, a.p_stop_sign, a.p_junction) == (b.p_red_light, b.p_stop_sign, b.p_junction)
+        assert (a.path_m is None) == (b.path_m is None)
+    assert native.last_status() in ("compiled", "cached")
+
+
+@needs_twins
+def test_a_warm_cache_drives_a_network_route_without_torch(onnx_cache):
+    cache = onnx_cache.warm("pointpillars")
+    script = ("import json, sys\n"
+              "from fusionassurance.agents.registry import check_agent\n"
+              "from fusionassurance.running.sim_bench import bench_sim\n"
+              "check_agent('fusionassurance')\n"
+              "res = bench_sim('town01_01', 'fusionassurance', sim_s=2.0)\n"
+              "print(json.dumps({'torch': sorted(m for m in sys.modules if m.split('.')[0] == 'torch'),"
+              " 'kernels': res['kernels'], 'steps': res['agent_steps']}))\n")
+    env = {**os.environ, "FUSIONASSURANCE_CACHE": str(cache)}
+    done = subprocess.run([sys.executable, "-c", script], cwd=REPO_ROOT, env=env, capture_output=True, text=True,
+                          timeout=300)
+    assert done.returncode == 0, done.stderr[-3000:]
+    got = json.loads(done.stdout.strip().splitlines()[-1])
+    assert got["torch"] == [] and got["steps"] > 0
+    # the record signs the kernels as a run with torch loaded does (the MKL branch included)
+    numerics.forget_torch()
+    numerics.note_torch()
+    numerics.note_onnx()
+    try:
+        assert got["kernels"] == numerics.signature()
+    finally:
+        numerics.forget_torch()

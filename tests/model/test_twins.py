@@ -176,7 +176,9 @@ def test_a_warm_cache_drives_a_network_route_without_torch(onnx_cache):
               "res = bench_sim('town01_01', 'fusionassurance', sim_s=2.0)\n"
               "print(json.dumps({'torch': sorted(m for m in sys.modules if m.split('.')[0] == 'torch'),"
               " 'kernels': res['kernels'], 'steps': res['agent_steps']}))\n")
-    env = {**os.environ, "FUSIONASSURANCE_CACHE": str(cache)}
+    # no compiled code: the session's cache holds no MPC build (casadi's code generation takes seconds), and
+    # the numpy twins stand in for the compiled point stage (same numbers, slower; model.native)
+    env = {**os.environ, "FUSIONASSURANCE_CACHE": str(cache), "FUSIONASSURANCE_NO_CODEGEN": "1"}
     done = subprocess.run([sys.executable, "-c", script], cwd=REPO_ROOT, env=env, capture_output=True, text=True,
                           timeout=300)
     assert done.returncode == 0, done.stderr[-3000:]

@@ -24,6 +24,11 @@ network rows' records of an AMD EPYC do not reproduce on an Intel Xeon under
 the same caps, the expert's and the oracle rows' do. So a record whose agent
 ran the network (``note_torch``) signs the MKL branch it ran on as well
 (``mkl_branch``); a record that did not keeps the signature it had before.
+A network agent on ONNX Runtime that drives without importing torch
+(``model.kernels``' twins of the point stage's kernels) signs the same: the
+twins repeat MKL's AVX2 branch bit for bit and stand in only where that is
+the branch torch would take (an Intel CPU under ``MKL_CBWR=AVX2``), so its
+records are signed as those of a run with torch loaded, and resume together.
 ``MKL_CBWR=COMPATIBLE`` would give one branch on every vendor (SSE2 kernels),
 for a slower network (README, "What a batch directory holds")."""
 
@@ -63,6 +68,11 @@ def _cpu_flags() -> set[str]:
     return set((_cpuinfo("flags") or "").split())
 
 
+def cpu_flags() -> set[str]:
+    """This CPU's /proc/cpuinfo flags (empty where there is none)."""
+    return set(_cpu_flags())
+
+
 def _cpu_model() -> str:
     return _cpuinfo("model name") or platform.processor() or platform.machine()
 
@@ -79,6 +89,12 @@ def mkl_branch(cbwr: str | None, vendor: str, avx512: bool) -> str:
     if branch == "COMPATIBLE" or (branch and branch != "AUTO" and vendor == "GenuineIntel"):
         return branch
     return f"AUTO ({vendor}{', AVX-512' if avx512 else ''})"
+
+
+def mkl_branch_here() -> str:
+    """The branch MKL takes in this process (``mkl_branch`` of this CPU under this environment's
+    ``MKL_CBWR``), known without loading torch."""
+    return mkl_branch(os.environ.get("MKL_CBWR"), _cpu_vendor(), "avx512f" in _cpu_flags())
 
 
 _TORCH_USED: list[bool] = []

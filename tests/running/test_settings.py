@@ -20,7 +20,8 @@ from fusionassurance.core.errors import ConfigError
 from fusionassurance.core.schema import build_dataclass, describe, non_default
 from fusionassurance.running import batch
 from fusionassurance.running.episode import run_episode, setup_route
-from fusionassurance.running.settings import SKIP, load_run_settings, monitor_config_of, settings_parts, world_config_of
+from fusionassurance.running.settings import (SKIP, load_run_settings, monitor_config_of, settings_parts, settings_text,
+                                              world_config_of)
 from fusionassurance.scoring.leaderboard import SCORER_REVISION
 from fusionassurance.scoring.records import source_sha256, write_json_atomic
 from fusionassurance.scoring.settings import MonitorConfig
@@ -39,12 +40,16 @@ def _spec(route_id: str):
     return batch_test_agents.WorkerSpec(**{f.name: getattr(base, f.name) for f in dataclasses.fields(base)})
 
 
+def test_runner_py_settings_prints_every_parts_defaults():
+    out = subprocess.run([sys.executable, "runner.py", "settings"], cwd=REPO_ROOT, capture_output=True, text=True,
+                         check=True).stdout
+    assert out.strip() == settings_text().strip()
+
+
 @pytest.mark.parametrize("part", list(settings_parts()))
 def test_each_parts_printed_defaults_read_back_to_the_defaults_and_every_field_is_documented(part):
     cls, table, _ = settings_parts()[part]
-    out = subprocess.run([sys.executable, "runner.py", "settings", part], cwd=REPO_ROOT, capture_output=True,
-                         text=True, check=True).stdout
-    data = tomllib.loads(out)
+    data = tomllib.loads(settings_text(part))
     got = build_dataclass(cls, data[table] if table else data, part)
     assert non_default(got, cls()) == {} and non_default(cls(), got) == {}
     rows = describe(cls, skip=SKIP.get(part, ()))

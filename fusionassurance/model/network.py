@@ -34,6 +34,7 @@ from torch import nn
 
 from ..core.planner_output import BEV_CELL_M, BEV_CELLS_X, BEV_CELLS_Y, BEV_X_MIN_M, BEV_Y_MIN_M, PATH_COUNT, WAYPOINT_COUNT, BevChannel, PlannerOutput
 from .arrays import stack_samples, subsample_points  # noqa: F401 - subsample_points re-exported
+from .points import Grid
 from .settings import ModelConfig
 
 BEV_RAW = 8
@@ -109,17 +110,10 @@ class CameraBackbone(nn.Module):
 
 
 # ------------------------------------------------------------------ lidar
-class LidarGrid:
+class LidarGrid(Grid):
     """The lidar crop [-l_y, 0, l_y, l_x] as an image: row 0 at x_max,
-    column 0 at y_max (the layout of ``sensors.lidar_histogram``)."""
-
-    def __init__(self, cfg: ModelConfig):
-        self.x0, self.x1 = cfg.lidar_x_range_m
-        self.y0, self.y1 = cfg.lidar_y_range_m
-        self.z0, self.z1 = cfg.lidar_z_range_m
-        self.cell = cfg.pillar_m
-        self.rows = int(round((self.x1 - self.x0) / self.cell))
-        self.cols = int(round((self.y1 - self.y0) / self.cell))
+    column 0 at y_max (the layout of ``sensors.lidar_histogram``); the
+    geometry is ``points.Grid``'s, the cells torch's."""
 
     def cells(self, points: torch.Tensor, batch: torch.Tensor, n: int):
         """Points inside the crop and their flat cell index b * rows * cols + r * cols + c."""

@@ -19,7 +19,8 @@ f32 = np.float32
 
 
 class Grid:
-    """``network.LidarGrid``: the lidar crop as an image, row 0 at x_max, column 0 at y_max."""
+    """The lidar crop as an image, row 0 at x_max, column 0 at y_max: its geometry (``network.LidarGrid`` is this
+    with torch's cells) and the cells of one frame's points in numpy."""
 
     def __init__(self, cfg: ModelConfig):
         self.x0, self.x1 = cfg.lidar_x_range_m

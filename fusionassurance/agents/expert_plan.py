@@ -23,6 +23,7 @@ oracle-X is the controller's cost, oracle-X minus network-X the network's.
 
 from __future__ import annotations
 
+import bisect
 import math
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
@@ -88,18 +89,20 @@ class ExpertPlanner(Planner):
     def waypoints(self, obs: "Observation", intent: ExpertIntent) -> np.ndarray:
         """(WAYPOINT_COUNT, 2) the ego's centre of mass every WAYPOINT_DT_S from now, ego frame [m]."""
         veh, dt = self.vehicle, self.rollout_cfg.dt_s
-        path = self._path(obs, intent)
-        s_path = geometry.polyline_length(path)
+        path = _PathCursor(self._path(obs, intent))
         ego = obs.ego
         yaw, v = ego.yaw, max(0.0, ego.vx)
         rx, ry = ego.x - veh.lr_m * math.cos(yaw), ego.y - veh.lr_m * math.sin(yaw)  # rear axle
         per = int(round(WAYPOINT_DT_S / dt))
         travelled, out = 0.0, []
-        steer = intent.steer_rad
+        steer, key = intent.steer_rad, None
+        cons = [c for c in intent.constraints if c.name != "route_end"]
         for k in range(WAYPOINT_COUNT * per):
-            if k > 0:  # the expert's steering law at the rolled-out pose (step 0: its own command)
-                steer = self._pursuit(path, s_path, rx, ry, yaw, v)
-            v_des, _, stop_d = self.expert._binding(intent.constraints, travelled, k * dt, skip=("route_end",))
+            if k > 0 and (rx, ry, yaw, v) != key:  # the expert's steering law at the rolled-out pose (step 0:
+                # its own command; a pose and speed that have not changed keep their steering)
+                key = (rx, ry, yaw, v)
+                steer = self._pursuit(path, rx, ry, yaw, v)
+            v_des, _, stop_d = self.expert._binding(cons, travelled, k * dt)
             accel = self.expert.accel_for(v_des, stop_d, v)
             v_next = max(0.0, v + accel * dt)
             step = 0.5 * (v + v_next) * dt
@@ -112,18 +115,74 @@ class ExpertPlanner(Planner):
                 out.append((rx + veh.lr_m * math.cos(yaw), ry + veh.lr_m * math.sin(yaw)))
         return map_to_ego(np.asarray(out, dtype=np.float64), Pose2D(ego.x, ego.y, ego.yaw))
 
-    def _pursuit(self, path: np.ndarray, s_path: np.ndarray, rx: float, ry: float, yaw: float, v: float) -> float:
+    def _pursuit(self, path: "_PathCursor", rx: float, ry: float, yaw: float, v: float) -> float:
         """The expert's pure pursuit (``ExpertAgent._steer``) from the rear axle at (rx, ry, yaw) [rad]."""
         cfg, veh = self.expert.cfg, self.vehicle
         ld = max(cfg.lookahead_min_m, cfg.lookahead_gain_s * v)
-        s_rear, _, _ = geometry.project(path, s_path, np.array([rx, ry]))
-        s_t = min(float(s_rear) + ld, float(s_path[-1]))
-        target = np.array([np.interp(s_t, s_path, path[:, 0]), np.interp(s_t, s_path, path[:, 1])])
-        if s_t >= s_path[-1] - 1e-9 and s_rear + ld > s_path[-1]:  # past the path's end: straight on along it
-            d_end = path[-1] - path[-2]
-            norm = max(float(np.hypot(*d_end)), 1e-9)
-            target = path[-1] + d_end / norm * (s_rear + ld - s_path[-1])
-        dx, dy = target[0] - rx, target[1] - ry
+        s_rear = path.project(rx, ry)
+        s_end = path.s[-1]
+        s_t = min(s_rear + ld, s_end)
+        if s_t >= s_end - 1e-9 and s_rear + ld > s_end:  # past the path's end: straight on along it
+            (ax, ay), (bx, by) = path.pts[-2], path.pts[-1]
+            norm = max(math.hypot(bx - ax, by - ay), 1e-9)
+            over = s_rear + ld - s_end
+            tx, ty = bx + (bx - ax) / norm * over, by + (by - ay) / norm * over
+        else:
+            tx, ty = path.at(s_t)
+        dx, dy = tx - rx, ty - ry
         alpha = math.atan2(dy, dx) - yaw
         dist = max(math.hypot(dx, dy), 1.0)
         return math.atan2(2.0 * veh.wheelbase_m * math.sin(alpha), dist)
+
+
+class _PathCursor:
+    """A polyline the rollout runs along, in plain floats: the rear axle's projection searched near the
+    last one (the rolled-out pose moves on continuously; ``geometry.project`` over the whole path cost most of
+    the rollout), and interpolation by arc length as ``np.interp`` does it."""
+
+    WINDOW_M = 4.0
+    """search segments starting up to this far ahead of the last projection's segment, and one behind [m]"""
+
+    def __init__(self, path: np.ndarray):
+        self.pts = [(float(x), float(y)) for x, y in path]
+        self.s = [float(v) for v in geometry.polyline_length(path)]
+        self.seg: int | None = None
+
+    def project(self, px: float, py: float) -> float:
+        """Arc length of (px, py) on the path, as ``geometry.project`` (whole path the first time, then the
+        window around the last segment)."""
+        pts, s, n_seg = self.pts, self.s, len(self.pts) - 1
+        if self.seg is None:
+            s_p, _, self.seg = geometry.project(np.asarray(self.pts), np.asarray(self.s), np.array([px, py]))
+            return float(s_p)
+        lo = max(0, self.seg - 1)
+        reach = s[self.seg] + self.WINDOW_M
+        best, best_k, best_t = math.inf, lo, 0.0
+        k = lo
+        while k < n_seg and (k <= self.seg + 1 or s[k] <= reach):
+            (ax, ay), (bx, by) = pts[k], pts[k + 1]
+            abx, aby = bx - ax, by - ay
+            l2 = max(abx * abx + aby * aby, 1e-12)
+            t = min(1.0, max(0.0, ((px - ax) * abx + (py - ay) * aby) / l2))
+            qx, qy = ax + abx * t, ay + aby * t
+            d2 = (px - qx) ** 2 + (py - qy) ** 2
+            if d2 < best:
+                best, best_k, best_t = d2, k, t
+            k += 1
+        self.seg = best_k
+        return s[best_k] + best_t * (s[best_k + 1] - s[best_k])
+
+    def at(self, s_t: float) -> tuple[float, float]:
+        """The point at arc length s_t (clamped to the path's ends), as ``np.interp`` gives it."""
+        pts, s = self.pts, self.s
+        if s_t <= s[0]:
+            return pts[0]
+        if s_t >= s[-1]:
+            return pts[-1]
+        j = bisect.bisect_right(s, s_t) - 1
+        (ax, ay), (bx, by) = pts[j], pts[j + 1]
+        ds = s[j + 1] - s[j]
+        if ds <= 0.0:
+            return bx, by
+        f = (s_t - s[j]) / ds
+        return ax + (bx - ax) * f, ay + (by - ay) * f

@@ -55,6 +55,12 @@ def cmd_routes(args) -> int:
 def cmd_settings(args) -> int:
     from .running.settings import check_settings_file, settings_text
 
+    if args.part == "switches":  # the mpc_pf preset's additions to the paper (control/switches.py)
+        from .control import switches
+        from .control.settings import load_preset
+
+        print(switches.markdown_table(load_preset("mpc_pf")), end="")
+        return 0
     print(check_settings_file(args.check) if args.check else settings_text(args.part, args.markdown))
     return 0
 
@@ -353,8 +359,10 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
 
     sp = sub.add_parser("settings", help="print each part's settings (defaults, bounds, units) as TOML, "
                                          "or check a settings file")
-    sp.add_argument("part", nargs="?", default=None, choices=["all", "world", "scoring", "pid", "interfuser", "mpc"],
-                    help="one part (default: all)")
+    sp.add_argument("part", nargs="?", default=None,
+                    choices=["all", "world", "scoring", "pid", "interfuser", "mpc", "switches"],
+                    help="one part (default: all); 'switches': what the mpc_pf preset adds to the paper, one switch "
+                         "each (a preset named mpc_pf-no-SWITCH turns one off; mpc_pf_paper has all of ours off)")
     sp.add_argument("--markdown", action="store_true", help="a table per part instead of TOML")
     sp.add_argument("--check", default=None, metavar="FILE.toml",
                     help="check a settings file for runner.py evaluate --settings ([world], [scoring]), or a "

@@ -367,17 +367,17 @@ def test_report_compares_runs(batch_dir, tmp_path, cli):
     out, _ = batch_dir
     scen = _short_routes(tmp_path / "scen", 1)
     other = tmp_path / "cruise"
-    proc = cli("evaluate", "--agent", "expert,oracle-pid", "--scenarios", scen, "--out", other, "--workers", "2",
+    proc = cli("evaluate", "--agent", "expert,rules-oracle-pid", "--scenarios", scen, "--out", other, "--workers", "2",
                "--no-traces", timeout=300)
     assert proc.returncode == 0, proc.stdout + proc.stderr
     assert len(list((other / "records").glob("*.json"))) == 2
     rep = tmp_path / "rep"
     proc = cli("report", out, other, "--out", rep)
     assert proc.returncode == 0, proc.stderr
-    assert "| expert / expert | 1 |" in proc.stdout and "| cruise / oracle-pid | 1 |" in proc.stdout
-    assert "| cruise / oracle-pid | 1 |" in (rep / "report.md").read_text()
+    assert "| expert / expert | 1 |" in proc.stdout and "| cruise / rules-oracle-pid | 1 |" in proc.stdout
+    assert "| cruise / rules-oracle-pid | 1 |" in (rep / "report.md").read_text()
     data = json.loads((rep / "report.json").read_text())
-    assert set(data) == {"expert", "cruise"} and set(data["cruise"]["agents"]) == {"expert", "oracle-pid"}
+    assert set(data) == {"expert", "cruise"} and set(data["cruise"]["agents"]) == {"expert", "rules-oracle-pid"}
     assert (rep / "ds.svg").read_text().startswith("<svg") and (rep / "ds_per_town.svg").is_file()
     assert cli("report", tmp_path / "nope").returncode == 2
     # --keep-summaries: the same comparison, and the folders' summary files are not written

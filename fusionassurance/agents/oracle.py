@@ -1,6 +1,9 @@
-"""The oracle adapter (ground truth -> PlannerOutput, no network), optionally
-degraded, and the agents that pair it with each controller preset:
-``oracle-pid``, ``oracle-interfuser``, ``oracle-mpc``, ``oracle-mpc-pf``.
+"""The oracle agents: a planner on ground truth (no network) + each controller
+preset. Their planner is the expert's own plan (``agents.expert_plan``: the
+``oracle-*`` rows, a perfect network) or the rule-based oracle adapter of this
+module, optionally degraded (the ``rules-oracle-*`` rows and the corner cases).
+
+The rule-based adapter:
 
 Waypoints follow ``obs.route_ahead`` at a speed profile that respects red
 lights, stop signs (one full stop each) and actors on the route (a simple
@@ -351,17 +354,18 @@ DEFAULT_PRESET = "mpc_pf"
 """the controller behind the oracle when none is named (the paper's)"""
 
 
-PLANNERS = ("rules", "expert")
-"""the oracle's planners: the rule-based adapter of this module (``OracleAdapter``: the ``oracle-*`` rows and
-the corner cases' degradations) or the expert's own plan (``agents.expert_plan``, a perfect network: the
-``expert-plan-*`` rows; issue 28 makes them the ``oracle-*`` rows once they are driven)"""
+PLANNERS = ("expert", "rules")
+"""the oracle's planners: the expert's own plan (``agents.expert_plan``, a perfect network: the ``oracle-*``
+rows) or the rule-based adapter of this module (``OracleAdapter``: the ``rules-oracle-*`` rows and the corner
+cases' degradations)"""
 
 
 class OracleAgent(PlannerAgent):
     """Oracle perception (ground truth -> PlannerOutput) + a controller preset.
     The registry's ``oracle-*`` rows are this class with their preset and the
-    rule-based ``OracleAdapter`` (``planner="rules"``), its ``expert-plan-*``
-    rows the expert's plan (``planner="expert"``: ``expert_plan.ExpertPlanner``).
+    expert's plan (``planner="expert"``: ``expert_plan.ExpertPlanner``), its
+    ``rules-oracle-*`` rows the rule-based ``OracleAdapter``
+    (``planner="rules"``).
 
     kwargs: ``preset`` (name in control/presets, a TOML path or a plug-in
     spec), ``planner`` (``PLANNERS``), ``degrade`` (dict of ``DegradeConfig``
@@ -372,7 +376,7 @@ class OracleAgent(PlannerAgent):
     default_controller = DEFAULT_PRESET
 
     def __init__(self, preset: str | Path | None = None, degrade: dict | None = None, oracle: dict | None = None,
-                 vehicle: VehicleParams | None = None, planner: str = "rules"):
+                 vehicle: VehicleParams | None = None, planner: str = "expert"):
         self.vehicle = vehicle or VehicleParams()
         if planner not in PLANNERS:
             raise ConfigError("planner", None, f"must be one of {list(PLANNERS)}, got {planner!r}")
@@ -380,7 +384,7 @@ class OracleAgent(PlannerAgent):
         if planner == "expert":
             if degrade or oracle:
                 raise ConfigError("degrade" if degrade else "oracle", None,
-                                  "settings of the rule-based oracle planner (planner='rules', the oracle-* agents), "
+                                  "settings of the rule-based oracle planner (planner='rules', the rules-oracle-* agents), "
                                   "not of the expert's plan")
             self.adapter = ExpertPlanner(vehicle=self.vehicle)
         else:

@@ -33,21 +33,23 @@ _AGENTS: dict[str, tuple[str, str, dict, str]] = {
     "expert": (EXPERT, "ExpertAgent", {},
                "privileged rule-based driver on ground truth (data collection, reference row)"),
     "oracle-pid": (ORACLE, "OracleAgent", {"preset": "pid"},
-                   "oracle perception (ground truth -> PlannerOutput) + TransFuser-style PID"),
+                   "the expert's own plan as a perfect network's output (agents/expert_plan.py) + TransFuser-style PID"),
     "oracle-interfuser": (ORACLE, "OracleAgent", {"preset": "interfuser"},
-                          "oracle perception + InterFuser's rule-based safety controller"),
+                          "the expert's plan + InterFuser's rule-based safety controller"),
     "oracle-mpc": (ORACLE, "OracleAgent", {"preset": "mpc"},
-                   "oracle perception + MPC without potential fields"),
+                   "the expert's plan + MPC without potential fields"),
     "oracle-mpc-pf": (ORACLE, "OracleAgent", {"preset": "mpc_pf"},
-                      "oracle perception + MPC with potential fields and ACC (the paper's controller)"),
-    "expert-plan-pid": (ORACLE, "OracleAgent", {"preset": "pid", "planner": "expert"},
-                        "the expert's own plan as a perfect network's output (agents/expert_plan.py) + PID"),
-    "expert-plan-interfuser": (ORACLE, "OracleAgent", {"preset": "interfuser", "planner": "expert"},
-                               "the expert's plan + InterFuser's rule-based safety controller"),
-    "expert-plan-mpc": (ORACLE, "OracleAgent", {"preset": "mpc", "planner": "expert"},
-                        "the expert's plan + MPC without potential fields"),
-    "expert-plan-mpc-pf": (ORACLE, "OracleAgent", {"preset": "mpc_pf", "planner": "expert"},
-                           "the expert's plan + MPC with potential fields and ACC (the paper's controller)"),
+                      "the expert's plan + MPC with potential fields and ACC (the paper's controller, with our additions)"),
+    "oracle-mpc-pf-paper": (ORACLE, "OracleAgent", {"preset": "mpc_pf_paper"},
+                            "the expert's plan + the paper's MPC+PF, eq. (1)-(8) and nothing else (control/switches.py)"),
+    "rules-oracle-pid": (ORACLE, "OracleAgent", {"preset": "pid", "planner": "rules"},
+                         "the rule-based oracle planner (ground truth -> PlannerOutput, agents/oracle.py) + PID"),
+    "rules-oracle-interfuser": (ORACLE, "OracleAgent", {"preset": "interfuser", "planner": "rules"},
+                                "the rule-based oracle planner + InterFuser's rule-based safety controller"),
+    "rules-oracle-mpc": (ORACLE, "OracleAgent", {"preset": "mpc", "planner": "rules"},
+                         "the rule-based oracle planner + MPC without potential fields"),
+    "rules-oracle-mpc-pf": (ORACLE, "OracleAgent", {"preset": "mpc_pf", "planner": "rules"},
+                            "the rule-based oracle planner + MPC with potential fields and ACC"),
     "fusionassurance": (NETWORK, "NetworkAgent", {"controller": "mpc_pf"},
                         "planner network (cameras + PointPillars lidar) + MPC with potential fields (the paper)"),
     "interfuser": (NETWORK, "NetworkAgent", {"controller": "interfuser"},
@@ -67,7 +69,8 @@ _AGENTS: dict[str, tuple[str, str, dict, str]] = {
 #: the bases a user's controller can go behind besides the registered oracle / network agents:
 #: name -> (module, class, keyword arguments, one-line description)
 CONTROLLER_BASES: dict[str, tuple[str, str, dict, str]] = {
-    "oracle": (ORACLE, "OracleAgent", {}, "oracle perception (ground truth -> PlannerOutput)"),
+    "oracle": (ORACLE, "OracleAgent", {}, "the expert-plan oracle (a perfect network's output)"),
+    "rules-oracle": (ORACLE, "OracleAgent", {"planner": "rules"}, "the rule-based oracle planner (ground truth -> PlannerOutput)"),
     "network": (NETWORK, "NetworkAgent", {}, "the planner network (cameras + PointPillars lidar; --checkpoint applies)"),
 }
 
@@ -150,13 +153,19 @@ class AgentChoice:
 def resolve(text: str, checkpoint: str | None = None, controller: str | None = None) -> AgentChoice:
     """What ``--agent TEXT [--controller C] [--checkpoint F]`` drives (no file is loaded here;
     ``check_choice`` loads them): a plug-in spec, a registered name, or with ``controller`` a base
-    (``oracle``, ``network``, or a registered oracle / network agent) whose controller it replaces."""
+    (``oracle``, ``network``, or a registered oracle / network agent) whose controller it replaces.
+    ``TEXT = BASE+C`` (the name such a record carries, e.g. ``oracle-mpc-pf+mpc_pf-no-pass_multistart``)
+    is ``BASE`` with ``--controller C``."""
     text = str(text).strip()
     if plugins.is_spec(text):
         if controller:
             raise ConfigError("--controller", None, f"'{text}' is a plug-in agent: it brings its own controller "
                                                     "(--controller goes with oracle, network or an oracle / network agent)")
         return AgentChoice(plugins.label_of(text), {"plugin": text}, plugin=text)
+    if not controller and "+" in text:  # 'BASE+CONTROLLER' as a record names it: the same as --controller
+        base, _, named = text.partition("+")
+        if (base in _AGENTS or base in CONTROLLER_BASES) and named:
+            return resolve(base, checkpoint, named)
     if not controller:
         check_name(text)
         return AgentChoice(text, agent_kwargs_for(text, checkpoint))

@@ -64,7 +64,8 @@ def obstacle_row(ob_map: Obstacle, p_on_road: float, cfg: PotentialFieldConfig, 
     row = np.zeros(OBSTACLE_PARAMS)
     a, b = ellipse_axes(ob_map.length, ob_map.width, cfg)
     row[ObstacleParam.X], row[ObstacleParam.Y] = ob_map.x, ob_map.y
-    row[ObstacleParam.YAW], row[ObstacleParam.SPEED] = ob_map.yaw, ob_map.speed
+    row[ObstacleParam.YAW] = ob_map.yaw
+    row[ObstacleParam.SPEED] = ob_map.speed if cfg.predict_motion else 0.0  # eq. (2): where it is now
     row[ObstacleParam.A], row[ObstacleParam.B] = a, b
     row[ObstacleParam.GAIN] = obstacle_gain(ob_map.cls, p_on_road, cfg, modulate)
     return row

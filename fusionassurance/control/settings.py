@@ -18,6 +18,7 @@ from pathlib import Path
 
 from ..core.errors import ConfigError
 from ..core.schema import build_dataclass, setting as _f
+from . import switches
 
 PRESETS_DIR = Path(__file__).resolve().parent / "presets"
 
@@ -252,6 +253,9 @@ class PotentialFieldConfig:
     """added to the ellipse distance so F_O stays finite at the centre"""
     range_m: float = _f(30.0, lo=0.0, lo_open=True)
     """obstacles farther than this from the ego are left out [m]"""
+    predict_motion: bool = _f(True)
+    """each obstacle's ellipse moves on at its speed along its heading over
+    the horizon (eq. (2) places it where it is now, for every step)"""
     relevance_gating: bool = _f(True)
     """leave out of F_O the obstacles that are no threat: those whose
     prediction never comes within ``relevance_clearance_m`` of the reference
@@ -379,7 +383,12 @@ def preset_path(preset: str | Path) -> Path:
 
 
 def load_preset(preset: str | Path) -> ControllerConfig:
-    """Load and validate a preset by name or path."""
+    """Load and validate a preset by name or path; a name ``BASE-no-SWITCH[-no-SWITCH...]`` is preset BASE
+    with those switches off (``control.switches``)."""
+    derived = switches.split_derived(str(preset)) if not str(preset).endswith(".toml") else None
+    if derived is not None and not preset_path(preset).is_file():
+        base, names = derived
+        return switches.turn_off(load_preset(base), names, str(preset))
     path = preset_path(preset)
     if not path.is_file():
         known = sorted(q.stem for q in PRESETS_DIR.glob("*.toml"))

@@ -134,6 +134,18 @@ RETIRED_CLASSES = {
 }
 
 
+#: settings added after records were made, with the value those records' agents behaved by: a record's
+#: configuration without the key, and one with the key at this value, are the same agent
+LATER_DEFAULTS: dict[str, object] = {"predict_motion": True}
+
+
+def _drop_later_defaults(d):
+    if isinstance(d, dict):
+        return {k: _drop_later_defaults(v) for k, v in d.items()
+                if not (k in LATER_DEFAULTS and v == LATER_DEFAULTS[k])}
+    return d
+
+
 def resume_key(cfg: dict) -> str:
     """What a resumed batch compares to keep a record: the hash of the agent
     configuration without where its checkpoint file lies (its path, absolute,
@@ -141,6 +153,7 @@ def resume_key(cfg: dict) -> str:
     fresh clone in any folder, or a candidate checkpoint copied to the shipped
     path, keeps the records of the same weights and settings."""
     cfg = json_safe(json.loads(json.dumps(cfg, default=str)))  # as a record stores it (inf -> 'inf')
+    cfg = _drop_later_defaults(cfg)
     if cfg.get("class") in RETIRED_CLASSES:
         cfg["class"] = RETIRED_CLASSES[cfg["class"]]
     for part in ("config", "kwargs"):

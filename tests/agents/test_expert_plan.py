@@ -62,11 +62,12 @@ def test_the_waypoints_are_the_path_the_expert_then_drives(short_setup):
     assert any(p.p_junction == 1.0 for p in plans)  # the route turns through a junction
 
 
-def test_the_expert_plan_rows_drive_and_the_oracle_rows_keep_the_rule_based_planner(short_setup):
-    assert isinstance(make_agent("oracle-mpc-pf").planner, OracleAdapter)
-    agent = make_agent("expert-plan-pid")
+def test_the_oracle_rows_are_the_expert_plan_and_the_rules_rows_keep_the_rule_based_planner(short_setup):
+    assert isinstance(make_agent("rules-oracle-mpc-pf").planner, OracleAdapter)
+    assert isinstance(make_agent("oracle").planner, ExpertPlanner)
+    agent = make_agent("oracle-pid")
     assert isinstance(agent.planner, ExpertPlanner)
-    rec = run_episode(short_setup, "expert-plan-pid", seed=3, density=0.0)
+    rec = run_episode(short_setup, "oracle-pid", seed=3, density=0.0)
     assert rec["status"] == "completed" and rec["driving_score"] == 100.0, rec["reason"]
     with pytest.raises(ConfigError, match="planner"):
         OracleAgent(preset="pid", planner="nope")

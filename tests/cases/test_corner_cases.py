@@ -96,19 +96,19 @@ def test_case_files_load_and_bad_fields_are_named(tmp_path):
     bad.write_text(text.replace('kind = "car"', 'kind = "tank"'))
     with pytest.raises(ConfigError, match=r"actors\[0\]\.kind"):
         load_case(str(bad))
-    bad.write_text(text.replace("[[controllers]]\nlabel = \"MPC\"\nagent = \"oracle-mpc\"",
+    bad.write_text(text.replace("[[controllers]]\nlabel = \"MPC\"\nagent = \"rules-oracle-mpc\"",
                                 "[[controllers]]\nlabel = \"MPC\"\nagent = \"no-such-agent\""))
     with pytest.raises(ConfigError, match=r"controllers\[0\]\.agent"):
         load_case(str(bad))
 
 
 def test_preset_override_is_merged_and_validated(tmp_path):
-    path = overridden_preset("oracle-mpc-pf", {"weights": {"w_pos": 6.667}}, tmp_path / "p.toml")
+    path = overridden_preset("rules-oracle-mpc-pf", {"weights": {"w_pos": 6.667}}, tmp_path / "p.toml")
     from fusionassurance.control.settings import load_preset
 
     cfg = load_preset(path)
     assert cfg.weights.w_pos == pytest.approx(6.667) and cfg.potential_field.enabled
     assert cfg.weights.w_yaw == load_preset("mpc_pf").weights.w_yaw
     with pytest.raises(ConfigError):
-        overridden_preset("oracle-mpc-pf", {"weights": {"w_pos": -1.0}}, tmp_path / "q.toml")
+        overridden_preset("rules-oracle-mpc-pf", {"weights": {"w_pos": -1.0}}, tmp_path / "q.toml")
     assert "[weights]" in dump_toml({"a": 1, "weights": {"w": 2.0}})

@@ -91,13 +91,13 @@ def test_anomalous_trajectory_case1():
 
 def test_bad_degrade_field_names_it():
     with pytest.raises(ConfigError) as err:
-        OracleAgent(preset="mpc_pf", degrade={"drop_rat": 0.1})
+        OracleAgent(preset="mpc_pf", planner="rules", degrade={"drop_rat": 0.1})
     assert err.value.field == "drop_rat" and err.value.source == "degrade"
     with pytest.raises(ConfigError):
-        make_agent("oracle-pid", degrade={"drop_rate": 2.0})
+        make_agent("rules-oracle-pid", degrade={"drop_rate": 2.0})
 
 
-@pytest.mark.parametrize("name", ["oracle-pid", "oracle-interfuser", "oracle-mpc", "oracle-mpc-pf"])
+@pytest.mark.parametrize("name", ["rules-oracle-pid", "rules-oracle-interfuser", "rules-oracle-mpc", "rules-oracle-mpc-pf"])
 def test_agents_act_and_brake_for_red(name):
     agent = make_agent(name)
     agent.reset(None, seed=0)

@@ -180,7 +180,7 @@ def test_stop_sign_is_visible_while_approaching_and_cleared_after_a_stop():
     assert "j1" not in OracleAdapter().stops_served
 
 
-@pytest.mark.parametrize("name", ["oracle-interfuser", "oracle-pid", "oracle-mpc-pf"])
+@pytest.mark.parametrize("name", ["rules-oracle-interfuser", "rules-oracle-pid", "rules-oracle-mpc-pf"])
 def test_oracle_agents_stop_at_a_stop_sign_then_go_on(name):
     """Point-mass loop: the ego approaches a stop line 40 m ahead; each agent
     must stand still before it and cross it within 40 s (before the fix,

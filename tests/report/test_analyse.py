@@ -21,11 +21,11 @@ from fusionassurance.world.route import parse_route
 
 @pytest.fixture(scope="module")
 def driven(tmp_path_factory):
-    """One real short route driven by oracle-pid with its trace: a batch folder."""
+    """One real short route driven by rules-oracle-pid with its trace: a batch folder."""
     out = tmp_path_factory.mktemp("batch")
     spec = parse_route({"id": "short", "town": "town01", "via_edges": ["sw_s", "s_c"], "depart_pos_m": 120.0,
                         "density": 0.3, "seed": 4}, "<short>")
-    task, = batch.plan_tasks([spec], "oracle-pid", 1, None, out)
+    task, = batch.plan_tasks([spec], "rules-oracle-pid", 1, None, out)
     rec = batch.execute(task)
     Path(task.record_path).parent.mkdir(parents=True, exist_ok=True)
     Path(task.record_path).write_text(json.dumps(rec))
@@ -51,19 +51,19 @@ def _record(**kw) -> dict:
 def test_real_trace_has_every_column_the_analyses_read(driven):
     folder, rec = driven
     sp = analyse.speed(folder)
-    assert sp["rows"] == [{"agent": "oracle-pid", "cpu": str(rec["numerics"]["cpu"]), "runs": 1,
+    assert sp["rows"] == [{"agent": "rules-oracle-pid", "cpu": str(rec["numerics"]["cpu"]), "runs": 1,
                            "wall_s": round(rec["wall_time_s"], 1), "sim_s": round(rec["sim_time_s"], 1),
                            "wall_s_per_sim_s": round(rec["wall_time_s"] / rec["sim_time_s"], 3)}]
     st = analyse.standstill(folder)
     row, = st["rows"]  # counted: the oracle's trace carries the planner's fields
-    assert row["agent"] == "oracle-pid" and row["traces"] == 1 and st["records_without_trace"] == 0
+    assert row["agent"] == "rules-oracle-pid" and row["traces"] == 1 and st["records_without_trace"] == 0
     assert abs(row["sim_s"] - rec["sim_time_s"]) < 0.2
     assert 100 >= row["standing_pct"] >= row["standing_planned_stop_pct"] >= row["no_sign_pct"] >= \
         row["for_nothing_pct"] >= 0
     lat, = analyse.lateral([folder])["rows"]
     assert lat["traces"] == 1 and 0 <= lat["median_abs_lateral_m"] < 1.0  # the oracle keeps to its lane
     fl = analyse.failures(folder)
-    assert fl["routes"] == [] and fl["agents"]["oracle-pid"]["status"] == {"completed": 1}
+    assert fl["routes"] == [] and fl["agents"]["rules-oracle-pid"]["status"] == {"completed": 1}
     assert "Every route completed." in analyse.format_failures(fl)
     assert [r["route_id"] for r in analyse.failures(folder, include_completed=True)["routes"]] == ["short"]
 
@@ -148,9 +148,9 @@ def test_cli_analyse(cli, driven, tmp_path):
     folder, _ = driven
     p = cli("analyse", "failures", folder)
     assert p.returncode == 0, p.stderr
-    assert "**oracle-pid**: 1 run(s), 1 completed" in p.stdout
+    assert "**rules-oracle-pid**: 1 run(s), 1 completed" in p.stdout
     p = cli("analyse", "speed", folder, "--json")
-    assert p.returncode == 0 and json.loads(p.stdout)["rows"][0]["agent"] == "oracle-pid"
+    assert p.returncode == 0 and json.loads(p.stdout)["rows"][0]["agent"] == "rules-oracle-pid"
     p = cli("analyse", "standstill", tmp_path)  # not a batch folder: one line naming it
     assert p.returncode == 2 and str(tmp_path) in p.stderr and "records" in p.stderr
     p = cli("analyse", "speed", folder, folder)

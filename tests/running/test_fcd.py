@@ -168,7 +168,7 @@ _EPISODE = textwrap.dedent("""
 #: (route, agent, max_sim_s): each once crashed SUMO in its FCD output (issue 26): a scripted event vehicle placed
 #: off every lane before it was ever on one (town04_01: the crossing car at ~44.5 s; town01_01: the pedestrian
 #: dash's parked van at ~194.9 s), and town02_01 (a cut-in) as the control
-FCD_ROUTES = [("town04_01", "oracle-pid", 50.0), ("town02_01", "expert", 30.0), ("town01_01", "expert", 197.0)]
+FCD_ROUTES = [("town04_01", "rules-oracle-pid", 50.0), ("town02_01", "expert", 30.0), ("town01_01", "expert", 197.0)]
 
 
 @pytest.mark.parametrize("route,agent,max_s", FCD_ROUTES, ids=[f"{r}-{a}" for r, a, _ in FCD_ROUTES])

@@ -33,7 +33,7 @@ def batch_dir(tmp_path_factory):
     root = tmp_path_factory.mktemp("repro")
     (root / "scen").mkdir()
     (root / "scen" / "short.toml").write_text(ROUTE)
-    tasks = batch.plan_tasks(load_routes(root / "scen"), "expert,oracle-pid", 1, None, root / "made", traces=False)
+    tasks = batch.plan_tasks(load_routes(root / "scen"), "expert,rules-oracle-pid", 1, None, root / "made", traces=False)
     batch.run_local(tasks, workers=2, progress=lambda _: None)
     assert batch.expected_complete(tasks)
     return root
@@ -42,7 +42,7 @@ def batch_dir(tmp_path_factory):
 def test_todays_records_reproduce_and_a_changed_one_is_named_stale(batch_dir, tmp_path):
     res = reproduce(batch_dir / "made", tmp_path / "a", scenarios=batch_dir / "scen", workers=2)
     assert (res["checked"], res["reproduced"], res["stale"], res["not_comparable"]) == (2, 2, [], [])
-    assert {r["agent"] for r in res["records"]} == {"expert", "oracle-pid"}
+    assert {r["agent"] for r in res["records"]} == {"expert", "rules-oracle-pid"}
     assert all(r["same_scores"] and r["comparable"] for r in res["records"])
     assert json.loads((tmp_path / "a" / "reproduce.json").read_text())["reproduced"] == 2
     # a record whose drive today's code does not give (here: another trace hash) is stale;
@@ -60,8 +60,8 @@ def test_todays_records_reproduce_and_a_changed_one_is_named_stale(batch_dir, tm
     res = reproduce(changed, tmp_path / "b", scenarios=batch_dir / "scen", workers=2)
     assert res["reproduced"] == 0
     assert res["stale"] == ["short__expert__s4.json"]
-    assert res["not_comparable"] == ["short__oracle-pid__s4.json"]
-    (pid,) = [r for r in res["records"] if r["agent"] == "oracle-pid"]
+    assert res["not_comparable"] == ["short__rules-oracle-pid__s4.json"]
+    (pid,) = [r for r in res["records"] if r["agent"] == "rules-oracle-pid"]
     assert pid["same"] == {"agent_config": True, "world": True, "numerics": False}
 
 

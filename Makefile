@@ -1,7 +1,7 @@
 # Two commands for a fresh machine (only Python 3.11, pip and gcc needed):
 #   make evaluate   set up .venv and run the main job: the fusionassurance agent drives the 42 benchmark routes
 #                   into results/runs/evaluate (not in git; resumes if stopped), then compares with the committed row
-#   make results    print the committed tables (results/network, results/expert, results/oracle) without driving
+#   make results    print the committed tables (results/network, results/expert, results/oracle, results/rules-oracle) without driving
 #   make expert     the privileged expert on the same routes (the reference row)
 #   make test       set up .venv and run the test suite
 #   make paper      the paper's tables: every row, 3 seeds, resumable (results/paper; many hours on 2 cores)
@@ -28,7 +28,7 @@ evaluate: $(STAMP)
 	@$(PY) runner.py report $(EVAL_OUT) results/network --keep-summaries --out $(EVAL_OUT)/compare | sed -n '3,9p'
 
 results:
-	@for d in results/network results/expert results/oracle; do sed -n '1,12p' $$d/summary.md; echo; done
+	@for d in results/network results/expert results/oracle results/rules-oracle; do if [ -f $$d/summary.md ]; then sed -n "1,12p" $$d/summary.md; else echo "$$d: no summary.md yet"; fi; echo; done
 
 expert: $(STAMP)
 	$(PY) runner.py evaluate --agent expert --routes all --out results/expert --resume --reuse results/paper

@@ -41,6 +41,21 @@ from .settings import ContactSettings
 EPS = 1e-6
 
 
+def near_mask(boxes: list[np.ndarray], obstacles: list[Actor]) -> np.ndarray:
+    """Which obstacles can overlap any of the ego's ``boxes`` ((4, 2) corners each; a move's start and end):
+    those whose bounding circle reaches the circle around all the boxes. An obstacle left out overlaps none of
+    them (its overlap depth is 0), so testing only the others gives the same contacts, for a fraction of the
+    cost (most road users are far from the ego)."""
+    if not obstacles:
+        return np.zeros(0, dtype=bool)
+    pts = np.concatenate(boxes)
+    centre = pts.mean(axis=0)
+    reach = float(np.sqrt(((pts - centre) ** 2).sum(axis=1).max()))
+    dims = np.array([(a.x, a.y, a.length, a.width) for a in obstacles], dtype=np.float64)
+    d = np.hypot(dims[:, 0] - centre[0], dims[:, 1] - centre[1])
+    return d <= reach + 0.5 * np.hypot(dims[:, 2], dims[:, 3]) + 1e-3
+
+
 @dataclass
 class Hold:
     """A road user stopped by a contact."""
@@ -81,6 +96,7 @@ class ContactPhysics:
         """How much of the move box_prev -> box_new the ego may make, as a
         fraction in [0, 1] (1: all of it; 0: it stays), and the obstacles it
         touches by the end of that fraction for the first time (new contacts)."""
+        obstacles = [a for a, m in zip(obstacles, near_mask([box_prev, box_new], obstacles)) if m]
         if not obstacles:
             return 1.0, []
         corners = geometry.boxes_corners([a.x for a in obstacles], [a.y for a in obstacles],
@@ -117,13 +133,13 @@ class ContactPhysics:
         parties), keep holding the parties still pressed into the ego, and
         let the others go. Returns the ids of the new contacts."""
         everything = actors + statics
-        if everything:
-            corners = geometry.boxes_corners([a.x for a in everything], [a.y for a in everything],
-                                             [a.yaw for a in everything], [a.length for a in everything],
-                                             [a.width for a in everything])
-            depth = geometry.overlap_depths(ego_box, corners)
-        else:
-            corners, depth = np.zeros((0, 4, 2)), np.zeros(0)
+        depth = np.zeros(len(everything))
+        near = np.flatnonzero(near_mask([ego_box], everything))
+        if len(near):
+            sub = [everything[i] for i in near]
+            depth[near] = geometry.overlap_depths(ego_box, geometry.boxes_corners(
+                [a.x for a in sub], [a.y for a in sub], [a.yaw for a in sub], [a.length for a in sub],
+                [a.width for a in sub]))
         touching = {everything[i].id: i for i in np.flatnonzero(depth > EPS)}
         new = [aid for aid in touching if aid not in self._touching]
         for aid in new:

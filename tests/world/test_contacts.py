@@ -174,3 +174,31 @@ def test_the_shortest_way_out_of_an_overlap():
     depth, n = geometry.separation(_box(0.0, 1.9), _box(0.0))  # 0.1 m into the one beside: out sideways
     assert depth == pytest.approx(0.1) and np.allclose(n, [0.0, 1.0])
     assert geometry.separation(_box(0.0), _box(10.0))[0] == 0.0
+
+
+def test_the_near_prefilter_never_leaves_out_an_overlapping_box():
+    """``contact.near_mask`` skips the overlap test for road users far from the ego: every box it leaves out
+    overlaps none of the ego's boxes (random boxes around a move), so the contacts are the same."""
+    import numpy as np
+
+    from fusionassurance.world import geometry
+    from fusionassurance.world.contact import near_mask
+    from fusionassurance.world.observation import Actor
+
+    rng = np.random.default_rng(7)
+    kept_overlapping = left_out = 0
+    for _ in range(200):
+        b0 = geometry.box_corners(0.0, 0.0, rng.uniform(-3, 3), 4.9, 2.1)
+        b1 = geometry.box_corners(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-3, 3), 4.9, 2.1)
+        actors = [Actor(f"a{i}", "vehicle", float(x), float(y), float(yaw), float(ln), float(w), 1.5, 0.0, "car", "")
+                  for i, (x, y, yaw, ln, w) in enumerate(zip(rng.uniform(-9, 9, 30), rng.uniform(-9, 9, 30),
+                                                             rng.uniform(-3, 3, 30), rng.uniform(0.4, 12, 30),
+                                                             rng.uniform(0.4, 3, 30)))]
+        mask = near_mask([b0, b1], actors)
+        corners = geometry.boxes_corners([a.x for a in actors], [a.y for a in actors], [a.yaw for a in actors],
+                                         [a.length for a in actors], [a.width for a in actors])
+        depth = np.maximum(geometry.overlap_depths(b0, corners), geometry.overlap_depths(b1, corners))
+        assert not (depth[~mask] > 0.0).any()
+        kept_overlapping += int((depth[mask] > 0).sum())
+        left_out += int((~mask).sum())
+    assert kept_overlapping > 100 and left_out > 1000  # both sides of the filter were exercised

@@ -330,7 +330,7 @@ def cmd_analyse(args) -> int:
     from .report.analyse import run
 
     data, md = run(args.analysis, args.dirs, agent=args.agent, seed=args.seed, old=args.old,
-                   include_completed=args.all)
+                   include_completed=args.all, base=args.base)
     print(json.dumps(data, indent=1) if args.json else md)
     return 0
 
@@ -531,18 +531,22 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
                     help="compare from the records without writing each folder's summary files again")
     sp.set_defaults(func=cmd_report)
 
-    sp = sub.add_parser("analyse", help="analyses of a batch folder: speed, standstill, lateral, failures, kernels",
+    sp = sub.add_parser("analyse", help="analyses of a batch folder: speed, standstill, lateral, failures, kernels, "
+                                        "ablation",
                         description="speed: wall s per simulated s per agent and CPU; standstill: time standing while "
                         "the planner sees no reason to (needs traces); lateral: distance from the route's centre while "
                         "moving (needs traces; several folders); failures: per route, why it did not complete and its "
                         "first infraction (the last 30 s of planner state from traces where kept); kernels: outcome "
-                        "changes when only the numerical kernels changed (records at --old against today's)")
-    sp.add_argument("analysis", choices=("speed", "standstill", "lateral", "failures", "kernels"))
+                        "changes when only the numerical kernels changed (records at --old against today's); ablation: "
+                        "every row against --base on the (route, seed) pairs both drove, naming the switches a row "
+                        "BASE+mpc_pf-no-SWITCH turned off")
+    sp.add_argument("analysis", choices=("speed", "standstill", "lateral", "failures", "kernels", "ablation"))
     sp.add_argument("dirs", nargs="+", metavar="DIR", help="batch folder(s) (records/, traces/)")
     sp.add_argument("--agent", help="only this agent's records")
     sp.add_argument("--seed", type=int, help="only the runs of paper seed K (traffic seeds route index + 1000 (K - 1))")
     sp.add_argument("--old", default="1c82a3f", help="kernels: the commit holding the records without a fingerprint")
     sp.add_argument("--all", action="store_true", help="failures: list completed routes too (their first infraction)")
+    sp.add_argument("--base", default="oracle-mpc-pf", help="ablation: the row the others are compared with")
     sp.add_argument("--json", action="store_true", help="print the data as JSON instead of Markdown")
     sp.set_defaults(func=cmd_analyse)
 

@@ -1,5 +1,5 @@
 """Analyses of a batch folder's records and traces: ``runner.py analyse
-speed|standstill|lateral|failures|kernels DIR``.
+speed|standstill|lateral|failures|kernels|ablation DIR``.
 
 Each analysis is a function returning plain data (what ``--json`` prints) and
 a ``format_*`` function turning it into the Markdown table README and the
@@ -15,6 +15,8 @@ the folder's routes first, the folder's README says with which command).
   for a stuck route the last 30 s of planner and controller state.
 - ``kernels``: how much outcomes move when only the numerical kernels change
   (records without a numerics fingerprint at an old commit against today's).
+- ``ablation``: every row against a base row on the pairs both drove; a row
+  ``BASE+mpc_pf-no-SWITCH`` names the switch it turned off (issue 28).
 """
 
 from __future__ import annotations
@@ -358,11 +360,70 @@ def format_kernels(res: dict) -> str:
     return "\n".join(md)
 
 
-ANALYSES = ("speed", "standstill", "lateral", "failures", "kernels")
+# ------------------------------------------------------------------- ablation
+def ablation(d: str | Path, base: str = "oracle-mpc-pf") -> dict:
+    """Every row of a batch folder against ``base`` on the (route, seed) pairs both drove: the row's RC, IS, DS,
+    completed count and at-fault contacts there, the base's DS on the same pairs, and the difference. A row
+    ``BASE+PRESET-no-A-no-B`` (``control.switches``) is the base with switches A and B off: its line names them,
+    so the table is the ablation of the base's additions (and ``oracle-mpc-pf-paper``, all of ours off, is one
+    more line); the expert's line is the ladder's top."""
+    from ..control import switches
+
+    recs = _records(_folder(d))
+    by_agent: dict[str, dict] = collections.defaultdict(dict)
+    for r in recs:
+        by_agent[r.get("agent")][(r.get("route_id"), r.get("seed"))] = r
+    if base not in by_agent:
+        raise ConfigError(d, "agent", f"no records of the base row '{base}' (rows here: {', '.join(sorted(by_agent))})")
+    ref = by_agent[base]
+
+    def stats(rows: list[dict]) -> dict:
+        n = len(rows)
+        mean = (lambda k: round(float(np.mean([float(r.get(k) or 0.0) for r in rows])), 3)) if n else (lambda k: None)
+        at_fault = sum(1 for r in rows for i in r.get("infractions") or []
+                       if str(i.get("type", "")).startswith("collision") and (i.get("detail") or {}).get("ego_at_fault"))
+        return {"n": n, "route_completion": mean("route_completion"), "infraction_score": mean("infraction_score"),
+                "driving_score": mean("driving_score"),
+                "completed": sum(1 for r in rows if r.get("status") == "completed"), "at_fault_collisions": at_fault}
+
+    out = []
+    for agent in sorted(by_agent):
+        pairs = sorted(set(by_agent[agent]) & set(ref), key=str)
+        row = stats([by_agent[agent][p] for p in pairs])
+        base_row = stats([ref[p] for p in pairs])
+        preset = agent.split("+", 1)[1] if agent.startswith(base + "+") else None
+        split = switches.split_derived(preset) if preset else None
+        off = split[1] if split else []
+        out.append({"agent": agent, "switches_off": off,
+                    "what": "; ".join(switches.BY_NAME[n].what for n in off if n in switches.BY_NAME),
+                    **row, "base_driving_score": base_row["driving_score"],
+                    "delta_driving_score": None if row["driving_score"] is None else
+                    round(row["driving_score"] - base_row["driving_score"], 3)})
+    return {"dir": str(d), "base": base, "rows": out}
+
+
+def format_ablation(res: dict) -> str:
+    head = (f"Each row against `{res['base']}` on the (route, seed) pairs both drove "
+            "(`runner.py analyse ablation DIR --base AGENT`):\n\n"
+            "| row | switches off | pairs | RC | IS | DS | base DS, same pairs | DS - base | completed | at-fault contacts |\n"
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n")
+    lines = []
+    for r in res["rows"]:
+        if not r["n"]:
+            continue
+        f = (lambda v: "—" if v is None else f"{v:.1f}")
+        lines.append(f"| `{r['agent']}` | {', '.join(f'`{n}`' for n in r['switches_off']) or '—'} | {r['n']} | "
+                     f"{f(r['route_completion'])} | {r['infraction_score']:.3f} | {f(r['driving_score'])} | "
+                     f"{f(r['base_driving_score'])} | {r['delta_driving_score']:+.1f} | {r['completed']} | "
+                     f"{r['at_fault_collisions']} |")
+    return head + "\n".join(lines) + "\n"
+
+
+ANALYSES = ("speed", "standstill", "lateral", "failures", "kernels", "ablation")
 
 
 def run(name: str, dirs: list[str], agent: str | None = None, seed: int | None = None, old: str = "1c82a3f",
-        include_completed: bool = False) -> tuple[dict, str]:
+        include_completed: bool = False, base: str = "oracle-mpc-pf") -> tuple[dict, str]:
     """One analysis by name: (data, Markdown)."""
     if name == "lateral":
         res = lateral(dirs, agent)
@@ -381,4 +442,7 @@ def run(name: str, dirs: list[str], agent: str | None = None, seed: int | None =
     if name == "kernels":
         res = kernels(dirs[0], old)
         return res, format_kernels(res)
+    if name == "ablation":
+        res = ablation(dirs[0], base)
+        return res, format_ablation(res)
     raise ConfigError("analysis", None, f"unknown analysis {name!r}; one of {', '.join(ANALYSES)}")

@@ -163,3 +163,27 @@ def test_nothing_executable_under_results():
     scripts = [p.relative_to(results).as_posix() for p in results.rglob("*")
                if p.is_file() and (p.suffix in (".py", ".sh") or p.stat().st_mode & 0o111)]
     assert scripts == []
+
+
+def test_ablation_compares_each_row_with_the_base_on_the_pairs_both_drove(tmp_path):
+    base, off = "oracle-mpc-pf", "oracle-mpc-pf+mpc_pf-no-acc_follow-no-speed_cap"
+    hit = {"type": "collision_vehicle", "detail": {"ego_at_fault": True}}
+    for rec in (_record(agent=base, route_id="r1", driving_score=80.0),
+                _record(agent=base, route_id="r2", driving_score=60.0, status="deadlock"),
+                _record(agent=base, route_id="r3", driving_score=10.0),  # the ablation row did not drive r3
+                _record(agent=off, route_id="r1", driving_score=50.0, infractions=[hit]),
+                _record(agent=off, route_id="r2", driving_score=70.0),
+                _record(agent="expert", route_id="r1", driving_score=100.0)):
+        _write(tmp_path, rec)
+    res = analyse.ablation(tmp_path, base)
+    rows = {r["agent"]: r for r in res["rows"]}
+    a = rows[off]
+    assert a["switches_off"] == ["acc_follow", "speed_cap"] and "time gap" in a["what"]
+    assert (a["n"], a["driving_score"], a["base_driving_score"], a["delta_driving_score"]) == (2, 60.0, 70.0, -10.0)
+    assert (a["completed"], a["at_fault_collisions"]) == (2, 1)
+    assert (rows["expert"]["n"], rows["expert"]["delta_driving_score"]) == (1, 20.0)  # on r1 only
+    assert rows[base]["n"] == 3 and rows[base]["delta_driving_score"] == 0.0
+    md = analyse.format_ablation(res)
+    assert f"| `{off}` | `acc_follow`, `speed_cap` | 2 |" in md and "-10.0" in md
+    with pytest.raises(ConfigError, match="no records of the base row"):
+        analyse.ablation(tmp_path, "oracle-pid")

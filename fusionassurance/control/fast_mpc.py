@@ -290,6 +290,8 @@ class FastMpcProblem:
         self._ubu = np.tile([veh.accel_max_mps2, veh.steer_max_rad], n)
         self._rate = np.tile([spec.accel_rate_max, spec.steer_rate_max], n - 1)
         self._vmax = veh.speed_max_mps
+        self._vmax_k = np.full(n, self._vmax)
+        """the speed bound of each horizon step k = 1..N this solve (``solve``'s ``speed_max_mps``)"""
         self._triu_idx = np.triu_indices(self.n_u)
         order = np.lexsort((self._triu_idx[0], self._triu_idx[1]))  # CSC order: by column, then row
         self._triu_rows, self._triu_cols = self._triu_idx[0][order], self._triu_idx[1][order]
@@ -440,7 +442,7 @@ class FastMpcProblem:
         du = U[NU:] - U[:-NU]
         vx = vx0 + self._cum @ U
         lo = np.concatenate([self._lbu - U, -self._rate - du, -vx])
-        hi = np.concatenate([ubu - U, self._rate - du, self._vmax - vx])
+        hi = np.concatenate([ubu - U, self._rate - du, self._vmax_k - vx])
         return lo, hi
 
     def _qp_step(self, g: np.ndarray, H_triu_dense: np.ndarray, lo: np.ndarray, hi: np.ndarray,
@@ -489,12 +491,15 @@ class FastMpcProblem:
     # ------------------------------------------------------------------- solve
     def solve(self, x0: np.ndarray, u_prev: np.ndarray, xref: np.ndarray, weights: np.ndarray,
               obstacles: np.ndarray, front: np.ndarray, accel_max_mps2: float | None = None,
-              shift: int = 1, warm_start: bool = True, max_iter: int | None = None) -> MpcSolution:
+              shift: int = 1, warm_start: bool = True, max_iter: int | None = None,
+              speed_max_mps: np.ndarray | None = None) -> MpcSolution:
         """One receding-horizon solve (arguments as ``MpcProblem.solve``)."""
         spec, n = self.spec, self.spec.steps
         t0 = time.perf_counter()
         if not warm_start:
             self._warm = None
+        self._vmax_k = np.full(n, self._vmax) if speed_max_mps is None else np.minimum(
+            self._vmax, np.asarray(speed_max_mps, dtype=np.float64).reshape(n))
         ubu = self._ubu.copy()
         if accel_max_mps2 is not None:
             ubu[InputIndex.ACCEL::NU] = max(float(accel_max_mps2), spec.vehicle.accel_min_mps2)

@@ -202,11 +202,12 @@ class MpcProblem:
 
     def solve(self, x0: np.ndarray, u_prev: np.ndarray, xref: np.ndarray, weights: np.ndarray,
               obstacles: np.ndarray, front: np.ndarray, accel_max_mps2: float | None = None,
-              shift: int = 1, warm_start: bool = True) -> MpcSolution:
+              shift: int = 1, warm_start: bool = True, speed_max_mps: np.ndarray | None = None) -> MpcSolution:
         """One receding-horizon solve. ``xref`` (N+1, 6), ``weights`` (NW,),
         ``obstacles`` (slots, 7), ``front`` (7,), all positions relative to
         the same origin as ``x0``. ``accel_max_mps2`` lowers the throttle
-        bound (0 disables throttle)."""
+        bound (0 disables throttle); ``speed_max_mps`` (N,) lowers the speed
+        bound of the predicted states 1..N."""
         n, spec = self.spec.steps, self.spec
         if not warm_start:
             self._warm = None
@@ -214,6 +215,9 @@ class MpcProblem:
         ubx = self._ubx0.copy()
         if accel_max_mps2 is not None:
             ubx[self._accel_idx] = max(float(accel_max_mps2), spec.vehicle.accel_min_mps2)
+        if speed_max_mps is not None:
+            idx = np.arange(1, n + 1) * NX + StateIndex.VX
+            ubx[idx] = np.minimum(ubx[idx], np.asarray(speed_max_mps, dtype=np.float64).reshape(n))
         z0 = np.clip(z0, self._lbx0, ubx)
         params = np.concatenate([x0, u_prev, xref.T.ravel(order="F"), weights,
                                  np.asarray(obstacles).T.ravel(order="F") if spec.obstacle_slots else [],

@@ -173,6 +173,15 @@ class MpcController(Controller):
         return out
 
     # --------------------------------------------------------------- solving
+    def _speed_bound(self, xref: np.ndarray) -> np.ndarray | None:
+        """(N,) the speed bound of horizon steps 1..N (``reference.speed_bound``): the reference speed plus the
+        margin, 0 where the reference stands; None when the switch is off."""
+        ref = self.cfg.reference
+        if not ref.speed_bound:
+            return None
+        v = xref[1:, StateIndex.VX]
+        return np.where(v <= ref.stand_mps, 0.0, v + ref.speed_bound_margin_mps)
+
     def _solve(self, x0: np.ndarray, xref: np.ndarray, weights: np.ndarray, rows: np.ndarray, front: np.ndarray,
                accel_cap: float | None, shift: int) -> MpcSolution:
         """One solve; a solver exception or non-finite input is a failed solution."""
@@ -180,9 +189,11 @@ class MpcController(Controller):
         args = (x0, self.u_prev, xref, weights, rows, front)
         if not all(np.isfinite(np.asarray(a, dtype=np.float64)).all() for a in args):
             return _failed(n, "NonFinite_Input")
+        bound = self._speed_bound(xref)
         try:
             return self.problem.solve(x0, self.u_prev, xref, weights, rows, front, accel_max_mps2=accel_cap,
-                                      shift=shift, warm_start=self.cfg.solver.warm_start)
+                                      shift=shift, warm_start=self.cfg.solver.warm_start,
+                                      **({} if bound is None else {"speed_max_mps": bound}))
         except Exception as err:  # noqa: BLE001 - any solver error is handled by the fallback
             return _failed(n, f"Error({type(err).__name__}: {str(err)[:60]})")
 
@@ -235,8 +246,9 @@ class MpcController(Controller):
         U = np.zeros((n, 2))
         U[:, 1] = steer
         prob._warm = U.ravel().copy()
+        bound = self._speed_bound(xref)
         sol = prob.solve(x0, self.u_prev, xref, weights, rows, front, accel_max_mps2=accel_cap, shift=0,
-                         warm_start=True)
+                         warm_start=True, **({} if bound is None else {"speed_max_mps": bound}))
         if not (sol.success and np.isfinite(sol.u).all() and np.isfinite(sol.x).all()):
             return None
         return sol

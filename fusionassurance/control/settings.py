@@ -220,6 +220,15 @@ class ReferenceConfig:
     """the reference speed rises from the current speed at most this fast [m/s^2]"""
     ramp_decel_mps2: float = _f(3.0, lo=0.0, lo_open=True)
     """and falls at most this fast [m/s^2]"""
+    speed_bound: bool = _f(False)
+    """the predicted speed at every horizon step is at most the reference speed plus ``speed_bound_margin_mps``
+    (and 0 where the reference stands): the field may slow and steer the ego, never take it faster than the plan
+    (eq. (2)'s gradient otherwise makes the ego escape a road user coming at it by accelerating away, out of
+    its lane)"""
+    speed_bound_margin_mps: float = _f(0.5, lo=0.0)
+    """how much faster than the reference the prediction may go [m/s]"""
+    stand_mps: float = _f(0.05, lo=0.0)
+    """a reference speed at most this stands: the bound there is 0 [m/s]"""
 
 
 @dataclass(frozen=True)

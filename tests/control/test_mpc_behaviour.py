@@ -283,3 +283,34 @@ def test_the_aim_point_controllers_steer_along_a_path_head(preset):
     ego = EgoMeasurement(0.0, 0.0, 0.0, 5.0)
     assert make_controller(preset).step(plan, ego).steer > 0.01 > abs(make_controller(preset).step(
         PlannerOutput(straight), ego).steer)
+
+
+# ------------------------------------------------------------ speed bound
+@pytest.mark.parametrize("solver", ["sqp_fast", "ipopt"])
+def test_the_speed_bound_keeps_the_prediction_within_the_reference(solver):
+    # a pedestrian walking at the ego, a little to its left: eq. (2)'s gradient takes the prediction faster than
+    # the reference (away from it); with reference.speed_bound the predicted speed stays within the margin
+    got = {}
+    for on in (False, True):
+        cfg = load_preset("mpc_pf")
+        cfg = dataclasses.replace(cfg, reference=dataclasses.replace(cfg.reference, speed_bound=on),
+                                  solver=dataclasses.replace(cfg.solver, name=solver))
+        scene = ScriptedScene(straight_route(100), start_speed_mps=3.0, target_speed_mps=3.0,
+                              actors=[ScriptedActor(6.0, 0.8, math.pi, 0.5, 0.6, 1.3, "pedestrian")])
+        ctrl = MpcController(cfg)
+        pose = scene.start_pose
+        ctrl.step(ideal_plan(scene, pose, 0.0), EgoMeasurement(pose.x, pose.y, pose.yaw, 3.0))
+        assert ctrl.last_solution.success
+        got[on] = float(ctrl.last_solution.x[1:, 3].max())
+    margin = load_preset("mpc_pf").reference.speed_bound_margin_mps
+    assert got[False] > 3.0 + margin + 0.1 and got[True] <= 3.0 + margin + 1e-4
+
+
+def test_the_speed_bound_is_zero_where_the_reference_stands():
+    cfg = load_preset("mpc_pf")
+    ctrl = MpcController(dataclasses.replace(cfg, reference=dataclasses.replace(cfg.reference, speed_bound=True)))
+    xref = np.zeros((cfg.horizon.steps + 1, 6))
+    xref[:, 3] = np.linspace(2.0, 0.0, cfg.horizon.steps + 1)
+    bound = ctrl._speed_bound(xref)
+    assert bound[-1] == 0.0 and bound[0] == pytest.approx(xref[1, 3] + cfg.reference.speed_bound_margin_mps)
+    assert MpcController(cfg)._speed_bound(xref) is None  # off in mpc_pf

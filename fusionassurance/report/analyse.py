@@ -367,7 +367,7 @@ def ablation(d: str | Path, base: str = "oracle-mpc-pf") -> dict:
     ``BASE+PRESET-no-A-no-B`` (``control.switches``) is the base with switches A and B off: its line names them,
     so the table is the ablation of the base's additions (and ``oracle-mpc-pf-paper``, all of ours off, is one
     more line); the expert's line is the ladder's top."""
-    from ..control import switches
+    from ..control import switches  # lazy: only this analysis reads the controller switches
 
     recs = _records(_folder(d))
     by_agent: dict[str, dict] = collections.defaultdict(dict)

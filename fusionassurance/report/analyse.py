@@ -42,6 +42,8 @@ FAR_LATERAL_M = 3.0
 STUCK_WINDOW_S = 30.0
 """failures: the window before a stuck route's end whose state is summarised"""
 STUCK = ("blocked", "deadlock", "timeout")
+MOVED_DS = 10.0
+"""ablation: a run whose DS differs from the base's by this much or more is listed (``moved``) [DS points]"""
 
 
 def _folder(d: str | Path) -> Path:
@@ -394,19 +396,28 @@ def ablation(d: str | Path, base: str = "oracle-mpc-pf") -> dict:
         preset = agent.split("+", 1)[1] if agent.startswith(base + "+") else None
         split = switches.split_derived(preset) if preset else None
         off = split[1] if split else []
+        moved = [{"route_id": p[0], "seed": p[1], "status": by_agent[agent][p].get("status"),
+                  "driving_score": round(float(by_agent[agent][p].get("driving_score") or 0.0), 1),
+                  "base_status": ref[p].get("status"), "base_driving_score": round(float(ref[p].get("driving_score") or 0.0), 1)}
+                 for p in pairs if abs(float(by_agent[agent][p].get("driving_score") or 0.0)
+                                       - float(ref[p].get("driving_score") or 0.0)) >= MOVED_DS]
         out.append({"agent": agent, "switches_off": off,
                     "what": "; ".join(switches.BY_NAME[n].what for n in off if n in switches.BY_NAME),
                     **row, "base_driving_score": base_row["driving_score"],
                     "delta_driving_score": None if row["driving_score"] is None else
-                    round(row["driving_score"] - base_row["driving_score"], 3)})
+                    round(row["driving_score"] - base_row["driving_score"], 3),
+                    "better": sum(1 for m in moved if m["driving_score"] > m["base_driving_score"]),
+                    "worse": sum(1 for m in moved if m["driving_score"] < m["base_driving_score"]),
+                    "moved": sorted(moved, key=lambda m: m["driving_score"] - m["base_driving_score"])})
     return {"dir": str(d), "base": base, "rows": out}
 
 
 def format_ablation(res: dict) -> str:
     head = (f"Each row against `{res['base']}` on the (route, seed) pairs both drove "
             "(`runner.py analyse ablation DIR --base AGENT`):\n\n"
-            "| row | switches off | pairs | RC | IS | DS | base DS, same pairs | DS - base | completed | at-fault contacts |\n"
-            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n")
+            f"| row | switches off | pairs | RC | IS | DS | base DS, same pairs | DS - base | better / worse by {MOVED_DS:.0f}+ DS "
+            "| completed | at-fault contacts |\n"
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n")
     lines = []
     for r in res["rows"]:
         if not r["n"]:
@@ -414,7 +425,8 @@ def format_ablation(res: dict) -> str:
         f = (lambda v: "—" if v is None else f"{v:.1f}")
         lines.append(f"| `{r['agent']}` | {', '.join(f'`{n}`' for n in r['switches_off']) or '—'} | {r['n']} | "
                      f"{f(r['route_completion'])} | {r['infraction_score']:.3f} | {f(r['driving_score'])} | "
-                     f"{f(r['base_driving_score'])} | {r['delta_driving_score']:+.1f} | {r['completed']} | "
+                     f"{f(r['base_driving_score'])} | {r['delta_driving_score']:+.1f} | {r['better']} / {r['worse']} | "
+                     f"{r['completed']} | "
                      f"{r['at_fault_collisions']} |")
     return head + "\n".join(lines) + "\n"
 

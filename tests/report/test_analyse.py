@@ -181,9 +181,10 @@ def test_ablation_compares_each_row_with_the_base_on_the_pairs_both_drove(tmp_pa
     assert a["switches_off"] == ["acc_follow", "speed_cap"] and "time gap" in a["what"]
     assert (a["n"], a["driving_score"], a["base_driving_score"], a["delta_driving_score"]) == (2, 60.0, 70.0, -10.0)
     assert (a["completed"], a["at_fault_collisions"]) == (2, 1)
+    assert (a["better"], a["worse"]) == (1, 1) and [m["route_id"] for m in a["moved"]] == ["r1", "r2"]  # worst first
     assert (rows["expert"]["n"], rows["expert"]["delta_driving_score"]) == (1, 20.0)  # on r1 only
     assert rows[base]["n"] == 3 and rows[base]["delta_driving_score"] == 0.0
     md = analyse.format_ablation(res)
-    assert f"| `{off}` | `acc_follow`, `speed_cap` | 2 |" in md and "-10.0" in md
+    assert f"| `{off}` | `acc_follow`, `speed_cap` | 2 |" in md and "| -10.0 | 1 / 1 |" in md
     with pytest.raises(ConfigError, match="no records of the base row"):
         analyse.ablation(tmp_path, "oracle-pid")

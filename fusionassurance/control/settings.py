@@ -393,11 +393,12 @@ def preset_path(preset: str | Path) -> Path:
 
 def load_preset(preset: str | Path) -> ControllerConfig:
     """Load and validate a preset by name or path; a name ``BASE-no-SWITCH[-no-SWITCH...]`` is preset BASE
-    with those switches off (``control.switches``)."""
+    with those switches off, ``BASE-with-SWITCH`` with one on at ``mpc_pf``'s values (``control.switches``)."""
     derived = switches.split_derived(str(preset)) if not str(preset).endswith(".toml") else None
     if derived is not None and not preset_path(preset).is_file():
-        base, names = derived
-        return switches.turn_off(load_preset(base), names, str(preset))
+        base, steps = derived
+        on_cfg = load_preset(switches.ON_PRESET) if any(op == "with" for op, _ in steps) else None
+        return switches.derive(load_preset(base), steps, on_cfg, str(preset))
     path = preset_path(preset)
     if not path.is_file():
         known = sorted(q.stem for q in PRESETS_DIR.glob("*.toml"))

@@ -14,12 +14,15 @@ turn it off.
   equal).
 - A derived preset name ``BASE-no-SWITCH[-no-SWITCH...]`` (``mpc_pf-no-relevance_gating``) is
   ``BASE`` with those switches off: the ablation's rows, by name
-  (``control.settings.load_preset``; ``--agent oracle-mpc-pf+mpc_pf-no-relevance_gating``).
+  (``control.settings.load_preset``; ``--agent oracle-mpc-pf+mpc_pf-no-relevance_gating``), and
+  ``BASE-with-SWITCH`` (``mpc_pf_paper-with-relevance_gating``) turns one on at ``mpc_pf``'s values: the paper's
+  controller plus one addition.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import re
 from dataclasses import dataclass
 
 from ..core.errors import ConfigError
@@ -86,7 +89,11 @@ BY_NAME: dict[str, Switch] = {s.name: s for s in SWITCHES}
 
 DERIVED_SEP = "-no-"
 """``BASE-no-A-no-B``: preset BASE with switches A and B off"""
-
+WITH_SEP = "-with-"
+"""``BASE-with-A``: preset BASE with switch A on, at ``ON_PRESET``'s values (``mpc_pf_paper-with-A``: the paper's
+controller plus one of our additions)"""
+ON_PRESET = "mpc_pf"
+"""the preset whose values a switch has when on"""
 
 def _set(cfg, dotted: str, value):
     head, _, rest = dotted.partition(".")
@@ -130,12 +137,29 @@ def paper_config(cfg):
     return turn_off(cfg, [s.name for s in SWITCHES if not s.paper])
 
 
-def split_derived(name: str) -> tuple[str, list[str]] | None:
-    """'mpc_pf-no-a-no-b' -> ('mpc_pf', ['a', 'b']); None for a name without the separator."""
-    base, *names = str(name).split(DERIVED_SEP)
-    if not names or not base or not all(names):
+def split_derived(name: str) -> tuple[str, list[tuple[str, str]]] | None:
+    """'mpc_pf-no-a-with-b' -> ('mpc_pf', [('no', 'a'), ('with', 'b')]); None for a name without a separator."""
+    parts = re.split(r"-(no|with)-", str(name))
+    if len(parts) < 3 or not parts[0] or not all(parts[2::2]):
         return None
-    return base, names
+    return parts[0], list(zip(parts[1::2], parts[2::2]))
+
+
+def turn_on(cfg, names, on_cfg, source: str = "switch"):
+    """``cfg`` with the named switches on, at their values in ``on_cfg`` (the ``ON_PRESET`` preset)."""
+    if not hasattr(cfg, "potential_field"):
+        raise ConfigError(source, "controller", "controller switches apply to an MPC preset (controller = \"mpc\")")
+    for sw in check_names(names, source):
+        for field in sw.off:
+            cfg = _set(cfg, field, _get(on_cfg, field))
+    return cfg
+
+
+def derive(base_cfg, steps: list[tuple[str, str]], on_cfg, source: str):
+    """``base_cfg`` with each ('no' | 'with', switch) step applied in order."""
+    for op, name in steps:
+        base_cfg = turn_off(base_cfg, [name], source) if op == "no" else turn_on(base_cfg, [name], on_cfg, source)
+    return base_cfg
 
 
 def markdown_table(cfg=None) -> str:

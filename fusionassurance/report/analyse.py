@@ -366,7 +366,8 @@ def format_kernels(res: dict) -> str:
 def ablation(d: str | Path, base: str = "oracle-mpc-pf") -> dict:
     """Every row of a batch folder against ``base`` on the (route, seed) pairs both drove: the row's RC, IS, DS,
     completed count and at-fault contacts there, the base's DS on the same pairs, and the difference. A row
-    ``BASE+PRESET-no-A-no-B`` (``control.switches``) is the base with switches A and B off: its line names them,
+    ``BASE+PRESET-no-A-no-B`` (``control.switches``) is the base with switches A and B off (``-with-A``: on): its
+    line names them,
     so the table is the ablation of the base's additions (and ``oracle-mpc-pf-paper``, all of ours off, is one
     more line); the expert's line is the ladder's top."""
     from ..control import switches  # lazy: only this analysis reads the controller switches
@@ -395,14 +396,15 @@ def ablation(d: str | Path, base: str = "oracle-mpc-pf") -> dict:
         base_row = stats([ref[p] for p in pairs])
         preset = agent.split("+", 1)[1] if agent.startswith(base + "+") else None
         split = switches.split_derived(preset) if preset else None
-        off = split[1] if split else []
+        off = [n for op, n in split[1] if op == "no"] if split else []
+        on = [n for op, n in split[1] if op == "with"] if split else []
         moved = [{"route_id": p[0], "seed": p[1], "status": by_agent[agent][p].get("status"),
                   "driving_score": round(float(by_agent[agent][p].get("driving_score") or 0.0), 1),
                   "base_status": ref[p].get("status"), "base_driving_score": round(float(ref[p].get("driving_score") or 0.0), 1)}
                  for p in pairs if abs(float(by_agent[agent][p].get("driving_score") or 0.0)
                                        - float(ref[p].get("driving_score") or 0.0)) >= MOVED_DS]
-        out.append({"agent": agent, "switches_off": off,
-                    "what": "; ".join(switches.BY_NAME[n].what for n in off if n in switches.BY_NAME),
+        out.append({"agent": agent, "switches_off": off, "switches_on": on,
+                    "what": "; ".join(switches.BY_NAME[n].what for n in off + on if n in switches.BY_NAME),
                     **row, "base_driving_score": base_row["driving_score"],
                     "delta_driving_score": None if row["driving_score"] is None else
                     round(row["driving_score"] - base_row["driving_score"], 3),
@@ -415,7 +417,7 @@ def ablation(d: str | Path, base: str = "oracle-mpc-pf") -> dict:
 def format_ablation(res: dict) -> str:
     head = (f"Each row against `{res['base']}` on the (route, seed) pairs both drove "
             "(`runner.py analyse ablation DIR --base AGENT`):\n\n"
-            f"| row | switches off | pairs | RC | IS | DS | base DS, same pairs | DS - base | better / worse by {MOVED_DS:.0f}+ DS "
+            f"| row | switches | pairs | RC | IS | DS | base DS, same pairs | DS - base | better / worse by {MOVED_DS:.0f}+ DS "
             "| completed | at-fault contacts |\n"
             "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n")
     lines = []
@@ -423,7 +425,8 @@ def format_ablation(res: dict) -> str:
         if not r["n"]:
             continue
         f = (lambda v: "—" if v is None else f"{v:.1f}")
-        lines.append(f"| `{r['agent']}` | {', '.join(f'`{n}`' for n in r['switches_off']) or '—'} | {r['n']} | "
+        named = [f"`{n}` off" for n in r["switches_off"]] + [f"`{n}` on" for n in r["switches_on"]]
+        lines.append(f"| `{r['agent']}` | {', '.join(named) or '—'} | {r['n']} | "
                      f"{f(r['route_completion'])} | {r['infraction_score']:.3f} | {f(r['driving_score'])} | "
                      f"{f(r['base_driving_score'])} | {r['delta_driving_score']:+.1f} | {r['better']} / {r['worse']} | "
                      f"{r['completed']} | "

@@ -62,6 +62,20 @@ def test_a_derived_preset_turns_off_one_switch_and_only_its_fields(name):
     assert all(switches.is_on(derived, s.name) for s in switches.SWITCHES if s.name != name)
 
 
+def test_with_turns_one_switch_on_at_mpc_pf_values():
+    paper, full = load_preset("mpc_pf_paper"), load_preset("mpc_pf")
+    one = load_preset("mpc_pf_paper-with-relevance_gating")
+    assert switches.is_on(one, "relevance_gating") and _diff(paper, one) == {"potential_field.relevance_gating"}
+    both = load_preset("mpc_pf_paper-with-ellipse_margins-with-motion_prediction")
+    assert all(_flat(both)[f] == _flat(full)[f] for s in ("ellipse_margins", "motion_prediction")
+               for f in switches.BY_NAME[s].off)
+    assert not switches.is_on(both, "relevance_gating")
+    # every switch of ours on again: mpc_pf itself
+    ours = "".join(f"-with-{s.name}" for s in switches.SWITCHES if not s.paper)
+    assert load_preset("mpc_pf_paper" + ours) == full
+    assert load_preset("mpc_pf-no-acc_follow-with-acc_follow") == full  # in order
+
+
 def test_derived_names_chain_and_bad_ones_say_why():
     two = load_preset("mpc_pf-no-acc_follow-no-speed_cap")
     assert not switches.is_on(two, "acc_follow") and not switches.is_on(two, "speed_cap")

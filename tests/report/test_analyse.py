@@ -185,6 +185,6 @@ def test_ablation_compares_each_row_with_the_base_on_the_pairs_both_drove(tmp_pa
     assert (rows["expert"]["n"], rows["expert"]["delta_driving_score"]) == (1, 20.0)  # on r1 only
     assert rows[base]["n"] == 3 and rows[base]["delta_driving_score"] == 0.0
     md = analyse.format_ablation(res)
-    assert f"| `{off}` | `acc_follow`, `speed_cap` | 2 |" in md and "| -10.0 | 1 / 1 |" in md
+    assert f"| `{off}` | `acc_follow` off, `speed_cap` off | 2 |" in md and "| -10.0 | 1 / 1 |" in md
     with pytest.raises(ConfigError, match="no records of the base row"):
         analyse.ablation(tmp_path, "oracle-pid")

@@ -96,6 +96,19 @@ def test_the_example_preset_drives_behind_the_oracle_and_names_the_record(short_
                                        {"controller": CONTROLLER_SPEC, "checkpoint": "x.pt"})
 
 
+def test_an_agent_named_as_its_records_name_it_is_the_base_with_that_controller():
+    """``--agent BASE+PRESET`` (the label a record of ``--agent BASE --controller PRESET`` carries) resolves to
+    the same choice, so one batch can drive an ablation's rows side by side."""
+    named = resolve("oracle-mpc-pf+mpc_pf-no-acc_follow")
+    assert named == resolve("oracle-mpc-pf", controller="mpc_pf-no-acc_follow")
+    assert (named.label, named.kwargs) == ("oracle-mpc-pf+mpc_pf-no-acc_follow", {"preset": "mpc_pf-no-acc_follow"})
+    check_choice(named)
+    with pytest.raises(ConfigError, match="unknown controller switch 'nope'"):
+        check_choice(resolve("oracle-mpc-pf+mpc_pf-no-nope"))
+    with pytest.raises(ConfigError, match="unknown agent"):
+        resolve("nobody+mpc_pf")
+
+
 def test_a_user_controller_behind_the_planner_network(short_setup):
     from fusionassurance.core.command import Command
     from fusionassurance.running.episode import Episode

@@ -180,7 +180,7 @@ class MpcController(Controller):
         if not ref.speed_bound:
             return None
         v = xref[1:, StateIndex.VX]
-        return np.where(v <= ref.stand_mps, 0.0, v + ref.speed_bound_margin_mps)
+        return np.where(v <= ref.speed_bound_stand_mps, 0.0, v + ref.speed_bound_margin_mps)
 
     def _solve(self, x0: np.ndarray, xref: np.ndarray, weights: np.ndarray, rows: np.ndarray, front: np.ndarray,
                accel_cap: float | None, shift: int) -> MpcSolution:

@@ -227,7 +227,7 @@ class ReferenceConfig:
     its lane)"""
     speed_bound_margin_mps: float = _f(0.5, lo=0.0)
     """how much faster than the reference the prediction may go [m/s]"""
-    stand_mps: float = _f(0.05, lo=0.0)
+    speed_bound_stand_mps: float = _f(0.05, lo=0.0)
     """a reference speed at most this stands: the bound there is 0 [m/s]"""
 
 

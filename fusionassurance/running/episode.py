@@ -135,9 +135,10 @@ RETIRED_CLASSES = {
 
 
 #: settings added after records were made, with the value those records' agents behaved by: a record's
-#: configuration without the key, and one with the key at this value, are the same agent
+#: configuration without the key, and one with the key at this value, are the same agent (matched by field name
+#: anywhere in the configuration: keep these names unique to their field)
 LATER_DEFAULTS: dict[str, object] = {"predict_motion": True, "speed_bound": False, "speed_bound_margin_mps": 0.5,
-                                     "stand_mps": 0.05}
+                                     "speed_bound_stand_mps": 0.05}
 
 
 def _drop_later_defaults(d):

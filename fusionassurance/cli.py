@@ -19,37 +19,8 @@ import sys
 from pathlib import Path
 
 from .core.errors import ConfigError
+from .cli_nets import cmd_check_net, cmd_routes, route_specs
 from .core.paths import RESULTS_DIR, ROUTES_DIR
-
-
-def _specs(args) -> list:
-    from .world.random_routes import random_routes
-    from .world.route import load_routes, select_routes
-
-    if getattr(args, "net", None):
-        n = args.random_routes or 5
-        return random_routes(args.net, n, seed=args.route_seed, density=1.0 if args.density is None else args.density)
-    return select_routes(load_routes(args.scenarios), getattr(args, "routes", "all") or "all")
-
-
-def cmd_routes(args) -> int:
-    from .running.episode import setup_route
-
-    rows, nets = [], {}
-    for spec in _specs(args):
-        setup = setup_route(spec, nets.get(str(spec.net_path)))
-        nets[str(spec.net_path)] = setup.network
-        rows.append({"id": spec.id, "town": setup.town.name, "length_m": round(setup.route.length_m, 1),
-                     "weather": spec.weather, "daylight": spec.daylight, "density": spec.density, "seed": spec.seed,
-                     "events": [e.get("type") for e in spec.events], "description": spec.description})
-    if args.json:
-        print(json.dumps(rows, indent=1))
-    else:
-        print(f"{'id':<20} {'town':<10} {'length_m':>9} {'weather':<11} {'daylight':<9} events")
-        for r in rows:
-            print(f"{r['id']:<20} {r['town']:<10} {r['length_m']:>9.1f} {r['weather']:<11} {r['daylight']:<9} "
-                  f"{','.join(r['events']) or '-'}")
-    return 0
 
 
 def cmd_settings(args) -> int:
@@ -84,7 +55,7 @@ def cmd_evaluate(args) -> int:
     from .running import batch
 
     reuse = _reuse_dirs(args.reuse)
-    specs = _specs(args)
+    specs = route_specs(args)
     agents = batch.agent_list(args.agent)
     # default results/AGENT[_AGENT...], by the names the records carry (a plug-in's 'stem.Class', 'BASE+CONTROLLER')
     labels = [resolve(a, args.checkpoint, args.controller).label for a in agents]
@@ -265,7 +236,7 @@ def cmd_stress(args) -> int:
     from .running import batch
     from .experiments.stress import run_stress
 
-    specs = _specs(args)
+    specs = route_specs(args)
     agents = batch.agent_list(args.agent)
     batch.validate(specs, agents)
     try:
@@ -288,7 +259,7 @@ def cmd_paper(args) -> int:
     from .experiments.paper import paper_rows, run_paper
 
     reuse = _reuse_dirs(args.reuse)
-    specs = _specs(args)
+    specs = route_specs(args)
     rows = paper_rows(list(available()))
     drive = batch.agent_list(args.rows) if args.rows else rows["run"]
     agents = rows["run"] + [a for a in drive if a not in rows["run"]]
@@ -347,12 +318,21 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
         sp.add_argument("--net", help="any SUMO .net.xml: evaluate on random routes generated on it")
         sp.add_argument("--random-routes", type=int, default=0, help="with --net: how many routes")
         sp.add_argument("--route-seed", type=int, default=0, help="with --net: seed of the route generator")
+        sp.add_argument("--route-length-m", default="400,2000", metavar="MIN,MAX",
+                        help="with --net: the routes' length bounds [m] (default 400,2000)")
 
     sp = sub.add_parser("routes", help="list the routes")
     route_args(sp)
     sp.add_argument("--json", action="store_true")
     sp.add_argument("--density", type=float, default=None)
     sp.set_defaults(func=cmd_routes)
+
+    sp = sub.add_parser("check-net", help="what the testbed needs from a SUMO network: drivable edges, connected "
+                        "parts, sidewalks and crossings, signal programs, junction connections, dead ends "
+                        "(exit 1 on an error)")
+    sp.add_argument("nets", nargs="+", help="SUMO .net.xml file(s)")
+    sp.add_argument("--json", action="store_true")
+    sp.set_defaults(func=cmd_check_net)
 
     sp = sub.add_parser("agents", help="list the agents")
     sp.set_defaults(func=cmd_agents)

@@ -95,7 +95,7 @@ def training_routes(per_town: int = CollectConfig.routes_per_town, seed: int = 0
         net = SUMO_NETS_DIR / town / f"{town}.net.xml"
         road = RoadNetwork(net) if cfg.event_rate > 0 else None
         specs = random_routes(net, per_town, seed=seed * 100 + ti, min_m=cfg.min_route_m, max_m=cfg.max_route_m,
-                              density=cfg.density)
+                              density=cfg.density, distinct=False)  # the generator the data were collected with
         for spec in specs:
             if (str(net.resolve()), spec.via_edges[0], spec.via_edges[-1]) in banned:
                 continue

@@ -63,8 +63,9 @@ def setup_route(spec: RouteSpec, network: RoadNetwork | None = None) -> EpisodeS
     if spec.town:
         town = load_town(spec.town)
     else:
+        main = set(net.car_components[0])  # the part background trips use (world.traffic, "trips")
         car_len = sum(l.shape.shape[0] and float(np.hypot(*np.diff(l.shape, axis=0).T).sum())
-                      for l in net.lanes.values() if l.allows_cars and not l.internal)
+                      for l in net.lanes.values() if l.allows_cars and not l.internal and l.edge_id in main)
         town = town_for_net(net.path, car_len)
     return EpisodeSetup(spec, net, route, town)
 
@@ -240,6 +241,8 @@ class Episode:
         self.event_log: list[dict] = []
         self.contact_log: list = []
         self.walkers_removed: list = []
+        self.gridlock_removed: list = []
+        self.demand = "town"
         self._obs: Observation | None = None
         self._ended = False
         self._started = False
@@ -354,6 +357,9 @@ class Episode:
             self.event_log = [dict(e) for e in getattr(self.world, "event_log", lambda: [])()]
             self.contact_log = list(self.world.contacts.log)
             self.walkers_removed = list(self.world.yielding.removed) if self.world.yielding is not None else []
+            if self.world.traffic is not None:
+                self.demand = self.world.traffic.mode
+                self.gridlock_removed = list(self.world.traffic.removed)
         except Exception:  # noqa: BLE001 - a broken event log must not lose the record
             self.event_log, self.contact_log, self.walkers_removed = [], [], []
         self.world.close()
@@ -520,7 +526,9 @@ def episode_record(ep: Episode, agent_name: str, a_cfg: dict, trace: np.ndarray,
         # scored by other rules than the leaderboard's defaults: which (scoring.settings)
         **({"scoring_settings": over} if (over := scoring_overrides(monitor.cfg)) else {}),
         "world_log": {"contacts": ep.contact_log,
-                      "walkers_removed": [{"t": t, "person_id": pid} for t, pid in ep.walkers_removed]},
+                      "walkers_removed": [{"t": t, "person_id": pid} for t, pid in ep.walkers_removed],
+                      **({"gridlock_removed": [{"t": t, "vehicle_id": v, "stood_s": w} for t, v, w in ep.gridlock_removed]}
+                         if ep.demand == "trips" else {})},
         "error": error,
     }
     if monitor.outcome == FAILED and not error:

@@ -83,6 +83,36 @@ class RoadNetwork:
                 out.append(e.getID())
         return sorted(out)
 
+    @cached_property
+    def dedicated_sidewalk_edges(self) -> list[str]:
+        """Normal edges with a lane only pedestrians may use (a sidewalk; a road lane open to all is none),
+        sorted."""
+        return sorted({la.edge_id for la in self.lanes.values() if la.sidewalk and not la.internal
+                       and self.edge(la.edge_id).getFunction() == ""})
+
+    @cached_property
+    def car_successors(self) -> dict[str, list[str]]:
+        """Each drivable edge -> the drivable edges a passenger car may turn into from it (a connection whose
+        lanes both allow it), sorted."""
+        drivable = set(self.drivable_edges)
+        out: dict[str, list[str]] = {}
+        for eid in self.drivable_edges:
+            nxt = set()
+            for to_edge, conns in self.edge(eid).getOutgoing().items():
+                if to_edge.getID() in drivable and any(
+                        c.getFromLane().allows(EGO_VCLASS) and c.getToLane().allows(EGO_VCLASS) for c in conns):
+                    nxt.add(to_edge.getID())
+            out[eid] = sorted(nxt)
+        return out
+
+    @cached_property
+    def car_components(self) -> list[list[str]]:
+        """The strongly connected parts of the drivable edges (a passenger car can drive from any edge of one
+        part to any other of it), largest (by car-lane length) first, each sorted."""
+        comps = _strongly_connected(self.car_successors)
+        length = {e: self.edge(e).getLength() * self.edge(e).getLaneNumber() for e in self.drivable_edges}
+        return sorted((sorted(c) for c in comps), key=lambda c: (-sum(length[e] for e in c), c[0]))
+
     def shortest_path(self, from_edge: str, to_edge: str) -> list[str] | None:
         path, _ = self.net.getShortestPath(self.edge(from_edge), self.edge(to_edge), vClass=EGO_VCLASS)
         return [e.getID() for e in path] if path else None
@@ -116,3 +146,48 @@ class RoadNetwork:
 
     def junction_shape(self, junction_id: str) -> np.ndarray:
         return np.asarray(self.net.getNode(junction_id).getShape(), dtype=np.float64)
+
+
+def _strongly_connected(succ: dict[str, list[str]]) -> list[list[str]]:
+    """Tarjan's strongly connected components of a directed graph (node -> successors), iteratively (a real
+    network is deeper than Python's recursion limit)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    on_stack: set[str] = set()
+    stack: list[str] = []
+    comps: list[list[str]] = []
+    counter = 0
+    for root in succ:
+        if root in index:
+            continue
+        work = [(root, 0)]
+        while work:
+            node, i = work.pop()
+            if i == 0:
+                index[node] = low[node] = counter
+                counter += 1
+                stack.append(node)
+                on_stack.add(node)
+            nexts = succ.get(node, [])
+            for j in range(i, len(nexts)):
+                m = nexts[j]
+                if m not in index:
+                    work.append((node, j + 1))
+                    work.append((m, 0))
+                    break
+                if m in on_stack:
+                    low[node] = min(low[node], index[m])
+            else:
+                if low[node] == index[node]:
+                    comp = []
+                    while True:
+                        m = stack.pop()
+                        on_stack.discard(m)
+                        comp.append(m)
+                        if m == node:
+                            break
+                    comps.append(comp)
+                if work:
+                    parent = work[-1][0]
+                    low[parent] = min(low[parent], low[node])
+    return comps

@@ -111,6 +111,15 @@ class WorldConfig:
     and pedestrians stop before walking into it (world/yielding.py), also where
     SUMO's lane model does not see it: off its lane, diagonal in a junction;
     False leaves them to SUMO alone"""
+    user_net_fringe_factor: float = setting(10.0, lo=1.0, hi=1000.0)
+    """on a network a user brings (not the handcrafted towns, whose traffic is world revision 3's): background
+    vehicles entering during the run start, and all end, on fringe edges (no way in or no way out: where a
+    cut-out city's traffic enters and leaves) this many times more often than elsewhere (randomTrips.py's
+    --fringe-factor)"""
+    user_net_gridlock_s: float = setting(120.0, lo=0.0, hi=3600.0)
+    """on a network a user brings: a background vehicle that has stood this long is taken out (SUMO's teleport,
+    as removal; another is inserted elsewhere) unless it is within 60 m of the ego or ahead in the queue of the
+    ego or of a vehicle near it [s]; 0 never"""
     yielding: YieldSettings = setting(YieldSettings())
     """how they yield (with traffic_yields_to_ego)"""
     contact: ContactSettings = setting(ContactSettings())

@@ -136,7 +136,11 @@ class World:
             raise SumoError(f"SUMO failed to start: {exc}") from exc
         self._started = True
         p = self.cfg.vehicle
-        self.traffic = TrafficManager(self.sim, self.net, counts_for(self.town, self.density), self.rng)
+        user = self.town.split == "user"  # a network a user brings: randomTrips-style demand (world.traffic)
+        self.traffic = TrafficManager(self.sim, self.net, counts_for(self.town, self.density), self.rng,
+                                      mode="trips" if user else "town",
+                                      fringe_factor=self.cfg.user_net_fringe_factor,
+                                      gridlock_s=self.cfg.user_net_gridlock_s)
         self.traffic.add_types()
         vt = self.sim.vehicletype
         vt.setLength("ego", p.length_m)

@@ -1,6 +1,21 @@
 """Background traffic: cars, vans, cyclists and pedestrians on random
 routes, scaled by the route's density and topped up so the density holds
-for the whole route. All randomness comes from one seeded generator."""
+for the whole route. All randomness comes from one seeded generator.
+
+Two demand models:
+- ``town`` (the handcrafted towns, world revision 3): trips between any two
+  edges the class may use, starts weighted by length, goals uniform; a jam
+  stays a jam.
+- ``trips`` (a network a user brings, issue 32), as SUMO's randomTrips.py
+  makes demand: trips inside the largest part a car can drive between
+  (every trip routable), starts and goals weighted by length and, for the
+  vehicles that enter during the run, fringe edges (where traffic enters
+  and leaves a cut-out of a city) ``fringe_factor`` times more; walkers only
+  on dedicated sidewalks, and only where the network has crossings; and a
+  background vehicle that has stood ``gridlock_s`` is taken out (SUMO's
+  teleport, as removal: the top-up inserts another elsewhere) unless it is
+  near the ego or ahead of it in its queue, so a wait that involves the ego
+  stays a ``blocked`` or ``deadlock`` outcome."""
 
 from __future__ import annotations
 
@@ -23,6 +38,11 @@ PEDESTRIAN_TYPE = ("walker", "DEFAULT_PEDTYPE", {"length": 0.5, "width": 0.6, "h
 #: no background vehicle is inserted closer than this to the ego [m]
 SPAWN_CLEARANCE_M = 40.0
 TOPUP_PERIOD_S = 1.0
+GRIDLOCK_KEEP_M = 60.0
+"""(trips) a standing vehicle this close to the ego is never taken out: its wait may be the ego's [m]"""
+EGO_CHAIN_HOPS = 50
+"""(trips) leaders followed from the ego and from every vehicle near it (its queue, however long)"""
+EGO_CHAIN_LOOKAHEAD_M = 100.0
 
 
 @dataclass
@@ -43,23 +63,50 @@ def counts_for(town: TownInfo, density: float) -> TrafficCounts:
 class TrafficManager:
     """Inserts and re-inserts background actors through the SUMO API."""
 
-    def __init__(self, sim, network: RoadNetwork, counts: TrafficCounts, rng: np.random.Generator):
+    def __init__(self, sim, network: RoadNetwork, counts: TrafficCounts, rng: np.random.Generator,
+                 mode: str = "town", fringe_factor: float = 1.0, gridlock_s: float = 0.0):
+        if mode not in ("town", "trips"):
+            raise ValueError(f"unknown demand mode {mode!r}")
         self.sim = sim
         self.net = network
         self.counts = counts
         self.rng = rng
+        self.mode = mode
+        self.gridlock_s = float(gridlock_s) if mode == "trips" else 0.0
+        self.removed: list[tuple[float, str, float]] = []
+        """(t, vehicle id, how long it had stood) of every background vehicle taken out of a gridlock"""
         self._next_id = 0
-        self._car_edges = network.drivable_edges
-        self._bike_edges = [e for e in network.drivable_edges if network.edge(e).allows("bicycle")]
-        self._walk_edges = network.sidewalk_edges
+        if mode == "town":
+            self._car_edges = network.drivable_edges
+            self._walk_edges = network.sidewalk_edges
+        else:
+            self._car_edges = network.car_components[0]
+            self._walk_edges = self._sidewalks(network)
+        self._bike_edges = [e for e in self._car_edges if network.edge(e).allows("bicycle")]
         # insert on long edges preferably (proportional to length)
         self._car_w = self._weights(self._car_edges)
         self._bike_w = self._weights(self._bike_edges)
         self._walk_w = self._weights(self._walk_edges)
+        # trips: the vehicles entering during the run start at the fringe preferably, and all end there
+        self._car_entry_w = self._fringe(self._car_edges, self._car_w, fringe_factor)
+        self._bike_entry_w = self._fringe(self._bike_edges, self._bike_w, fringe_factor)
         self._vehicles: set[str] = set()
         self._bikes: set[str] = set()
         self._persons: set[str] = set()
         self._last_topup = -math.inf
+
+    @staticmethod
+    def _sidewalks(net: RoadNetwork) -> list[str]:
+        """Normal edges with a lane only pedestrians may use; none where the network has no crossing."""
+        if not any(e.getFunction() == "crossing" for e in net.net.getEdges(withInternal=True)):
+            return []
+        return net.dedicated_sidewalk_edges
+
+    def _fringe(self, edges: list[str], weights: np.ndarray, factor: float) -> np.ndarray:
+        if self.mode == "town" or not edges or factor == 1.0:
+            return weights
+        w = weights * np.array([factor if self.net.edge(e).is_fringe() else 1.0 for e in edges])
+        return w / w.sum()
 
     def _weights(self, edges: list[str]) -> np.ndarray:
         if not edges:
@@ -96,11 +143,15 @@ class TrafficManager:
         edges, weights = (self._bike_edges, self._bike_w) if kind == "bike" else (self._car_edges, self._car_w)
         if not edges:
             return False
-        start = self._far_edge(edges, weights, ego_xy)
+        entry = (self._bike_entry_w if kind == "bike" else self._car_entry_w) if self.mode == "trips" else weights
+        start = self._far_edge(edges, weights if initial else entry, ego_xy)
         if start is None:
             return False
         for _ in range(10):
-            goal = edges[int(self.rng.integers(len(edges)))]
+            if self.mode == "trips":
+                goal = edges[int(self.rng.choice(len(edges), p=entry))]
+            else:
+                goal = edges[int(self.rng.integers(len(edges)))]
             if goal == start:
                 continue
             stage = self.sim.simulation.findRoute(start, goal, vType=kind)
@@ -156,6 +207,8 @@ class TrafficManager:
         if t - self._last_topup < TOPUP_PERIOD_S:
             return
         self._last_topup = t
+        if self.gridlock_s > 0.0:
+            self._resolve_gridlock(t, ego_xy)
         live = set(self.sim.vehicle.getIDList()) | set(self.sim.simulation.getPendingVehicles())
         self._vehicles &= live
         self._bikes &= live
@@ -166,6 +219,40 @@ class TrafficManager:
             self._spawn_vehicle("bike", ego_xy, initial=False)
         for _ in range(self.counts.pedestrians - len(self._persons)):
             self._spawn_person(ego_xy)
+
+    def _resolve_gridlock(self, t: float, ego_xy: np.ndarray) -> None:
+        """(trips) Take out the background vehicles that have stood ``gridlock_s`` and are not part of a wait
+        that involves the ego (near it, or ahead in the queue of the ego or of a vehicle near it)."""
+        veh = self.sim.vehicle
+        live = set(veh.getIDList())
+        ours = sorted((self._vehicles | self._bikes) & live)
+        stuck = [(v, w) for v in ours if (w := veh.getWaitingTime(v)) > self.gridlock_s]
+        if not stuck:
+            return
+        near = set()
+        for v in ours:
+            x, y = veh.getPosition(v)
+            if math.hypot(x - ego_xy[0], y - ego_xy[1]) <= GRIDLOCK_KEEP_M:
+                near.add(v)
+        keep = set(near)
+        for root in ["ego", *sorted(near)]:
+            cur = root
+            for _ in range(EGO_CHAIN_HOPS):
+                try:
+                    lead = veh.getLeader(cur, EGO_CHAIN_LOOKAHEAD_M) if cur in live else None
+                except Exception:  # noqa: BLE001 - a vehicle SUMO has no lane for now
+                    lead = None
+                if not lead or not lead[0] or lead[0] in keep:
+                    break
+                keep.add(lead[0])
+                cur = lead[0]
+        for v, waited in stuck:
+            if v in keep:
+                continue
+            veh.remove(v)
+            self._vehicles.discard(v)
+            self._bikes.discard(v)
+            self.removed.append((round(t, 3), v, round(float(waited), 2)))
 
     @property
     def active(self) -> TrafficCounts:

@@ -147,7 +147,7 @@ def test_random_routes_on_unconnected_net(split_net):
     with pytest.raises(ConfigError) as exc:
         random_routes(split_net, 2, seed=0)
     assert exc.value.source == str(split_net)
-    assert "could not generate any route" in exc.value.message
+    assert "no two drivable edges are connected" in exc.value.message
 
 
 def test_missing_network_file_cli(cli):

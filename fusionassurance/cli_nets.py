@@ -1,0 +1,72 @@
+"""The CLI's commands about routes and networks: `routes` (the routes of a
+folder, or random routes on a user's network) and `check-net` (what the
+testbed needs from a network, world.netcheck)."""
+
+from __future__ import annotations
+
+import json
+import sys
+
+from .core.errors import ConfigError
+
+
+def route_specs(args) -> list:
+    from .world.random_routes import random_routes
+    from .world.route import load_routes, select_routes
+
+    if getattr(args, "net", None):
+        n = args.random_routes or 5
+        lo, hi = _length_bounds(args.route_length_m)
+        notes: list[str] = []
+        specs = random_routes(args.net, n, seed=args.route_seed, min_m=lo, max_m=hi, notes=notes,
+                              density=1.0 if args.density is None else args.density)
+        for line in notes:
+            print(f"note: {line}", file=sys.stderr)
+        return specs
+    return select_routes(load_routes(args.scenarios), getattr(args, "routes", "all") or "all")
+
+
+def _length_bounds(text: str) -> tuple[float, float]:
+    try:
+        lo, hi = (float(x) for x in text.split(","))
+    except ValueError:
+        raise ConfigError("--route-length-m", None, f"'{text}' is not MIN,MAX in metres") from None
+    if not 0.0 <= lo < hi:
+        raise ConfigError("--route-length-m", None, f"'{text}': need 0 <= MIN < MAX")
+    return lo, hi
+
+
+def cmd_routes(args) -> int:
+    from .running.episode import setup_route
+
+    rows, nets = [], {}
+    for spec in route_specs(args):
+        setup = setup_route(spec, nets.get(str(spec.net_path)))
+        nets[str(spec.net_path)] = setup.network
+        rows.append({"id": spec.id, "town": setup.town.name, "length_m": round(setup.route.length_m, 1),
+                     "weather": spec.weather, "daylight": spec.daylight, "density": spec.density, "seed": spec.seed,
+                     "events": [e.get("type") for e in spec.events], "description": spec.description})
+    if args.json:
+        print(json.dumps(rows, indent=1))
+    else:
+        print(f"{'id':<20} {'town':<10} {'length_m':>9} {'weather':<11} {'daylight':<9} events")
+        for r in rows:
+            print(f"{r['id']:<20} {r['town']:<10} {r['length_m']:>9.1f} {r['weather']:<11} {r['daylight']:<9} "
+                  f"{','.join(r['events']) or '-'}")
+    return 0
+
+
+def cmd_check_net(args) -> int:
+    from .world import netcheck
+
+    worst, docs = "ok", []
+    for path in args.nets:
+        findings = netcheck.check_network(path)  # ConfigError (missing, unreadable): main prints it
+        worst = max(worst, netcheck.worst(findings), key=netcheck.LEVELS.index)
+        if args.json:
+            docs.append(netcheck.as_json(path, findings))
+        else:
+            print(netcheck.report(path, findings))
+    if args.json:
+        print(json.dumps(docs, indent=1))
+    return 1 if worst == "error" else 0

@@ -1,0 +1,224 @@
+"""Networks a user brings (issue 32): the network check, random routes worth driving, randomTrips-style demand
+and background gridlocks resolved without touching a wait that involves the ego. Real netconvert, real SUMO."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import textwrap
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from fusionassurance.core.command import Command
+from fusionassurance.core.paths import SUMO_NETS_DIR, sumo_binary
+from fusionassurance.world.netcheck import check_network
+from fusionassurance.world.network import RoadNetwork
+from fusionassurance.world.random_routes import MAX_SHARED, _shared, random_routes
+from fusionassurance.world.route import parse_route, plan_route
+from fusionassurance.world.settings import WorldConfig
+from fusionassurance.world.simulation import World
+from fusionassurance.world.town import TownInfo
+from fusionassurance.world.traffic import GRIDLOCK_KEEP_M, TrafficCounts, TrafficManager
+
+TOWN01 = SUMO_NETS_DIR / "town01" / "town01.net.xml"
+
+
+def _netconvert(d: Path, nodes: str, edges: str, name: str, *extra: str) -> Path:
+    (d / "n.nod.xml").write_text(textwrap.dedent(nodes))
+    (d / "e.edg.xml").write_text(textwrap.dedent(edges))
+    proc = subprocess.run([sumo_binary("netconvert"), "-n", "n.nod.xml", "-e", "e.edg.xml", "-o", name, *extra],
+                          cwd=d, capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    return d / name
+
+
+@pytest.fixture(scope="module")
+def small_net(tmp_path_factory) -> Path:
+    """A two-way road a-b-c (turnarounds at its ends), two one-way streets into dead ends (b->d, c->e) and a
+    one-way road f->g that touches nothing; no sidewalks, no signals."""
+    return _netconvert(tmp_path_factory.mktemp("smallnet"), """\
+        <nodes>
+            <node id="a" x="0" y="0"/> <node id="b" x="200" y="0"/> <node id="c" x="400" y="0"/>
+            <node id="d" x="200" y="200"/> <node id="e" x="600" y="0"/>
+            <node id="f" x="0" y="400"/> <node id="g" x="300" y="400"/>
+        </nodes>""", """\
+        <edges>
+            <edge id="ab" from="a" to="b" numLanes="1" speed="13.89"/>
+            <edge id="ba" from="b" to="a" numLanes="1" speed="13.89"/>
+            <edge id="bc" from="b" to="c" numLanes="1" speed="13.89"/>
+            <edge id="cb" from="c" to="b" numLanes="1" speed="13.89"/>
+            <edge id="bd" from="b" to="d" numLanes="1" speed="8.33"/>
+            <edge id="ce" from="c" to="e" numLanes="1" speed="8.33"/>
+            <edge id="fg" from="f" to="g" numLanes="1" speed="13.89"/>
+        </edges>""", "small.net.xml")
+
+
+@pytest.fixture(scope="module")
+def footpath_net(tmp_path_factory) -> Path:
+    """Only footpaths: nothing a car may drive on."""
+    return _netconvert(tmp_path_factory.mktemp("footnet"), """\
+        <nodes> <node id="a" x="0" y="0"/> <node id="b" x="100" y="0"/> <node id="c" x="200" y="0"/> </nodes>""",
+                       """\
+        <edges>
+            <edge id="ab" from="a" to="b" numLanes="1" speed="2" allow="pedestrian"/>
+            <edge id="bc" from="b" to="c" numLanes="1" speed="2" allow="pedestrian"/>
+        </edges>""", "foot.net.xml")
+
+
+MAIN = ["ab", "ba", "bc", "cb"]
+
+
+# ------------------------------------------------------------------ check-net
+def test_the_parts_a_car_can_drive_between(small_net):
+    net = RoadNetwork(small_net)
+    assert net.car_components[0] == MAIN
+    assert sorted(map(tuple, net.car_components[1:])) == [("bd",), ("ce",), ("fg",)]
+    assert net.car_successors["bd"] == [] and "ce" in net.car_successors["bc"]
+
+
+def test_check_net_names_what_a_broken_network_lacks(small_net):
+    found = {f.part: f for f in check_network(small_net)}
+    assert found["drivable"].level == "ok" and found["drivable"].count == 7
+    assert found["connectivity"].level == "warning" and found["connectivity"].count == 4
+    assert "largest (4 of 7 edges)" in found["connectivity"].message
+    assert all(e in found["connectivity"].message for e in ("bd", "ce", "fg"))
+    assert found["dead_ends"].level == "warning" and found["dead_ends"].count == 3
+    assert found["sidewalks"].level == "warning" and found["signals"].level == "warning"
+    assert not any(f.level == "error" for f in found.values())
+
+
+def test_check_net_errors_and_exit_codes(cli, small_net, footpath_net):
+    found = check_network(footpath_net)
+    assert [(f.level, f.part) for f in found] == [("error", "drivable")]
+    proc = cli("check-net", footpath_net)
+    assert proc.returncode == 1 and "error    drivable" in proc.stdout and "NOT usable" in proc.stdout
+    proc = cli("check-net", small_net, TOWN01, "--json")
+    assert proc.returncode == 0, proc.stderr
+    docs = json.loads(proc.stdout)
+    assert [d["level"] for d in docs] == ["warning", "ok"]  # town01 is whole: sidewalks, crossings, signals
+    assert {f["part"] for f in docs[1]["findings"]} >= {"drivable", "connectivity", "sidewalks", "crossings",
+                                                         "signals", "connections", "dead_ends"}
+    proc = cli("check-net", "/nonexistent.net.xml")
+    assert proc.returncode == 2
+    assert proc.stderr.strip().splitlines() == ["error: /nonexistent.net.xml: network file not found"]
+
+
+# -------------------------------------------------------------- random routes
+def test_random_routes_are_distinct_spread_and_drivable():
+    notes: list[str] = []
+    specs = random_routes(TOWN01, 12, seed=3, notes=notes)
+    assert notes == [] and len(specs) == 12
+    net = RoadNetwork(TOWN01)
+    paths = [plan_route(s, net).edges for s in specs]  # each plans lane by lane without error
+    assert len({tuple(p) for p in paths}) == 12
+    length = {e: net.edge(e).getLength() for e in net.drivable_edges}
+    for i, a in enumerate(paths):
+        for b in paths[i + 1:]:
+            assert _shared(a, b, length) <= MAX_SHARED
+    for s in specs:
+        assert 400.0 <= plan_route(s, net).length_m <= 2000.0
+
+
+def test_random_routes_say_why_when_the_network_cannot_give_them(small_net):
+    net = RoadNetwork(small_net)
+    for min_m in (300.0, 450.0):  # two-edge routes are about 390 m long here, three-edge ones 590 m
+        notes: list[str] = []
+        specs = random_routes(small_net, 10, seed=0, min_m=min_m, notes=notes)
+        paths = [tuple(plan_route(s, net).edges) for s in specs]
+        assert len(set(paths)) == len(paths)  # never the same route twice
+        assert all(set(p) <= set(MAIN) for p in paths)  # inside the part a car can drive between
+        assert any("share more than 50%" in n for n in notes)
+        if min_m == 300.0:  # too few distinct routes: fewer, and why
+            assert len(specs) < 10 and any(f"only {len(specs)} distinct" in n for n in notes)
+        else:  # shorter ones fill in, and the note says how many
+            short = sum(plan_route(s, net).length_m < min_m for s in specs)
+            assert len(specs) == 10 and short and any(f"{short} of the 10 routes are shorter than 450 m" in n
+                                                      for n in notes)
+
+
+def test_routes_lists_them_with_the_notes(cli, small_net):
+    proc = cli("routes", "--net", small_net, "--random-routes", "10", "--route-length-m", "300,2000", "--json")
+    assert proc.returncode == 0, proc.stderr
+    assert len(json.loads(proc.stdout)) < 10
+    assert "note: " in proc.stderr and "distinct" in proc.stderr
+    proc = cli("routes", "--net", small_net, "--route-length-m", "900,100")
+    assert proc.returncode == 2 and "--route-length-m" in proc.stderr
+
+
+def test_random_routes_on_the_data_collection_generator_are_unchanged():
+    """``distinct=False`` is the generator the training data were drawn with: repeats allowed, edge lengths."""
+    a = random_routes(TOWN01, 6, seed=5, distinct=False)
+    assert a == random_routes(TOWN01, 6, seed=5, distinct=False)
+    assert [s.id for s in a] == [f"town01_rand{k:03d}" for k in range(6)]
+
+
+# ---------------------------------------------------------------------- demand
+def _user_town(net_path: Path, vehicles: int, pedestrians: int = 0) -> TownInfo:
+    return TownInfo(name=net_path.name.split(".")[0], net_path=net_path, vehicles=vehicles, cyclists=0,
+                    pedestrians=pedestrians, split="user")
+
+
+def _route(net_path: Path, edges=("ab", "bc")):
+    spec = parse_route({"id": "u", "net": str(net_path), "via_edges": list(edges)}, "<test>")
+    net = RoadNetwork(net_path)
+    return plan_route(spec, net), net
+
+
+def test_trips_stay_in_the_drivable_part_and_favour_the_fringe(small_net):
+    route, net = _route(small_net)
+    with World(route, net, _user_town(small_net, 14, pedestrians=6), 7, 1.0, WorldConfig()) as w:
+        w.start()
+        tm = w.traffic
+        assert tm.mode == "trips" and tm._car_edges == MAIN
+        fringe = [e for e in MAIN if net.edge(e).is_fringe()]
+        assert fringe and len(fringe) < len(MAIN)
+        ratio = {e: tm._car_entry_w[i] / tm._car_w[i] for i, e in enumerate(MAIN)}
+        inner = [r for e, r in ratio.items() if e not in fringe]
+        assert all(ratio[e] == pytest.approx(10.0 * inner[0]) for e in fringe)
+        seen = set()
+        for _ in range(int(40.0 / 0.05)):
+            w.step(Command(-4.0, 0.0))
+            for v in w.sim.vehicle.getIDList():
+                if v != "ego":
+                    seen.add(v)
+                    assert set(w.sim.vehicle.getRoute(v)) <= set(MAIN), v
+        assert len(seen) >= 10
+        assert w.sim.person.getIDList() == ()  # no sidewalks, no crossings: no walkers on the road
+
+
+def test_the_towns_keep_their_demand(town01_net):
+    tm = TrafficManager(None, town01_net, TrafficCounts(1, 1, 1), np.random.default_rng(0))
+    assert tm.mode == "town" and tm.gridlock_s == 0.0
+    assert tm._car_edges == town01_net.drivable_edges and tm._walk_edges == town01_net.sidewalk_edges
+
+
+def test_a_background_gridlock_is_resolved_and_the_egos_wait_kept(small_net):
+    """A standing car far from the ego is taken out after the gridlock time; the one in front of the ego and
+    the queue ahead of it (beyond 60 m) stay, whatever they wait for."""
+    route, net = _route(small_net)
+    cfg = WorldConfig(user_net_gridlock_s=5.0)
+    with World(route, net, _user_town(small_net, 0), 3, 1.0, cfg) as w:
+        w.start()
+        veh = w.sim.vehicle
+        w.sim.route.add("r_abc", ["ab", "bc"])
+        w.sim.route.add("r_cb", ["cb", "ba"])
+        placed = {"near": ("r_abc", 40.0), "queue1": ("r_abc", 120.0), "queue2": ("r_abc", 205.0),
+                  "far": ("r_cb", 60.0)}
+        for vid, (rid, pos) in placed.items():
+            veh.add(vid, rid, typeID="car", depart="now", departPos=f"{pos}", departSpeed="0")
+        w.step(Command(-4.0, 0.0))
+        for vid in placed:  # in SUMO now: background vehicles of the traffic manager's, held standing
+            w.traffic._vehicles.add(vid)
+            veh.setSpeed(vid, 0.0)
+        ego_xy = np.array(w.sim.vehicle.getPosition("ego"))
+        dist = {v: float(np.hypot(*(np.array(veh.getPosition(v)) - ego_xy))) for v in placed}
+        assert dist["near"] < GRIDLOCK_KEEP_M < min(dist["queue1"], dist["queue2"], dist["far"])
+        while w.t < 12.0:
+            w.step(Command(-4.0, 0.0))
+        live = set(veh.getIDList())
+        assert "far" not in live and [r[1] for r in w.traffic.removed] == ["far"]
+        t_out, _, stood = w.traffic.removed[0]
+        assert 5.0 < stood <= 6.5 and t_out < 8.0  # taken out within a top-up period of the gridlock time
+        assert {"near", "queue1", "queue2"} <= live  # the ego's queue stands on

@@ -519,8 +519,9 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
                         "first infraction (the last 30 s of planner state from traces where kept); kernels: outcome "
                         "changes when only the numerical kernels changed (records at --old against today's); ablation: "
                         "every row against --base on the (route, seed) pairs both drove, naming the switches a row "
-                        "BASE+mpc_pf-no-SWITCH turned off")
-    sp.add_argument("analysis", choices=("speed", "standstill", "lateral", "failures", "kernels", "ablation"))
+                        "BASE+mpc_pf-no-SWITCH turned off; nets: per network of random routes (--net), completed "
+                        "routes and the agent's pace against SUMO's cars on the same edges (several folders)")
+    sp.add_argument("analysis", choices=("speed", "standstill", "lateral", "failures", "kernels", "ablation", "nets"))
     sp.add_argument("dirs", nargs="+", metavar="DIR", help="batch folder(s) (records/, traces/)")
     sp.add_argument("--agent", help="only this agent's records")
     sp.add_argument("--seed", type=int, help="only the runs of paper seed K (traffic seeds route index + 1000 (K - 1))")

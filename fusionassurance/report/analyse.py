@@ -434,7 +434,52 @@ def format_ablation(res: dict) -> str:
     return head + "\n".join(lines) + "\n"
 
 
-ANALYSES = ("speed", "standstill", "lateral", "failures", "kernels", "ablation")
+def nets(dirs: list[str | Path], agent: str | None = None) -> dict:
+    """Per network of the folders' records (random routes on networks users bring, issue 32): routes driven,
+    completed, the outcomes, the agent's mean speed (distance along the route / time driven) against the mean
+    speed of SUMO's cars and vans on the route's edges over the same runs (``world_log.route_traffic``, weighted
+    by its samples), and the background vehicles taken out of gridlocks."""
+    by_net: dict[str, list[dict]] = collections.defaultdict(list)
+    for d in dirs:
+        for r in _records(_folder(d), agent):
+            by_net[str(r.get("town"))].append(r)
+    rows = []
+    for net, recs in sorted(by_net.items()):
+        dist = sum(float(r.get("route_completion") or 0.0) / 100.0 * float(r.get("route_length_m") or 0.0)
+                   for r in recs)
+        time = sum(float(r.get("sim_time_s") or 0.0) for r in recs)
+        tr = [(r.get("world_log") or {}).get("route_traffic") or {} for r in recs]
+        n_tr = sum(int(t.get("samples") or 0) for t in tr)
+        v_tr = (sum(float(t["mean_speed_mps"]) * int(t["samples"]) for t in tr if t.get("samples")) / n_tr
+                if n_tr else None)
+        v_ego = dist / time if time else None
+        removed = [len((r.get("world_log") or {}).get("gridlock_removed") or []) for r in recs]
+        rows.append({"net": net, "agents": sorted({str(r.get("agent")) for r in recs}), "runs": len(recs),
+                     "completed": sum(1 for r in recs if r.get("status") == "completed"),
+                     "outcomes": dict(collections.Counter(str(r.get("status")) for r in recs)),
+                     "driving_score": round(float(np.mean([float(r.get("driving_score") or 0.0) for r in recs])), 1),
+                     "ego_mean_speed_mps": None if v_ego is None else round(v_ego, 2),
+                     "traffic_mean_speed_mps": None if v_tr is None else round(v_tr, 2),
+                     "pace": None if not (v_ego and v_tr) else round(v_ego / v_tr, 3),
+                     "gridlock_removed": sum(removed),
+                     "longest_stand_s": max((float(r.get("sim_time_s") or 0) - float(r["standing_since_t"])
+                                             for r in recs if r.get("standing_since_t") is not None), default=0.0)})
+    return {"dirs": [str(d) for d in dirs], "rows": rows}
+
+
+def format_nets(res: dict) -> str:
+    head = ("| network | agent | runs | completed | outcomes | DS | its mean speed m/s | SUMO cars' on the same edges "
+            "m/s | pace | background vehicles taken out of gridlocks |\n"
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n")
+    f = (lambda v, fmt="{:.2f}": "—" if v is None else fmt.format(v))
+    lines = [f"| {r['net']} | {', '.join(r['agents'])} | {r['runs']} | {r['completed']} ({r['completed'] / r['runs']:.0%}) | "
+             f"{', '.join(f'{k} {v}' for k, v in sorted(r['outcomes'].items()))} | {r['driving_score']:.1f} | "
+             f"{f(r['ego_mean_speed_mps'])} | {f(r['traffic_mean_speed_mps'])} | {f(r['pace'], '{:.0%}')} | "
+             f"{r['gridlock_removed']} |" for r in res["rows"]]
+    return head + "\n".join(lines) + "\n"
+
+
+ANALYSES = ("speed", "standstill", "lateral", "failures", "kernels", "ablation", "nets")
 
 
 def run(name: str, dirs: list[str], agent: str | None = None, seed: int | None = None, old: str = "1c82a3f",
@@ -443,6 +488,9 @@ def run(name: str, dirs: list[str], agent: str | None = None, seed: int | None =
     if name == "lateral":
         res = lateral(dirs, agent)
         return res, format_lateral(res)
+    if name == "nets":
+        res = nets(dirs, agent)
+        return res, format_nets(res)
     if len(dirs) != 1:
         raise ConfigError("DIR", None, f"analyse {name} takes one batch folder, got {len(dirs)}")
     if name == "speed":

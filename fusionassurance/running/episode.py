@@ -243,6 +243,7 @@ class Episode:
         self.walkers_removed: list = []
         self.gridlock_removed: list = []
         self.demand = "town"
+        self.route_traffic: dict = {}
         self._obs: Observation | None = None
         self._ended = False
         self._started = False
@@ -360,6 +361,7 @@ class Episode:
             if self.world.traffic is not None:
                 self.demand = self.world.traffic.mode
                 self.gridlock_removed = list(self.world.traffic.removed)
+            self.route_traffic = self.world.route_traffic_speed()
         except Exception:  # noqa: BLE001 - a broken event log must not lose the record
             self.event_log, self.contact_log, self.walkers_removed = [], [], []
         self.world.close()
@@ -527,6 +529,7 @@ def episode_record(ep: Episode, agent_name: str, a_cfg: dict, trace: np.ndarray,
         **({"scoring_settings": over} if (over := scoring_overrides(monitor.cfg)) else {}),
         "world_log": {"contacts": ep.contact_log,
                       "walkers_removed": [{"t": t, "person_id": pid} for t, pid in ep.walkers_removed],
+                      "route_traffic": ep.route_traffic,
                       **({"gridlock_removed": [{"t": t, "vehicle_id": v, "stood_s": w} for t, v, w in ep.gridlock_removed]}
                          if ep.demand == "trips" else {})},
         "error": error,

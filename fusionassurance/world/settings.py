@@ -117,9 +117,9 @@ class WorldConfig:
     cut-out city's traffic enters and leaves) this many times more often than elsewhere (randomTrips.py's
     --fringe-factor)"""
     user_net_gridlock_s: float = setting(120.0, lo=0.0, hi=3600.0)
-    """on a network a user brings: a background vehicle that has stood this long is taken out (SUMO's teleport,
-    as removal; another is inserted elsewhere) unless it is within 60 m of the ego or ahead in the queue of the
-    ego or of a vehicle near it [s]; 0 never"""
+    """on a network a user brings: a background vehicle that has stood this long at the front of its lane is taken
+    out (SUMO's teleport, as removal; another is inserted elsewhere) unless its wait may be the ego's: the ego its
+    leader, standing within 25 m of it, braking for its box [s]; 0 never"""
     yielding: YieldSettings = setting(YieldSettings())
     """how they yield (with traffic_yields_to_ego)"""
     contact: ContactSettings = setting(ContactSettings())

@@ -12,10 +12,11 @@ Two demand models:
   vehicles that enter during the run, fringe edges (where traffic enters
   and leaves a cut-out of a city) ``fringe_factor`` times more; walkers only
   on dedicated sidewalks, and only where the network has crossings; and a
-  background vehicle that has stood ``gridlock_s`` is taken out (SUMO's
-  teleport, as removal: the top-up inserts another elsewhere) unless it is
-  near the ego or ahead of it in its queue, so a wait that involves the ego
-  stays a ``blocked`` or ``deadlock`` outcome."""
+  background vehicle that has stood ``gridlock_s`` at the front of its lane
+  is taken out (SUMO's teleport, as removal: the top-up inserts another
+  elsewhere) unless its wait may be the ego's (the ego its leader, standing
+  near the ego, braking for its box), so a wait that involves the ego stays
+  a ``blocked`` or ``deadlock`` outcome."""
 
 from __future__ import annotations
 
@@ -38,11 +39,10 @@ PEDESTRIAN_TYPE = ("walker", "DEFAULT_PEDTYPE", {"length": 0.5, "width": 0.6, "h
 #: no background vehicle is inserted closer than this to the ego [m]
 SPAWN_CLEARANCE_M = 40.0
 TOPUP_PERIOD_S = 1.0
-GRIDLOCK_KEEP_M = 60.0
+GRIDLOCK_KEEP_M = 25.0
 """(trips) a standing vehicle this close to the ego is never taken out: its wait may be the ego's [m]"""
-EGO_CHAIN_HOPS = 50
-"""(trips) leaders followed from the ego and from every vehicle near it (its queue, however long)"""
-EGO_CHAIN_LOOKAHEAD_M = 100.0
+LEADER_LOOKAHEAD_M = 50.0
+"""(trips) how far ahead a standing vehicle's leader is looked for"""
 
 
 @dataclass
@@ -202,13 +202,14 @@ class TrafficManager:
         for _ in range(self.counts.pedestrians):
             self._spawn_person(ego_xy)
 
-    def topup(self, t: float, ego_xy: np.ndarray) -> None:
-        """Replace arrived actors so the density holds (once a second)."""
+    def topup(self, t: float, ego_xy: np.ndarray, keep: set[str] = frozenset()) -> None:
+        """Replace arrived actors so the density holds (once a second); ``keep``: vehicles whose wait is the
+        ego's (never taken out of a gridlock)."""
         if t - self._last_topup < TOPUP_PERIOD_S:
             return
         self._last_topup = t
         if self.gridlock_s > 0.0:
-            self._resolve_gridlock(t, ego_xy)
+            self._resolve_gridlock(t, ego_xy, keep)
         live = set(self.sim.vehicle.getIDList()) | set(self.sim.simulation.getPendingVehicles())
         self._vehicles &= live
         self._bikes &= live
@@ -220,35 +221,24 @@ class TrafficManager:
         for _ in range(self.counts.pedestrians - len(self._persons)):
             self._spawn_person(ego_xy)
 
-    def _resolve_gridlock(self, t: float, ego_xy: np.ndarray) -> None:
-        """(trips) Take out the background vehicles that have stood ``gridlock_s`` and are not part of a wait
-        that involves the ego (near it, or ahead in the queue of the ego or of a vehicle near it)."""
+    def _resolve_gridlock(self, t: float, ego_xy: np.ndarray, keep: set[str]) -> None:
+        """(trips) As SUMO's teleport: a background vehicle that has stood ``gridlock_s`` at the front of its
+        lane (no vehicle ahead of it on the same lane; behind one it waits its turn) is taken out, unless its
+        wait may be the ego's: the ego is its leader, it stands within ``GRIDLOCK_KEEP_M`` of the ego, or it is
+        in ``keep`` (braking for the ego's box, held by a contact)."""
         veh = self.sim.vehicle
         live = set(veh.getIDList())
-        ours = sorted((self._vehicles | self._bikes) & live)
-        stuck = [(v, w) for v in ours if (w := veh.getWaitingTime(v)) > self.gridlock_s]
-        if not stuck:
-            return
-        near = set()
-        for v in ours:
+        for v in sorted((self._vehicles | self._bikes) & live):
+            waited = veh.getWaitingTime(v)
+            if waited <= self.gridlock_s or v in keep:
+                continue
             x, y = veh.getPosition(v)
             if math.hypot(x - ego_xy[0], y - ego_xy[1]) <= GRIDLOCK_KEEP_M:
-                near.add(v)
-        keep = set(near)
-        for root in ["ego", *sorted(near)]:
-            cur = root
-            for _ in range(EGO_CHAIN_HOPS):
-                try:
-                    lead = veh.getLeader(cur, EGO_CHAIN_LOOKAHEAD_M) if cur in live else None
-                except Exception:  # noqa: BLE001 - a vehicle SUMO has no lane for now
-                    lead = None
-                if not lead or not lead[0] or lead[0] in keep:
-                    break
-                keep.add(lead[0])
-                cur = lead[0]
-        for v, waited in stuck:
-            if v in keep:
                 continue
+            lead = veh.getLeader(v, LEADER_LOOKAHEAD_M)
+            if lead and lead[0]:
+                if lead[0] == "ego" or (lead[0] in live and veh.getLaneID(lead[0]) == veh.getLaneID(v)):
+                    continue
             veh.remove(v)
             self._vehicles.discard(v)
             self._bikes.discard(v)

@@ -195,8 +195,9 @@ def test_the_towns_keep_their_demand(town01_net):
 
 
 def test_a_background_gridlock_is_resolved_and_the_egos_wait_kept(small_net):
-    """A standing car far from the ego is taken out after the gridlock time; the one in front of the ego and
-    the queue ahead of it (beyond 60 m) stay, whatever they wait for."""
+    """As SUMO's teleport: a car standing the gridlock time at the front of its lane is taken out, the one
+    behind it on the same lane only after it (it waits its turn); a car standing near the ego never (its wait
+    may be the ego's)."""
     route, net = _route(small_net)
     cfg = WorldConfig(user_net_gridlock_s=5.0)
     with World(route, net, _user_town(small_net, 0), 3, 1.0, cfg) as w:
@@ -204,7 +205,7 @@ def test_a_background_gridlock_is_resolved_and_the_egos_wait_kept(small_net):
         veh = w.sim.vehicle
         w.sim.route.add("r_abc", ["ab", "bc"])
         w.sim.route.add("r_cb", ["cb", "ba"])
-        placed = {"near": ("r_abc", 40.0), "queue1": ("r_abc", 120.0), "queue2": ("r_abc", 205.0),
+        placed = {"near": ("r_abc", 18.0), "back": ("r_abc", 120.0), "front": ("r_abc", 140.0),
                   "far": ("r_cb", 60.0)}
         for vid, (rid, pos) in placed.items():
             veh.add(vid, rid, typeID="car", depart="now", departPos=f"{pos}", departSpeed="0")
@@ -214,11 +215,12 @@ def test_a_background_gridlock_is_resolved_and_the_egos_wait_kept(small_net):
             veh.setSpeed(vid, 0.0)
         ego_xy = np.array(w.sim.vehicle.getPosition("ego"))
         dist = {v: float(np.hypot(*(np.array(veh.getPosition(v)) - ego_xy))) for v in placed}
-        assert dist["near"] < GRIDLOCK_KEEP_M < min(dist["queue1"], dist["queue2"], dist["far"])
+        assert dist["near"] < GRIDLOCK_KEEP_M < min(dist["back"], dist["front"], dist["far"])
+        assert veh.getLeader("back", 50.0)[0] == "front" and veh.getLeader("near", 50.0)[0] == "back"
         while w.t < 12.0:
             w.step(Command(-4.0, 0.0))
-        live = set(veh.getIDList())
-        assert "far" not in live and [r[1] for r in w.traffic.removed] == ["far"]
-        t_out, _, stood = w.traffic.removed[0]
-        assert 5.0 < stood <= 6.5 and t_out < 8.0  # taken out within a top-up period of the gridlock time
-        assert {"near", "queue1", "queue2"} <= live  # the ego's queue stands on
+        out = {v: t for t, v, _ in w.traffic.removed}
+        assert set(out) == {"far", "front", "back"} and "near" in veh.getIDList()  # near the ego: it stays
+        assert out["back"] > out["front"]  # the lane's front first, then the one that was behind it
+        stood = {v: s for _, v, s in w.traffic.removed}
+        assert 5.0 < stood["far"] <= 6.5 and 5.0 < stood["front"] <= 6.5  # within a top-up of the gridlock time

@@ -57,6 +57,11 @@ class ExpertConfig:
     """the opposite lane must be free of oncoming traffic this far [m]"""
     evade_offset_m: float = 1.0
     """move this far right for a vehicle coming at us in our lane [m]"""
+    user_net_limit_share: float = 0.9
+    """on a network a user brings (a route with no town): the free speed is this share of the lane's limit, as
+    SUMO's drivers keep to about the limit, at most the speed it can stop from within ``horizon_m`` at
+    ``decel_mps2`` and never below the towns' rule; on the towns ``cruise_mps`` caps it (the expert of world
+    revision 3, whose records hold); 0: the towns' rule everywhere"""
 
 
 @dataclass
@@ -105,6 +110,8 @@ class ExpertAgent(Agent):
         self._offset_target = 0.0
         self._passing: str | None = None
         self._nudge: tuple[float, float] | None = None
+        self._user_net = False
+        """the route lies on a network a user brings (``ExpertConfig.user_net_limit_share``)"""
         self._path: np.ndarray | None = None
         self.last: dict = {}
 
@@ -117,6 +124,7 @@ class ExpertAgent(Agent):
         self._nudge = None
         self._stopped_at = {}
         self._still_since = None
+        self._user_net = route is not None and getattr(getattr(route, "spec", None), "town", "") is None
 
     # ------------------------------------------------------------------
     def act(self, obs: Observation) -> Command:
@@ -178,6 +186,9 @@ class ExpertAgent(Agent):
     def _constraints(self, obs: Observation) -> list[_Constraint]:
         cfg = self.cfg
         v_free = min(cfg.cruise_mps, obs.speed_limit_mps)
+        if self._user_net and cfg.user_net_limit_share > 0.0:  # keep the pace of SUMO's drivers
+            v_stop = math.sqrt(2.0 * cfg.decel_mps2 * max(cfg.horizon_m - cfg.follow_gap_m, 0.0))
+            v_free = max(v_free, min(cfg.user_net_limit_share * obs.speed_limit_mps, v_stop))
         cons = [_Constraint("cruise", 0.0, v_free)]
         cons += self._curve_constraints(obs)
         cons.append(_Constraint("route_end", obs.route_length_m - obs.route_s - obs.ego.length / 2.0))

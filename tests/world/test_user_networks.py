@@ -224,3 +224,46 @@ def test_a_background_gridlock_is_resolved_and_the_egos_wait_kept(small_net):
         assert out["back"] > out["front"]  # the lane's front first, then the one that was behind it
         stood = {v: s for _, v, s in w.traffic.removed}
         assert 5.0 < stood["far"] <= 6.5 and 5.0 < stood["front"] <= 6.5  # within a top-up of the gridlock time
+
+
+# --------------------------------------------------------------- the expert's pace
+@pytest.fixture(scope="module")
+def fast_road(tmp_path_factory) -> Path:
+    """A straight 900 m road limited to 80 km/h."""
+    return _netconvert(tmp_path_factory.mktemp("fastroad"), """\
+        <nodes> <node id="a" x="0" y="0"/> <node id="b" x="450" y="0"/> <node id="c" x="900" y="0"/> </nodes>""",
+                       """\
+        <edges>
+            <edge id="ab" from="a" to="b" numLanes="1" speed="22.22"/>
+            <edge id="bc" from="b" to="c" numLanes="1" speed="22.22"/>
+        </edges>""", "fast.net.xml")
+
+
+def _top_speed(net_path: Path, config) -> float:
+    from fusionassurance.agents.expert import ExpertAgent
+    from fusionassurance.running.episode import Episode, setup_route
+
+    spec = parse_route({"id": "fast", "net": str(net_path), "via_edges": ["ab", "bc"], "density": 0.0, "seed": 1},
+                       "<fast>")
+    setup = setup_route(spec)
+    ep = Episode(setup, 1, 0.0, max_sim_s=45.0)
+    expert = ExpertAgent(config)
+    expert.reset(setup.route, 1)
+    ep.start()
+    top = 0.0
+    while not ep.done:
+        obs = ep.observe()
+        top = max(top, obs.ego.vx)
+        ep.step(expert.act(obs))
+    ep.close()
+    return top
+
+
+def test_on_a_users_network_the_expert_keeps_the_pace_of_traffic(fast_road):
+    """On a network a user brings the expert's free speed is 0.9 of the limit, at most what it can stop from
+    within its 50 m horizon at 3 m/s^2 (16.6 m/s); the towns' rule (10 m/s) where the share is 0."""
+    from fusionassurance.agents.expert import ExpertConfig
+
+    v_stop = float(np.sqrt(2 * 3.0 * (50.0 - 4.0)))
+    assert _top_speed(fast_road, ExpertConfig()) == pytest.approx(v_stop, abs=0.3)
+    assert _top_speed(fast_road, ExpertConfig(user_net_limit_share=0.0)) == pytest.approx(10.0, abs=0.3)

@@ -62,6 +62,11 @@ class ExpertConfig:
     SUMO's drivers keep to about the limit, at most the speed it can stop from within ``horizon_m`` at
     ``decel_mps2`` and never below the towns' rule; on the towns ``cruise_mps`` caps it (the expert of world
     revision 3, whose records hold); 0: the towns' rule everywhere"""
+    user_net_nudge_past_walkers: bool = False
+    """on a network a user brings, edge past a walker standing in its path in a junction as past a vehicle
+    (``deadlock_wait_s``); False (default): wait for it, as a walker waiting for the ego gives up after
+    ``YieldSettings.walker_remove_s`` (edging past one, pure pursuit cuts the corner into it); the towns edge
+    past (world revision 3's expert)"""
 
 
 @dataclass
@@ -438,6 +443,8 @@ class ExpertAgent(Agent):
         blocker = next((a for a in obs.actors if a.id == why.split(":", 1)[1]), None)
         if blocker is None or blocker.speed > 0.3:
             return None
+        if blocker.cls == PEDESTRIAN and self._user_net and not cfg.user_net_nudge_past_walkers:
+            return None  # it waits: a walker waiting for the ego gives up (world.yielding, walker_remove_s)
         seg = np.diff(ahead, axis=0)
         seg = np.vstack([seg, seg[-1:]])
         n = np.stack([-seg[:, 1], seg[:, 0]], axis=1) / np.maximum(np.hypot(seg[:, 0], seg[:, 1]), 1e-9)[:, None]

@@ -139,7 +139,8 @@ RETIRED_CLASSES = {
 #: configuration without the key, and one with the key at this value, are the same agent (matched by field name
 #: anywhere in the configuration: keep these names unique to their field)
 LATER_DEFAULTS: dict[str, object] = {"predict_motion": True, "speed_bound": False, "speed_bound_margin_mps": 0.5,
-                                     "speed_bound_stand_mps": 0.05, "user_net_limit_share": 0.9}
+                                     "speed_bound_stand_mps": 0.05, "user_net_limit_share": 0.9,
+                                     "user_net_nudge_past_walkers": False}
 
 
 def _drop_later_defaults(d):

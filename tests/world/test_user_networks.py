@@ -267,3 +267,31 @@ def test_on_a_users_network_the_expert_keeps_the_pace_of_traffic(fast_road):
     v_stop = float(np.sqrt(2 * 3.0 * (50.0 - 4.0)))
     assert _top_speed(fast_road, ExpertConfig()) == pytest.approx(v_stop, abs=0.3)
     assert _top_speed(fast_road, ExpertConfig(user_net_limit_share=0.0)) == pytest.approx(10.0, abs=0.3)
+
+
+def test_on_a_users_network_the_expert_waits_for_a_walker_instead_of_edging_past():
+    """Both standing in a junction, a walker in its swept path: on the towns the expert edges past after
+    ``deadlock_wait_s`` (world revision 3's expert), on a user's network it waits (the walker gives up)."""
+    from types import SimpleNamespace
+
+    from fusionassurance.agents.expert import ExpertAgent, ExpertConfig
+    from fusionassurance.world.observation import PEDESTRIAN, VEHICLE, Actor
+
+    ahead = np.stack([np.linspace(0.0, 24.0, 25), np.zeros(25)], axis=1)
+    s_ahead = ahead[:, 0].copy()
+
+    def nudge(town, cls, config=None):
+        expert = ExpertAgent(config)
+        expert.reset(SimpleNamespace(spec=SimpleNamespace(town=town)), 0)
+        blocker = Actor("b", cls, 10.0, 0.6, 0.0, 0.5 if cls == PEDESTRIAN else 4.6, 0.6 if cls == PEDESTRIAN else 1.8,
+                        1.7, 0.0)
+        ego = SimpleNamespace(length=4.8, width=1.9)
+        obs = SimpleNamespace(t=20.0, in_junction=True, actors=[blocker], ego=ego, lateral_offset_m=0.0)
+        expert._still_since = 10.0  # standing for 10 s
+        expert.last = {"reason": "obstacle:b"}
+        return expert._nudge_for_deadlock(obs, ahead, s_ahead)
+
+    assert nudge("town01", PEDESTRIAN) is not None  # the towns: it edges past
+    assert nudge(None, PEDESTRIAN) is None  # a user's network: it waits for the walker
+    assert nudge(None, VEHICLE) is not None  # ... and still edges past a standing car
+    assert nudge(None, PEDESTRIAN, ExpertConfig(user_net_nudge_past_walkers=True)) is not None

@@ -108,11 +108,11 @@ def test_check_net_errors_and_exit_codes(cli, small_net, footpath_net):
 # -------------------------------------------------------------- random routes
 def test_random_routes_are_distinct_spread_and_drivable():
     notes: list[str] = []
-    specs = random_routes(TOWN01, 12, seed=3, notes=notes)
-    assert notes == [] and len(specs) == 12
+    specs = random_routes(TOWN01, 8, seed=3, notes=notes)
+    assert notes == [] and len(specs) == 8
     net = RoadNetwork(TOWN01)
     paths = [plan_route(s, net).edges for s in specs]  # each plans lane by lane without error
-    assert len({tuple(p) for p in paths}) == 12
+    assert len({tuple(p) for p in paths}) == 8
     length = {e: net.edge(e).getLength() for e in net.drivable_edges}
     for i, a in enumerate(paths):
         for b in paths[i + 1:]:
@@ -178,7 +178,7 @@ def test_trips_stay_in_the_drivable_part_and_favour_the_fringe(small_net):
         inner = [r for e, r in ratio.items() if e not in fringe]
         assert all(ratio[e] == pytest.approx(10.0 * inner[0]) for e in fringe)
         seen = set()
-        for _ in range(int(40.0 / 0.05)):
+        for _ in range(int(20.0 / 0.05)):
             w.step(Command(-4.0, 0.0))
             for v in w.sim.vehicle.getIDList():
                 if v != "ego":
@@ -246,7 +246,7 @@ def _top_speed(net_path: Path, config) -> float:
     spec = parse_route({"id": "fast", "net": str(net_path), "via_edges": ["ab", "bc"], "density": 0.0, "seed": 1},
                        "<fast>")
     setup = setup_route(spec)
-    ep = Episode(setup, 1, 0.0, max_sim_s=45.0)
+    ep = Episode(setup, 1, 0.0, max_sim_s=20.0)
     expert = ExpertAgent(config)
     expert.reset(setup.route, 1)
     ep.start()

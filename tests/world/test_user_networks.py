@@ -295,3 +295,20 @@ def test_on_a_users_network_the_expert_waits_for_a_walker_instead_of_edging_past
     assert nudge(None, PEDESTRIAN) is None  # a user's network: it waits for the walker
     assert nudge(None, VEHICLE) is not None  # ... and still edges past a standing car
     assert nudge(None, PEDESTRIAN, ExpertConfig(user_net_nudge_past_walkers=True)) is not None
+
+
+def test_the_osm_city_example_converts_and_passes_the_check(tmp_path):
+    """docs/examples/networks/osm_city.py writes OSM XML and converts it with netconvert: a network the testbed can
+    drive, with sidewalks, crossings, signals and several speed limits."""
+    import sys
+
+    script = Path(__file__).resolve().parents[2] / "docs" / "examples" / "networks" / "osm_city.py"
+    proc = subprocess.run([sys.executable, str(script), str(tmp_path)], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    net = tmp_path / "osm_city.net.xml"
+    assert (tmp_path / "osm_city.osm").read_text().count("<way ") > 10
+    found = {f.part: f for f in check_network(net)}
+    assert all(f.level == "ok" for f in found.values()), found
+    assert found["signals"].count >= 4 and found["crossings"].count > 0
+    assert "30-70 km/h" in found["speeds"].message
+    assert len(random_routes(net, 4, seed=0)) == 4

@@ -1,6 +1,6 @@
 """Write a small OpenStreetMap city and convert it with netconvert, as a user converts an OSM extract.
 
-    python docs/examples/osm_city.py OUT_DIR [--seed N]
+    python docs/examples/networks/osm_city.py OUT_DIR [--seed N]
 
 writes OUT_DIR/osm_city.osm (OSM XML: nodes with lat/lon, ways tagged highway=..., lanes, oneway, maxspeed,
 traffic signals on nodes, a footway) and OUT_DIR/osm_city.net.xml (netconvert with the options SUMO's

@@ -454,6 +454,9 @@ def nets(dirs: list[str | Path], agent: str | None = None) -> dict:
                 if n_tr else None)
         v_ego = dist / time if time else None
         removed = [len((r.get("world_log") or {}).get("gridlock_removed") or []) for r in recs]
+        per_route = [float(r.get("route_completion") or 0.0) / 100.0 * float(r.get("route_length_m") or 0.0)
+                     / float(r["sim_time_s"]) / float(t["mean_speed_mps"]) for r, t in zip(recs, tr)
+                     if t.get("mean_speed_mps") and r.get("sim_time_s")]
         rows.append({"net": net, "agents": sorted({str(r.get("agent")) for r in recs}), "runs": len(recs),
                      "completed": sum(1 for r in recs if r.get("status") == "completed"),
                      "outcomes": dict(collections.Counter(str(r.get("status")) for r in recs)),
@@ -461,6 +464,7 @@ def nets(dirs: list[str | Path], agent: str | None = None) -> dict:
                      "ego_mean_speed_mps": None if v_ego is None else round(v_ego, 2),
                      "traffic_mean_speed_mps": None if v_tr is None else round(v_tr, 2),
                      "pace": None if not (v_ego and v_tr) else round(v_ego / v_tr, 3),
+                     "median_route_pace": round(float(np.median(per_route)), 3) if per_route else None,
                      "gridlock_removed": sum(removed),
                      "longest_stand_s": max((float(r.get("sim_time_s") or 0) - float(r["standing_since_t"])
                                              for r in recs if r.get("standing_since_t") is not None), default=0.0)})
@@ -469,12 +473,13 @@ def nets(dirs: list[str | Path], agent: str | None = None) -> dict:
 
 def format_nets(res: dict) -> str:
     head = ("| network | agent | runs | completed | outcomes | DS | its mean speed m/s | SUMO cars' on the same edges "
-            "m/s | pace | background vehicles taken out of gridlocks |\n"
-            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n")
+            "m/s | pace | median pace of a route | background vehicles taken out of gridlocks |\n"
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n")
     f = (lambda v, fmt="{:.2f}": "—" if v is None else fmt.format(v))
     lines = [f"| {r['net']} | {', '.join(r['agents'])} | {r['runs']} | {r['completed']} ({r['completed'] / r['runs']:.0%}) | "
              f"{', '.join(f'{k} {v}' for k, v in sorted(r['outcomes'].items()))} | {r['driving_score']:.1f} | "
              f"{f(r['ego_mean_speed_mps'])} | {f(r['traffic_mean_speed_mps'])} | {f(r['pace'], '{:.0%}')} | "
+             f"{f(r['median_route_pace'], '{:.0%}')} | "
              f"{r['gridlock_removed']} |" for r in res["rows"]]
     return head + "\n".join(lines) + "\n"
 

@@ -188,3 +188,26 @@ def test_ablation_compares_each_row_with_the_base_on_the_pairs_both_drove(tmp_pa
     assert f"| `{off}` | `acc_follow` off, `speed_cap` off | 2 |" in md and "| -10.0 | 1 / 1 |" in md
     with pytest.raises(ConfigError, match="no records of the base row"):
         analyse.ablation(tmp_path, "oracle-pid")
+
+
+def test_nets_sets_the_pace_against_sumos_cars_per_network(tmp_path):
+    def rec(rid, town, rc, length, t, v_tr, n_tr, removed=0, status="completed"):
+        return _record(route_id=rid, town=town, agent="expert", route_completion=rc, route_length_m=length,
+                       sim_time_s=t, status=status,
+                       world_log={"route_traffic": {"mean_speed_mps": v_tr, "samples": n_tr},
+                                  "gridlock_removed": [{"t": 1.0, "vehicle_id": f"v{k}", "stood_s": 121.0}
+                                                       for k in range(removed)]})
+    a, b = tmp_path / "a", tmp_path / "b"
+    _write(a, rec("n1_r0", "n1", 100.0, 600.0, 100.0, 4.0, 100, removed=2))  # 6 m/s against 4: pace 1.5
+    _write(a, rec("n1_r1", "n1", 50.0, 800.0, 200.0, 2.0, 300, status="timeout"))  # 2 m/s against 2: 1.0
+    _write(b, rec("n2_r0", "n2", 100.0, 500.0, 50.0, None, 0))  # no car on its edges
+    res = analyse.nets([a, b])
+    rows = {r["net"]: r for r in res["rows"]}
+    n1 = rows["n1"]
+    assert (n1["runs"], n1["completed"], n1["outcomes"]) == (2, 1, {"completed": 1, "timeout": 1})
+    assert n1["ego_mean_speed_mps"] == pytest.approx(1000.0 / 300.0, abs=0.01)
+    assert n1["traffic_mean_speed_mps"] == pytest.approx((4.0 * 100 + 2.0 * 300) / 400, abs=0.01)  # by samples
+    assert n1["median_route_pace"] == pytest.approx(1.25) and n1["gridlock_removed"] == 2
+    assert rows["n2"]["traffic_mean_speed_mps"] is None and rows["n2"]["pace"] is None
+    md = analyse.format_nets(res)
+    assert "| n1 | expert | 2 | 1 (50%) | completed 1, timeout 1 |" in md and "| n2 |" in md

@@ -113,6 +113,42 @@ class RoadNetwork:
         length = {e: self.edge(e).getLength() * self.edge(e).getLaneNumber() for e in self.drivable_edges}
         return sorted((sorted(c) for c in comps), key=lambda c: (-sum(length[e] for e in c), c[0]))
 
+    def is_u_turn(self, a: str, b: str) -> bool:
+        """Edge b runs back along edge a (a turnaround: the same two nodes, reversed)."""
+        ea, eb = self.edge(a), self.edge(b)
+        return (ea.getFromNode().getID() == eb.getToNode().getID()
+                and ea.getToNode().getID() == eb.getFromNode().getID())
+
+    def car_path(self, from_edge: str, to_edge: str) -> list[str] | None:
+        """The shortest drivable path from one edge to another without a U-turn (a turnaround onto the edge
+        back is no way to drive a car within its lanes on a single carriageway; SUMO's router takes them), by
+        edge length; None where there is none."""
+        import heapq
+
+        succ, length = self.car_successors, {}
+        best = {from_edge: 0.0}
+        prev: dict[str, str] = {}
+        heap = [(0.0, from_edge)]
+        while heap:
+            d, e = heapq.heappop(heap)
+            if e == to_edge:
+                path = [e]
+                while path[-1] in prev:
+                    path.append(prev[path[-1]])
+                return path[::-1]
+            if d > best.get(e, float("inf")):
+                continue
+            for n in succ.get(e, []):
+                if self.is_u_turn(e, n):
+                    continue
+                if n not in length:
+                    length[n] = self.edge(n).getLength()
+                nd = d + length[n]
+                if nd < best.get(n, float("inf")):
+                    best[n], prev[n] = nd, e
+                    heapq.heappush(heap, (nd, n))
+        return None
+
     def shortest_path(self, from_edge: str, to_edge: str) -> list[str] | None:
         path, _ = self.net.getShortestPath(self.edge(from_edge), self.edge(to_edge), vClass=EGO_VCLASS)
         return [e.getID() for e in path] if path else None

@@ -19,8 +19,8 @@ MIN_M = 50.0
 
 def random_routes(net_path: str | Path, n: int, seed: int = 0, min_m: float = 400.0, max_m: float = 2000.0,
                   density: float = 1.0, notes: list[str] | None = None, distinct: bool = True) -> list[RouteSpec]:
-    """n routes between random drivable edges of the network's largest connected part, each planned (lane by
-    lane, as the ego drives it) without error, min_m..max_m long, none the same edges as another and no two
+    """n routes between random drivable edges of the network's largest connected part, without a U-turn (each
+    names all its edges), each planned (lane by lane, as the ego drives it) without error, min_m..max_m long, none the same edges as another and no two
     sharing more than ``MAX_SHARED`` of their length. Where the network cannot give n such routes the longest
     shorter ones (at least ``MIN_M``) or ones that overlap more fill in, and ``notes`` (a list) gets a line
     saying why.
@@ -49,7 +49,7 @@ def random_routes(net_path: str | Path, n: int, seed: int = 0, min_m: float = 40
     while len(chosen) < n and tries < 200 * n:
         tries += 1
         a, b = rng.choice(len(edges), 2, replace=False)
-        path = net.shortest_path(edges[a], edges[b])
+        path = net.car_path(edges[a], edges[b])  # no U-turn on the way
         if not path or len(path) != len(set(path)) or tuple(path) in seen:
             continue
         seen.add(tuple(path))
@@ -57,7 +57,7 @@ def random_routes(net_path: str | Path, n: int, seed: int = 0, min_m: float = 40
         if total > max_m or total < MIN_M:
             continue
         try:
-            planned = plan_route(_spec(net_path, 0, path, seed, density, weathers, days), net).length_m
+            planned = plan_route(_spec(net_path, 0, path, seed, density, weathers, days, full=True), net).length_m
         except ConfigError:
             continue  # the lanes do not connect for a car along it
         if planned < min_m:
@@ -92,7 +92,7 @@ def random_routes(net_path: str | Path, n: int, seed: int = 0, min_m: float = 40
         if len(chosen) < n:
             notes.append(f"{net_path}: only {len(chosen)} distinct drivable routes of {MIN_M:.0f}-{max_m:.0f} m "
                          f"found in {tries} draws, not {n}")
-    return [_spec(net_path, k, path, seed, density, weathers, days) for k, (path, _) in enumerate(chosen)]
+    return [_spec(net_path, k, path, seed, density, weathers, days, full=True) for k, (path, _) in enumerate(chosen)]
 
 
 def _collection_routes(net_path: Path, n: int, seed: int, min_m: float, max_m: float,
@@ -138,10 +138,13 @@ def _shared(a: list[str], b: list[str], length: dict[str, float]) -> float:
     return sum(length[e] for e in common) / max(min(la, lb), 1e-9)
 
 
-def _spec(net_path: Path, k: int, path: list[str], seed: int, density: float, weathers, days) -> RouteSpec:
+def _spec(net_path: Path, k: int, path: list[str], seed: int, density: float, weathers, days,
+          full: bool = False) -> RouteSpec:
+    """``full``: the route names every edge of its path (so planning it keeps a path without U-turns); else
+    its two ends (the collection generator's routes, planned by SUMO's shortest path)."""
     stem = net_path.name.split(".")[0]
     return parse_route({
-        "id": f"{stem}_rand{k:03d}", "net": str(net_path), "via_edges": [path[0], path[-1]],
+        "id": f"{stem}_rand{k:03d}", "net": str(net_path), "via_edges": list(path) if full else [path[0], path[-1]],
         "density": density, "seed": int(seed * 1000 + k), "weather": weathers[k % len(weathers)],
         "daylight": days[k % len(days)], "description": f"random route {k} on {net_path.name}",
     }, f"<random route {k} on {net_path}>")

@@ -22,11 +22,12 @@ def test_valid_specs(routes0, town01_net):
     assert [s.id for s in routes0] == ["town01_rand000", "town01_rand001", "town01_rand002"]
     for k, s in enumerate(routes0):
         assert s.net == str(NET) and s.town is None and s.net_path == NET
-        assert len(s.via_edges) == 2 and s.via_edges[0] != s.via_edges[1]
+        assert len(s.via_edges) >= 2 and s.via_edges[0] != s.via_edges[-1]
         assert s.seed == k and s.density == 1.0
         assert s.weather in preset_names("weather") and s.daylight in preset_names("daylight")
         route = plan_route(s, town01_net)  # plans without error on the net
-        assert route.edges[0] == s.via_edges[0] and route.edges[-1] == s.via_edges[1]
+        assert route.edges == list(s.via_edges)  # every edge named: the path is the one drawn, no U-turn
+        assert not any(town01_net.is_u_turn(a, b) for a, b in zip(route.edges, route.edges[1:]))
         assert len(route.edges) == len(set(route.edges))  # no loops
         edge_len = sum(town01_net.edge(e).getLength() for e in route.edges)
         assert 400.0 <= edge_len <= 2000.0

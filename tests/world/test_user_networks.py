@@ -122,20 +122,37 @@ def test_random_routes_are_distinct_spread_and_drivable():
 
 
 def test_random_routes_say_why_when_the_network_cannot_give_them(small_net):
+    """Without U-turns the small net's drivable part has two routes, a-b-c and c-b-a (about 390 m each)."""
     net = RoadNetwork(small_net)
-    for min_m in (300.0, 450.0):  # two-edge routes are about 390 m long here, three-edge ones 590 m
+    for min_m in (300.0, 450.0):
         notes: list[str] = []
         specs = random_routes(small_net, 10, seed=0, min_m=min_m, notes=notes)
         paths = [tuple(plan_route(s, net).edges) for s in specs]
-        assert len(set(paths)) == len(paths)  # never the same route twice
-        assert all(set(p) <= set(MAIN) for p in paths)  # inside the part a car can drive between
-        assert any("share more than 50%" in n for n in notes)
-        if min_m == 300.0:  # too few distinct routes: fewer, and why
-            assert len(specs) < 10 and any(f"only {len(specs)} distinct" in n for n in notes)
-        else:  # shorter ones fill in, and the note says how many
-            short = sum(plan_route(s, net).length_m < min_m for s in specs)
-            assert len(specs) == 10 and short and any(f"{short} of the 10 routes are shorter than 450 m" in n
-                                                      for n in notes)
+        assert sorted(paths) == [("ab", "bc"), ("cb", "ba")]  # never the same twice, no U-turn, in the main part
+        assert any("only 2 distinct" in n for n in notes)
+        if min_m == 450.0:  # shorter than the bounds: they fill in, and the note says so
+            assert any("2 of the 2 routes are shorter than 450 m" in n for n in notes)
+
+
+def test_random_routes_share_at_most_half_or_say_so(tmp_path):
+    """On a one-way ring every longer route contains a shorter one: the four two-edge routes (sharing half each
+    with the next) are all, and the note says so."""
+    ring = _netconvert(tmp_path, """\
+        <nodes> <node id="a" x="0" y="0"/> <node id="b" x="300" y="0"/> <node id="c" x="300" y="300"/>
+                <node id="d" x="0" y="300"/> </nodes>""", """\
+        <edges>
+            <edge id="ab" from="a" to="b" numLanes="1" speed="13.89"/>
+            <edge id="bc" from="b" to="c" numLanes="1" speed="13.89"/>
+            <edge id="cd" from="c" to="d" numLanes="1" speed="13.89"/>
+            <edge id="da" from="d" to="a" numLanes="1" speed="13.89"/>
+        </edges>""", "ring.net.xml")
+    notes: list[str] = []
+    specs = random_routes(ring, 6, seed=0, min_m=500.0, notes=notes)
+    paths = [list(s.via_edges) for s in specs]
+    assert sorted(map(tuple, paths)) == [("ab", "bc"), ("bc", "cd"), ("cd", "da"), ("da", "ab")]
+    length = {e: RoadNetwork(ring).edge(e).getLength() for e in ("ab", "bc", "cd", "da")}
+    assert all(_shared(a, b, length) <= MAX_SHARED for i, a in enumerate(paths) for b in paths[i + 1:])
+    assert any("only 4 distinct" in n for n in notes)
 
 
 def test_routes_lists_them_with_the_notes(cli, small_net):

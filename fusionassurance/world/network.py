@@ -3,6 +3,7 @@ shared read-only by the world, agents, sensors and the scorer."""
 
 from __future__ import annotations
 
+import heapq
 from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
@@ -123,8 +124,6 @@ class RoadNetwork:
         """The shortest drivable path from one edge to another without a U-turn (a turnaround onto the edge
         back is no way to drive a car within its lanes on a single carriageway; SUMO's router takes them), by
         edge length; None where there is none."""
-        import heapq
-
         succ, length = self.car_successors, {}
         best = {from_edge: 0.0}
         prev: dict[str, str] = {}

@@ -110,7 +110,7 @@ class World:
         self.contacts = ContactPhysics(self.sim, float(config.contact_stop_s), config.contact)
         self.buildings = statics.buildings(network) if config.static_obstacles else None
         self._building_actors: dict[int, Actor] = {}
-        self._route_edge_set = set(route.edges)
+        self._route_edge_ids = tuple(sorted(set(route.edges)))  # sorted: the same sum order on every run
         self.route_traffic = {"speed_sum_mps": 0.0, "samples": 0}
         """background cars' and vans' speeds on the route's edges, sampled once a second (``route_traffic_speed``)"""
         self._by_ego: set[str] = set()
@@ -231,19 +231,22 @@ class World:
                     | self.contacts.touching_ids())
             self.yielding.update(self.actors, (x0, y0), float(self.plant.state.x[S.PHI]), p.length_m, p.width_m,
                                  self.cfg.step_s, skip=skip, t=self.t, hold=self.contacts.held_ids("person"))
-        keep = set()
-        if self.traffic.gridlock_s > 0.0:  # whose wait is the ego's: braking for its box, held by a contact
-            keep = (set(self.yielding.capped) if self.yielding is not None else set()) | \
-                self.contacts.held_ids("vehicle") | self.contacts.touching_ids() | {a.sumo_id for a in self.events.actors}
-        self.traffic.topup(self.t, np.array([x0, y0]), keep)
+        self.traffic.topup(self.t, np.array([x0, y0]), self._waiting_for_ego)
         if self.step_count % max(1, int(round(1.0 / self.cfg.step_s))) == 0:
             self._sample_route_traffic()
         self._sumo_step()
         self._respond()
 
+    def _waiting_for_ego(self) -> set[str]:
+        """Background vehicles whose wait is the ego's: braking for its box, held by or touching in a contact,
+        scripted (asked for only when a gridlock is looked for, once a second)."""
+        return ((set(self.yielding.capped) if self.yielding is not None else set())
+                | self.contacts.held_ids("vehicle") | self.contacts.touching_ids()
+                | {a.sumo_id for a in self.events.actors})
+
     def _sample_route_traffic(self) -> None:
         veh = self.sim.vehicle
-        for eid in self._route_edge_set:
+        for eid in self._route_edge_ids:
             for v in self.sim.edge.getLastStepVehicleIDs(eid):
                 if v != EGO_ID and veh.getTypeID(v) in ("car", "van"):
                     self.route_traffic["speed_sum_mps"] += veh.getSpeed(v)

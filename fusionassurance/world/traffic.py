@@ -202,14 +202,14 @@ class TrafficManager:
         for _ in range(self.counts.pedestrians):
             self._spawn_person(ego_xy)
 
-    def topup(self, t: float, ego_xy: np.ndarray, keep: set[str] = frozenset()) -> None:
-        """Replace arrived actors so the density holds (once a second); ``keep``: vehicles whose wait is the
-        ego's (never taken out of a gridlock)."""
+    def topup(self, t: float, ego_xy: np.ndarray, keep=frozenset) -> None:
+        """Replace arrived actors so the density holds (once a second); ``keep()``: the vehicles whose wait is
+        the ego's (never taken out of a gridlock), asked for only when a gridlock is looked for."""
         if t - self._last_topup < TOPUP_PERIOD_S:
             return
         self._last_topup = t
         if self.gridlock_s > 0.0:
-            self._resolve_gridlock(t, ego_xy, keep)
+            self._resolve_gridlock(t, ego_xy, keep())
         live = set(self.sim.vehicle.getIDList()) | set(self.sim.simulation.getPendingVehicles())
         self._vehicles &= live
         self._bikes &= live

@@ -67,6 +67,11 @@ class ExpertConfig:
     (``deadlock_wait_s``); False (default): wait for it, as a walker waiting for the ego gives up after
     ``YieldSettings.walker_remove_s`` (edging past one, pure pursuit cuts the corner into it); the towns edge
     past (world revision 3's expert)"""
+    user_net_link_foes: bool = True
+    """on a network a user brings, give way on a minor link only to the vehicles SUMO's junction logic says it
+    must: one inside the junction on a link that crosses or merges with ours (the ``<request>`` foes bit), one
+    approaching on a lane whose links ours must wait for (the response bit); False: to any vehicle inside the
+    junction or approaching it (the towns' rule: on OSM's joined junctions there nearly always is one)"""
 
 
 @dataclass
@@ -485,6 +490,8 @@ class ExpertAgent(Agent):
         centre = net.junction_shape(junction.junction_id).mean(axis=0)
         radius = float(np.max(np.hypot(*(net.junction_shape(junction.junction_id) - centre).T)))
         my_lane = obs.lane_id
+        mine = net.link_of(junction.via_lane) if self._user_net and self.cfg.user_net_link_foes else None
+        feeders = net.approach_links(junction.junction_id, 40.0) if mine is not None else {}
         for a in obs.actors:
             if a.cls != VEHICLE and a.cls != "bicycle":
                 continue
@@ -492,6 +499,9 @@ class ExpertAgent(Agent):
             if a.lane_id == my_lane:
                 continue
             inside = a.lane_id.startswith(":" + junction.junction_id + "_")
+            if mine is not None and not self._link_foe(net, junction.junction_id, mine[1], a.lane_id, inside,
+                                                       feeders):
+                continue
             to_centre = math.atan2(centre[1] - a.y, centre[0] - a.x)
             approaching = abs(geometry.wrap_angle(to_centre - a.yaw)) < math.radians(60)
             if a.speed < 0.3 and self._waited_s(obs) > 2.0:
@@ -503,6 +513,16 @@ class ExpertAgent(Agent):
             if inside or (approaching and d < 40.0 and d / max(a.speed, 0.1) < self.cfg.yield_eta_s):
                 return [_Constraint("give_way", junction.entry_m - self.cfg.stop_margin_m, 0.0, a.id)]
         return []
+
+
+    @staticmethod
+    def _link_foe(net, junction_id: str, mine: int, lane_id: str, inside: bool, feeders: dict) -> bool:
+        """SUMO's right of way for a vehicle on ``lane_id`` against our link ``mine``: inside the junction, its
+        link crosses or merges with ours; before it, a link it may take there is one ours waits for."""
+        if inside:
+            link = net.link_of(lane_id)
+            return link is None or net.are_foes(junction_id, mine, link[1])
+        return any(net.must_yield(junction_id, mine, k) for k in feeders.get(lane_id, ()))
 
 
 class _Sweep:

@@ -148,6 +148,85 @@ class RoadNetwork:
                     heapq.heappush(heap, (nd, n))
         return None
 
+    # ------------------------------------------------ right of way
+    @cached_property
+    def _links(self) -> tuple[dict, dict, dict]:
+        """SUMO's junction links (the request index of a connection, the bit its ``<request>`` foes and response
+        strings keep for it): internal lane -> (junction, index) for every part of the link's way through the
+        junction; normal lane -> [(junction, index)] of the links leaving it; lane -> [(lane before it, metres
+        between the end of that lane and this lane's start)]."""
+        internal: dict[str, tuple[str, int]] = {}
+        leaving: dict[str, list[tuple[str, int]]] = {}
+        before: dict[str, list[tuple[str, float]]] = {}
+        for node in self.net.getNodes():
+            jid = node.getID()
+            for c in node.getConnections():
+                via = c.getViaLaneID()
+                if not via or c.getFrom().getFunction() == "internal":
+                    continue
+                edge_part, lane_part = via.rsplit("_", 1)
+                # netconvert names a link's first internal lane :<junction>_<k>_<i>, link k + i (checked against
+                # sumolib's Connection.getJunctionIndex on the towns and three OSM networks)
+                k = int(edge_part.rsplit("_", 1)[1]) + int(lane_part)
+                src, dst = c.getFromLane().getID(), c.getToLane().getID()
+                leaving.setdefault(src, []).append((jid, k))
+                lane, through = via, 0.0
+                while lane is not None and lane.startswith(":") and lane not in internal:
+                    internal[lane] = (jid, k)
+                    before.setdefault(dst, []).append((lane, 0.0))
+                    info = self.net.getLane(lane)
+                    through += info.getLength()
+                    nxt = [o.getViaLaneID() for o in info.getOutgoing() if o.getViaLaneID()]
+                    lane = nxt[0] if nxt else None
+                before.setdefault(dst, []).append((src, through))
+        return internal, leaving, before
+
+    def link_of(self, internal_lane: str) -> tuple[str, int] | None:
+        """(junction, link index) of the link an internal lane is part of; None for any other lane."""
+        return self._links[0].get(internal_lane)
+
+    def must_yield(self, junction_id: str, mine: int, other: int) -> bool:
+        """SUMO's right of way: link ``mine`` of the junction waits for link ``other`` (its response bit)."""
+        resp = self.net.getNode(junction_id)._prohibits.get(mine, "")
+        return other < len(resp) and resp[-(other + 1)] == "1"
+
+    def are_foes(self, junction_id: str, a: int, b: int) -> bool:
+        """Links a and b of the junction cross or merge (SUMO's foes bit)."""
+        foes = self.net.getNode(junction_id)._foes.get(a, "")
+        return b < len(foes) and foes[-(b + 1)] == "1"
+
+    def approach_links(self, junction_id: str, within_m: float) -> dict[str, frozenset[int]]:
+        """Lanes from which a vehicle reaches the junction within ``within_m`` of lane (the end of the lane
+        it is on counted from its start) -> the junction's links it may take there: its incoming lanes, the
+        lanes and junction lanes before them."""
+        key = (junction_id, round(within_m, 1))
+        cache = self.__dict__.setdefault("_approach_cache", {})
+        if key in cache:
+            return cache[key]
+        _, leaving, before = self._links
+        out: dict[str, set[int]] = {}
+        frontier: list[tuple[float, str, frozenset[int]]] = []
+        for lane, links in leaving.items():
+            mine = frozenset(k for j, k in links if j == junction_id)
+            if mine:
+                frontier.append((0.0, lane, mine))
+        seen: dict[tuple[str, frozenset[int]], float] = {}
+        while frontier:
+            d, lane, links = frontier.pop()
+            if seen.get((lane, links), float("inf")) <= d:
+                continue
+            seen[(lane, links)] = d
+            out.setdefault(lane, set()).update(links)
+            if lane.startswith(":") and self._links[0].get(lane, ("",))[0] == junction_id:
+                continue
+            length = self.net.getLane(lane).getLength() if not lane.startswith(":") else 0.0
+            for prev, gap in before.get(lane, []):
+                nd = d + length + gap
+                if nd < within_m and not self._links[0].get(prev, ("",))[0] == junction_id:
+                    frontier.append((nd, prev, links))
+        cache[key] = result = {lane: frozenset(v) for lane, v in out.items()}
+        return result
+
     def shortest_path(self, from_edge: str, to_edge: str) -> list[str] | None:
         path, _ = self.net.getShortestPath(self.edge(from_edge), self.edge(to_edge), vClass=EGO_VCLASS)
         return [e.getID() for e in path] if path else None

@@ -117,6 +117,8 @@ class JunctionAhead:
     """route distance from the ego's front bumper to the junction exit"""
     tls: bool = False
     """signal-controlled"""
+    via_lane: str = ""
+    """the route's first lane inside the junction (``RoadNetwork.link_of`` gives its link)"""
 
 
 @dataclass

@@ -203,6 +203,8 @@ class RouteJunction:
     tls: bool
     tls_id: str = ""
     link_index: int = -1
+    via_lane: str = ""
+    """the connection's first internal lane (``RoadNetwork.link_of`` gives its junction link)"""
 
 
 @dataclass
@@ -361,7 +363,8 @@ def plan_route(spec: RouteSpec, net: RoadNetwork) -> PlannedRoute:
         else:
             junction = conn.getFrom().getToNode().getID()
             route.junctions.append(RouteJunction(jstart, end_s, junction, conn.getState(), bool(conn.getTLSID()),
-                                                 conn.getTLSID() or "", conn.getTLLinkIndex() if conn.getTLSID() else -1))
+                                                 conn.getTLSID() or "", conn.getTLLinkIndex() if conn.getTLSID() else -1,
+                                                 conn.getViaLaneID() or ""))
     route.lights = [l for l in route.lights if 0 <= l.s <= route.length_m + 1]
     route.stops = [x for x in route.stops if 0 <= x.s <= route.length_m + 1]
 

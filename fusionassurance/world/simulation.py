@@ -453,7 +453,7 @@ class World:
                         st = tls_states[j.tls_id] = self.sim.trafficlight.getRedYellowGreenState(j.tls_id)
                     state = st[j.link_index] if 0 <= j.link_index < len(st) else "o"
                 junctions.append(JunctionAhead(j.junction_id, state, float(j.s_entry - front_s),
-                                               float(j.s_exit - front_s), j.tls))
+                                               float(j.s_exit - front_s), j.tls, j.via_lane))
         lane_id = self.sim.vehicle.getLaneID(EGO_ID)
         lane = self.net.lanes.get(lane_id)
         return Observation(

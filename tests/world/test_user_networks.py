@@ -329,3 +329,80 @@ def test_the_osm_city_example_converts_and_passes_the_check(tmp_path):
     assert found["signals"].count >= 4 and found["crossings"].count > 0
     assert "30-70 km/h" in found["speeds"].message
     assert len(random_routes(net, 4, seed=0)) == 4
+
+
+# --------------------------------------------------------------- giving way by SUMO's right of way
+@pytest.fixture(scope="module")
+def t_junction(tmp_path_factory) -> Path:
+    """A main road w-c-e (priority 3, both ways) and a minor road from the south s-c (priority 1) at an
+    unsignalled priority junction c; one more edge u-w before the main road's west end."""
+    return _netconvert(tmp_path_factory.mktemp("tjunction"), """\
+        <nodes>
+            <node id="u" x="-300" y="0"/> <node id="w" x="-100" y="0"/> <node id="c" x="0" y="0" type="priority"/>
+            <node id="e" x="200" y="0"/> <node id="s" x="0" y="-200"/>
+        </nodes>""", """\
+        <edges>
+            <edge id="uw" from="u" to="w" numLanes="1" speed="13.89" priority="3"/>
+            <edge id="wc" from="w" to="c" numLanes="1" speed="13.89" priority="3"/>
+            <edge id="cw" from="c" to="w" numLanes="1" speed="13.89" priority="3"/>
+            <edge id="ce" from="c" to="e" numLanes="1" speed="13.89" priority="3"/>
+            <edge id="ec" from="e" to="c" numLanes="1" speed="13.89" priority="3"/>
+            <edge id="sc" from="s" to="c" numLanes="1" speed="13.89" priority="1"/>
+            <edge id="cs" from="c" to="s" numLanes="1" speed="13.89" priority="1"/>
+        </edges>""", "t.net.xml", "--no-turnarounds")
+
+
+def _via(net: RoadNetwork, src: str, dst: str) -> str:
+    return next(c.getViaLaneID() for c in net.edge(src).getConnections(net.edge(dst)))
+
+
+def test_junction_links_follow_sumos_right_of_way(t_junction):
+    """Turning right from the minor road onto ce, the ego waits for a car from the west going on to ce (they
+    merge) and for one from the east turning left into ce... but not for one from the east going straight on
+    to cw (their paths never meet)."""
+    net = RoadNetwork(t_junction)
+    mine = net.link_of(_via(net, "sc", "ce"))
+    west_straight = net.link_of(_via(net, "wc", "ce"))
+    east_straight = net.link_of(_via(net, "ec", "cw"))
+    assert mine[0] == west_straight[0] == east_straight[0] == "c"
+    # netconvert's naming agrees with sumolib's own index of the connection
+    for src, dst in (("sc", "ce"), ("wc", "ce"), ("ec", "cw"), ("ec", "cs")):
+        conn = next(iter(net.edge(src).getConnections(net.edge(dst))))
+        assert net.link_of(conn.getViaLaneID())[1] == conn.getJunctionIndex()
+    assert net.must_yield("c", mine[1], west_straight[1]) and net.are_foes("c", mine[1], west_straight[1])
+    assert not net.must_yield("c", west_straight[1], mine[1])  # the main road does not wait for us
+    assert not net.must_yield("c", mine[1], east_straight[1])
+    assert not net.are_foes("c", mine[1], east_straight[1])
+    near = net.approach_links("c", 40.0)
+    assert {"wc_0", "ec_0", "sc_0"} <= set(near) and "uw_0" not in near  # wc is 100 m long
+    assert net.link_of(_via(net, "uw", "wc")) is not None and "uw_0" in net.approach_links("c", 150.0)
+    assert west_straight[1] in near["wc_0"]
+
+
+def test_on_a_users_network_the_expert_gives_way_only_to_its_foes(t_junction):
+    """At the minor road's line, a car 20 m east of the junction driving west at 10 m/s: the towns' rule waits
+    for it (any vehicle approaching within 5 s), on a user's network the expert goes (SUMO's junction logic says
+    that car's links never cross ours); a car from the west is waited for under both rules."""
+    from types import SimpleNamespace
+
+    from fusionassurance.agents.expert import ExpertAgent
+    from fusionassurance.world.observation import VEHICLE, Actor, JunctionAhead
+
+    net = RoadNetwork(t_junction)
+    junction = JunctionAhead("c", "m", 2.0, 12.0, False, _via(net, "sc", "ce"))
+
+    def gives_way(town, car):
+        expert = ExpertAgent()
+        expert.reset(SimpleNamespace(spec=SimpleNamespace(town=town)), 0)
+        obs = SimpleNamespace(t=5.0, network=net, actors=[car], lane_id="sc_0")
+        return [c.actor for c in expert._junction_yield(obs, junction)]
+
+    def on(lane, back_m):  # a point on the lane back_m before its end (netconvert moves the origin)
+        end, before = net.lanes[lane].shape[-1], net.lanes[lane].shape[-2]
+        return end + (before - end) / np.linalg.norm(before - end) * back_m
+
+    from_east = Actor("east", VEHICLE, *on("ec_0", 18.0), np.pi, 4.6, 1.8, 1.5, 10.0, lane_id="ec_0")
+    from_west = Actor("west", VEHICLE, *on("wc_0", 18.0), 0.0, 4.6, 1.8, 1.5, 10.0, lane_id="wc_0")
+    assert gives_way("town01", from_east) == ["east"]
+    assert gives_way(None, from_east) == []
+    assert gives_way("town01", from_west) == gives_way(None, from_west) == ["west"]

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .network import RoadNetwork
+from .settings import EGO_ID
 from .town import TownInfo
 
 #: vehicle types added to every simulation: id -> (base type, attributes)
@@ -225,19 +226,25 @@ class TrafficManager:
         """(trips) As SUMO's teleport: a background vehicle that has stood ``gridlock_s`` at the front of its
         lane (no vehicle ahead of it on the same lane; behind one it waits its turn) is taken out, unless its
         wait may be the ego's: the ego is its leader, it stands within ``GRIDLOCK_KEEP_M`` of the ego, or it is
-        in ``keep`` (braking for the ego's box, held by a contact)."""
+        in ``keep`` (braking for the ego's box, held by a contact). The ego's own leader is no such vehicle: the
+        ego queues behind it, and what holds it lies ahead of both (the ego would stand behind it for ever)."""
         veh = self.sim.vehicle
         live = set(veh.getIDList())
+        ego_leader: str | None = None
         for v in sorted((self._vehicles | self._bikes) & live):
             waited = veh.getWaitingTime(v)
             if waited <= self.gridlock_s or v in keep:
                 continue
             x, y = veh.getPosition(v)
             if math.hypot(x - ego_xy[0], y - ego_xy[1]) <= GRIDLOCK_KEEP_M:
-                continue
+                if ego_leader is None:
+                    lead = veh.getLeader(EGO_ID, LEADER_LOOKAHEAD_M) if EGO_ID in live else None
+                    ego_leader = lead[0] if lead and lead[0] else ""
+                if v != ego_leader:
+                    continue
             lead = veh.getLeader(v, LEADER_LOOKAHEAD_M)
             if lead and lead[0]:
-                if lead[0] == "ego" or (lead[0] in live and veh.getLaneID(lead[0]) == veh.getLaneID(v)):
+                if lead[0] == EGO_ID or (lead[0] in live and veh.getLaneID(lead[0]) == veh.getLaneID(v)):
                     continue
             veh.remove(v)
             self._vehicles.discard(v)

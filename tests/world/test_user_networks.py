@@ -214,7 +214,7 @@ def test_the_towns_keep_their_demand(town01_net):
 def test_a_background_gridlock_is_resolved_and_the_egos_wait_kept(small_net):
     """As SUMO's teleport: a car standing the gridlock time at the front of its lane is taken out, the one
     behind it on the same lane only after it (it waits its turn); a car standing near the ego never (its wait
-    may be the ego's)."""
+    may be the ego's), unless it is the ego's leader (the ego queues behind it)."""
     route, net = _route(small_net)
     cfg = WorldConfig(user_net_gridlock_s=5.0)
     with World(route, net, _user_town(small_net, 0), 3, 1.0, cfg) as w:
@@ -222,8 +222,9 @@ def test_a_background_gridlock_is_resolved_and_the_egos_wait_kept(small_net):
         veh = w.sim.vehicle
         w.sim.route.add("r_abc", ["ab", "bc"])
         w.sim.route.add("r_cb", ["cb", "ba"])
+        w.sim.route.add("r_ba", ["ba"])
         placed = {"near": ("r_abc", 18.0), "back": ("r_abc", 120.0), "front": ("r_abc", 140.0),
-                  "far": ("r_cb", 60.0)}
+                  "far": ("r_cb", 60.0), "beside": ("r_ba", net.edge("ba").getLength() - 8.0)}
         for vid, (rid, pos) in placed.items():
             veh.add(vid, rid, typeID="car", depart="now", departPos=f"{pos}", departSpeed="0")
         w.step(Command(-4.0, 0.0))
@@ -232,13 +233,17 @@ def test_a_background_gridlock_is_resolved_and_the_egos_wait_kept(small_net):
             veh.setSpeed(vid, 0.0)
         ego_xy = np.array(w.sim.vehicle.getPosition("ego"))
         dist = {v: float(np.hypot(*(np.array(veh.getPosition(v)) - ego_xy))) for v in placed}
-        assert dist["near"] < GRIDLOCK_KEEP_M < min(dist["back"], dist["front"], dist["far"])
+        assert max(dist["near"], dist["beside"]) < GRIDLOCK_KEEP_M < min(dist["back"], dist["front"], dist["far"])
         assert veh.getLeader("back", 50.0)[0] == "front" and veh.getLeader("near", 50.0)[0] == "back"
+        assert veh.getLeader("ego", 50.0)[0] == "near" and not veh.getLeader("beside", 50.0)
         while w.t < 12.0:
             w.step(Command(-4.0, 0.0))
         out = {v: t for t, v, _ in w.traffic.removed}
-        assert set(out) == {"far", "front", "back"} and "near" in veh.getIDList()  # near the ego: it stays
+        assert set(out) == {"far", "front", "back", "near"}
+        assert "beside" in veh.getIDList()  # near the ego, not ahead of it: it stays
+        order = [v for _, v, _ in w.traffic.removed]
         assert out["back"] > out["front"]  # the lane's front first, then the one that was behind it
+        assert order.index("near") > order.index("back")  # the ego's leader: once the car ahead of it is out
         stood = {v: s for _, v, s in w.traffic.removed}
         assert 5.0 < stood["far"] <= 6.5 and 5.0 < stood["front"] <= 6.5  # within a top-up of the gridlock time
 

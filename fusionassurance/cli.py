@@ -19,7 +19,7 @@ import sys
 from pathlib import Path
 
 from .core.errors import ConfigError
-from .cli_nets import cmd_check_net, cmd_routes, route_specs
+from .cli_nets import cmd_check_net, cmd_routes, cmd_traffic, route_specs
 from .core.paths import RESULTS_DIR, ROUTES_DIR
 
 
@@ -333,6 +333,16 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
     sp.add_argument("nets", nargs="+", help="SUMO .net.xml file(s)")
     sp.add_argument("--json", action="store_true")
     sp.set_defaults(func=cmd_check_net)
+
+    sp = sub.add_parser("traffic", help="how SUMO's background traffic flows on a network at each density, the "
+                        "ego parked: mean speed against the limit, share standing, gridlock removals")
+    sp.add_argument("nets", nargs="+", help="SUMO .net.xml file(s)")
+    sp.add_argument("--density", default="1", help="comma-separated densities (default 1)")
+    sp.add_argument("--sim-s", type=float, default=400.0)
+    sp.add_argument("--warmup-s", type=float, default=100.0, help="sampling starts here [s]")
+    sp.add_argument("--seed", type=int, default=1)
+    sp.add_argument("--json", action="store_true", help="a JSON object per line")
+    sp.set_defaults(func=cmd_traffic)
 
     sp = sub.add_parser("agents", help="list the agents")
     sp.set_defaults(func=cmd_agents)

@@ -70,3 +70,31 @@ def cmd_check_net(args) -> int:
     if args.json:
         print(json.dumps(docs, indent=1))
     return 1 if worst == "error" else 0
+
+
+def cmd_traffic(args) -> int:
+    """How SUMO's background traffic flows on each network at each density (running.traffic_probe), as JSON
+    lines or a table."""
+    from .running.traffic_probe import probe_traffic
+
+    try:
+        densities = [float(x) for x in args.density.split(",")]
+    except ValueError:
+        raise ConfigError("--density", None, f"'{args.density}' is not a comma-separated list of numbers") from None
+    if not densities or any(d <= 0.0 for d in densities):
+        raise ConfigError("--density", None, f"'{args.density}': densities must be > 0")
+    if not args.json:
+        print(f"{'network':<24} {'density':>7} {'vehicles':>8} {'mean m/s':>8} {'limit m/s':>9} {'share':>6} "
+              f"{'standing':>8} {'removed':>7}")
+    for path in args.nets:
+        for d in densities:
+            row = probe_traffic(path, d, sim_s=args.sim_s, warmup_s=args.warmup_s, seed=args.seed)
+            if args.json:
+                print(json.dumps(row), flush=True)
+            else:
+                name = str(path).rsplit("/", 1)[-1]
+                print(f"{name:<24} {d:>7.2f} {round(row['vehicles_at_density_1'] * d):>8} "
+                      f"{row['mean_speed_mps']:>8.2f} {row['mean_limit_mps']:>9.2f} "
+                      f"{row['speed_share_of_limit']:>6.2f} {row['share_standing']:>8.2f} "
+                      f"{row['gridlock_removed']:>7}", flush=True)
+    return 0

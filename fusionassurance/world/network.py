@@ -92,6 +92,12 @@ class RoadNetwork:
                        and self.edge(la.edge_id).getFunction() == ""})
 
     @cached_property
+    def dedicated_bike_edges(self) -> list[str]:
+        """Normal edges with a lane bicycles may use and cars may not (a bike lane or path), sorted."""
+        return sorted({la.edge_id for la in self.lanes.values() if not la.internal and not la.allows_cars
+                       and self.net.getLane(la.id).allows("bicycle") and self.edge(la.edge_id).getFunction() == ""})
+
+    @cached_property
     def car_successors(self) -> dict[str, list[str]]:
         """Each drivable edge -> the drivable edges a passenger car may turn into from it (a connection whose
         lanes both allow it), sorted."""

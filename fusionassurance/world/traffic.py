@@ -10,8 +10,10 @@ Two demand models:
   makes demand: trips inside the largest part a car can drive between
   (every trip routable), starts and goals weighted by length and, for the
   vehicles that enter during the run, fringe edges (where traffic enters
-  and leaves a cut-out of a city) ``fringe_factor`` times more; walkers only
-  on dedicated sidewalks, and only where the network has crossings; and a
+  and leaves a cut-out of a city) ``fringe_factor`` times more; cyclists
+  only between edges with a bike lane (none without: on a car lane SUMO's
+  cars never pass one); walkers only on dedicated sidewalks, and only where
+  the network has crossings; and a
   background vehicle that has stood ``gridlock_s`` at the front of its lane
   is taken out (SUMO's teleport, as removal: the top-up inserts another
   elsewhere) unless its wait may be the ego's (the ego its leader, standing
@@ -83,7 +85,13 @@ class TrafficManager:
         else:
             self._car_edges = network.car_components[0]
             self._walk_edges = self._sidewalks(network)
-        self._bike_edges = [e for e in self._car_edges if network.edge(e).allows("bicycle")]
+        if mode == "town":
+            self._bike_edges = [e for e in self._car_edges if network.edge(e).allows("bicycle")]
+        else:  # cyclists only where there are bike lanes: behind one on a car lane, SUMO's cars queue for ever
+            with_bike_lane = set(network.dedicated_bike_edges)
+            self._bike_edges = [e for e in self._car_edges if e in with_bike_lane]
+            if not self._bike_edges:
+                self.counts = TrafficCounts(counts.vehicles, 0, counts.pedestrians)
         # insert on long edges preferably (proportional to length)
         self._car_w = self._weights(self._car_edges)
         self._bike_w = self._weights(self._bike_edges)

@@ -172,8 +172,8 @@ def test_random_routes_on_the_data_collection_generator_are_unchanged():
 
 
 # ---------------------------------------------------------------------- demand
-def _user_town(net_path: Path, vehicles: int, pedestrians: int = 0) -> TownInfo:
-    return TownInfo(name=net_path.name.split(".")[0], net_path=net_path, vehicles=vehicles, cyclists=0,
+def _user_town(net_path: Path, vehicles: int, pedestrians: int = 0, cyclists: int = 0) -> TownInfo:
+    return TownInfo(name=net_path.name.split(".")[0], net_path=net_path, vehicles=vehicles, cyclists=cyclists,
                     pedestrians=pedestrians, split="user")
 
 
@@ -185,10 +185,11 @@ def _route(net_path: Path, edges=("ab", "bc")):
 
 def test_trips_stay_in_the_drivable_part_and_favour_the_fringe(small_net):
     route, net = _route(small_net)
-    with World(route, net, _user_town(small_net, 14, pedestrians=6), 7, 1.0, WorldConfig()) as w:
+    with World(route, net, _user_town(small_net, 14, pedestrians=6, cyclists=4), 7, 1.0, WorldConfig()) as w:
         w.start()
         tm = w.traffic
         assert tm.mode == "trips" and tm._car_edges == MAIN
+        assert tm.counts.cyclists == 0 and not tm._bikes  # no bike lane: no cyclists on the car lanes
         fringe = [e for e in MAIN if net.edge(e).is_fringe()]
         assert fringe and len(fringe) < len(MAIN)
         ratio = {e: tm._car_entry_w[i] / tm._car_w[i] for i, e in enumerate(MAIN)}
@@ -203,6 +204,29 @@ def test_trips_stay_in_the_drivable_part_and_favour_the_fringe(small_net):
                     assert set(w.sim.vehicle.getRoute(v)) <= set(MAIN), v
         assert len(seen) >= 10
         assert w.sim.person.getIDList() == ()  # no sidewalks, no crossings: no walkers on the road
+
+
+def test_cyclists_ride_between_the_edges_with_a_bike_lane(tmp_path):
+    """A two-way road a-b-c with a bike lane on ab and ba only: cyclists start and end there."""
+    road = _netconvert(tmp_path, """\
+        <nodes> <node id="a" x="0" y="0"/> <node id="b" x="300" y="0"/> <node id="c" x="600" y="0"/> </nodes>""",
+                       """\
+        <edges>
+            <edge id="ab" from="a" to="b" numLanes="2" speed="13.89"><lane index="0" allow="bicycle"/></edge>
+            <edge id="ba" from="b" to="a" numLanes="2" speed="13.89"><lane index="0" allow="bicycle"/></edge>
+            <edge id="bc" from="b" to="c" numLanes="1" speed="13.89"/>
+            <edge id="cb" from="c" to="b" numLanes="1" speed="13.89"/>
+        </edges>""", "bike.net.xml")
+    route, net = _route(road, ("cb", "ba"))  # the ego starts at c, far from the bike lanes
+    assert net.dedicated_bike_edges == ["ab", "ba"]
+    with World(route, net, _user_town(road, 4, cyclists=3), 2, 1.0, WorldConfig()) as w:
+        w.start()
+        w.step(Command(-4.0, 0.0))
+        bikes = sorted(w.traffic._bikes)
+        assert len(bikes) == 3 and w.traffic.counts.cyclists == 3
+        for b in bikes:
+            edges = w.sim.vehicle.getRoute(b)
+            assert edges[0] in ("ab", "ba") and edges[-1] in ("ab", "ba"), edges
 
 
 def test_the_towns_keep_their_demand(town01_net):
@@ -289,6 +313,25 @@ def test_on_a_users_network_the_expert_keeps_the_pace_of_traffic(fast_road):
     v_stop = float(np.sqrt(2 * 3.0 * (50.0 - 4.0)))
     assert _top_speed(fast_road, ExpertConfig()) == pytest.approx(v_stop, abs=0.3)
     assert _top_speed(fast_road, ExpertConfig(user_net_limit_share=0.0)) == pytest.approx(10.0, abs=0.3)
+
+
+def test_the_traffic_probe_sees_free_flow_on_an_open_road(cli, tmp_path):
+    """`runner.py traffic`: on a straight two-way road without junctions SUMO's cars drive near the limit and
+    none stands; a density that is no number is one clear error."""
+    road = _netconvert(tmp_path, """\
+        <nodes> <node id="a" x="0" y="0"/> <node id="b" x="450" y="0"/> <node id="c" x="900" y="0"/> </nodes>""",
+                       """\
+        <edges>
+            <edge id="ab" from="a" to="b" numLanes="1" speed="22.22"/> <edge id="ba" from="b" to="a" numLanes="1" speed="22.22"/>
+            <edge id="bc" from="b" to="c" numLanes="1" speed="22.22"/> <edge id="cb" from="c" to="b" numLanes="1" speed="22.22"/>
+        </edges>""", "road.net.xml")
+    proc = cli("traffic", road, "--density", "1", "--sim-s", "60", "--warmup-s", "20", "--json")
+    assert proc.returncode == 0, proc.stderr
+    row = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert row["samples"] > 20 and 20.0 < row["mean_limit_mps"] <= 22.23  # turnarounds are slower
+    assert row["speed_share_of_limit"] > 0.5 and row["share_standing"] < 0.05 and row["gridlock_removed"] == 0
+    proc = cli("traffic", road, "--density", "0,x")
+    assert proc.returncode == 2 and "--density" in proc.stderr
 
 
 def test_on_a_users_network_the_expert_waits_for_a_walker_instead_of_edging_past():

@@ -89,6 +89,37 @@ def test_check_net_names_what_a_broken_network_lacks(small_net):
     assert not any(f.level == "error" for f in found.values())
 
 
+def test_check_net_finds_a_signal_that_holds_links_red(tmp_path):
+    """A signal program meant to be switched by hand (SUMO's game networks: one 1000 s phase, most links never
+    green) is a warning naming the links and the fix; the program netconvert builds is fine."""
+    import re
+
+    net_path = _netconvert(tmp_path, """\
+        <nodes>
+            <node id="w" x="-200" y="0"/> <node id="c" x="0" y="0" type="traffic_light"/> <node id="e" x="200" y="0"/>
+            <node id="s" x="0" y="-200"/> <node id="n" x="0" y="200"/>
+        </nodes>""", """\
+        <edges>
+            <edge id="wc" from="w" to="c" numLanes="1"/> <edge id="cw" from="c" to="w" numLanes="1"/>
+            <edge id="ec" from="e" to="c" numLanes="1"/> <edge id="ce" from="c" to="e" numLanes="1"/>
+            <edge id="sc" from="s" to="c" numLanes="1"/> <edge id="cs" from="c" to="s" numLanes="1"/>
+            <edge id="nc" from="n" to="c" numLanes="1"/> <edge id="cn" from="c" to="n" numLanes="1"/>
+        </edges>""", "tls.net.xml")
+    signals = [f for f in check_network(net_path) if f.part == "signals"]
+    assert [f.level for f in signals] == ["ok"]
+    text = net_path.read_text()
+    n_links = len(re.search(r'<phase duration="[0-9.]+"\s+state="([^"]+)"', text).group(1))
+    stuck = "G" * 2 + "r" * (n_links - 2)
+    text = re.sub(r'(<tlLogic id="c"[^>]*>).*?(</tlLogic>)', rf'\1<phase duration="1000" state="{stuck}"/>\2', text,
+                  flags=re.S)
+    net_path.write_text(text)
+    signals = [f for f in check_network(net_path) if f.part == "signals"]
+    assert [f.level for f in signals] == ["warning", "ok"]
+    msg = signals[0].message
+    assert f"c program 0: {n_links - 2} of its {n_links} links never green (2-{n_links - 1}), a 1000 s phase" in msg
+    assert "--tls.rebuild" in msg
+
+
 def test_check_net_errors_and_exit_codes(cli, small_net, footpath_net):
     found = check_network(footpath_net)
     assert [(f.level, f.part) for f in found] == [("error", "drivable")]

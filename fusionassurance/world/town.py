@@ -9,9 +9,12 @@ from pathlib import Path
 from ..core.errors import ConfigError
 from ..core.paths import SUMO_NETS_DIR
 
-#: background traffic per metre of car lane for networks without a town.toml
-#: (town01: 100 vehicles on ~4.8 km of car lanes)
-VEHICLES_PER_M = 1.0 / 48.0
+#: background traffic per metre of car lane for networks without a town.toml: a quarter of town01's (100
+#: vehicles on ~4.8 km of car lanes), where SUMO's own traffic still flows on OSM networks, whose junctions
+#: (joined clusters, actuated signals with turn phases) are far denser than the towns': `runner.py traffic NET
+#: --density 1,0.5,0.25` at town01's rate gave SUMO's cars 18-42 % of the limit and 33-66 % of them standing on
+#: osm_city, bs (signals rebuilt) and DRT, a quarter of it 51-88 % and 5-34 % (results/user-nets/README.md)
+VEHICLES_PER_M = 1.0 / 192.0
 CYCLISTS_PER_VEHICLE = 0.12
 PEDESTRIANS_PER_VEHICLE = 0.4
 

@@ -466,6 +466,9 @@ def nets(dirs: list[str | Path], agent: str | None = None) -> dict:
                      "pace": None if not (v_ego and v_tr) else round(v_ego / v_tr, 3),
                      "median_route_pace": round(float(np.median(per_route)), 3) if per_route else None,
                      "gridlock_removed": sum(removed),
+                     "longest_removed_stand_s": max((float(g.get("stood_s") or 0.0) for r in recs for g in
+                                                     (r.get("world_log") or {}).get("gridlock_removed") or []),
+                                                    default=None),
                      "longest_stand_s": max((float(r.get("sim_time_s") or 0) - float(r["standing_since_t"])
                                              for r in recs if r.get("standing_since_t") is not None), default=0.0)})
     return {"dirs": [str(d) for d in dirs], "rows": rows}
@@ -473,14 +476,15 @@ def nets(dirs: list[str | Path], agent: str | None = None) -> dict:
 
 def format_nets(res: dict) -> str:
     head = ("| network | agent | runs | completed | outcomes | DS | its mean speed m/s | SUMO cars' on the same edges "
-            "m/s | pace | median pace of a route | background vehicles taken out of gridlocks |\n"
-            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n")
+            "m/s | pace | median pace of a route | background vehicles taken out of gridlocks | the longest they had "
+            "stood s |\n"
+            "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n")
     f = (lambda v, fmt="{:.2f}": "—" if v is None else fmt.format(v))
     lines = [f"| {r['net']} | {', '.join(r['agents'])} | {r['runs']} | {r['completed']} ({r['completed'] / r['runs']:.0%}) | "
              f"{', '.join(f'{k} {v}' for k, v in sorted(r['outcomes'].items()))} | {r['driving_score']:.1f} | "
              f"{f(r['ego_mean_speed_mps'])} | {f(r['traffic_mean_speed_mps'])} | {f(r['pace'], '{:.0%}')} | "
              f"{f(r['median_route_pace'], '{:.0%}')} | "
-             f"{r['gridlock_removed']} |" for r in res["rows"]]
+             f"{r['gridlock_removed']} | {f(r.get('longest_removed_stand_s'), '{:.0f}')} |" for r in res["rows"]]
     return head + "\n".join(lines) + "\n"
 
 

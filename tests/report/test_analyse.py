@@ -208,6 +208,9 @@ def test_nets_sets_the_pace_against_sumos_cars_per_network(tmp_path):
     assert n1["ego_mean_speed_mps"] == pytest.approx(1000.0 / 300.0, abs=0.01)
     assert n1["traffic_mean_speed_mps"] == pytest.approx((4.0 * 100 + 2.0 * 300) / 400, abs=0.01)  # by samples
     assert n1["median_route_pace"] == pytest.approx(1.25) and n1["gridlock_removed"] == 2
+    assert n1["longest_removed_stand_s"] == 121.0
     assert rows["n2"]["traffic_mean_speed_mps"] is None and rows["n2"]["pace"] is None
+    assert rows["n2"]["longest_removed_stand_s"] is None
     md = analyse.format_nets(res)
     assert "| n1 | expert | 2 | 1 (50%) | completed 1, timeout 1 |" in md and "| n2 |" in md
+    assert "| 2 | 121 |" in md and md.rstrip().endswith("| 0 | — |")

@@ -67,6 +67,10 @@ class ExpertConfig:
     (``deadlock_wait_s``); False (default): wait for it, as a walker waiting for the ego gives up after
     ``YieldSettings.walker_remove_s`` (edging past one, pure pursuit cuts the corner into it); the towns edge
     past (world revision 3's expert)"""
+    user_net_nudge_past_merging: bool = True
+    """on a network a user brings, a standing 'leader' on another lane inside the junction (its way merges into
+    ours) is edged past as a standing obstacle (``deadlock_wait_s``): SUMO's driver there waits for the ego as
+    its own leader, and each would wait for ever (bs_tls_rand005); False: it stays a leader"""
     user_net_link_foes: bool = True
     """on a network a user brings, give way on a minor link only to the vehicles SUMO's junction logic says it
     must: one inside the junction on a link that crosses or merges with ours (the ``<request>`` foes bit), one
@@ -443,11 +447,15 @@ class ExpertAgent(Agent):
             return self._nudge[0]
         self._nudge = None
         why = self.last.get("reason", "")
-        if not obs.in_junction or self._waited_s(obs) < cfg.deadlock_wait_s or not why.startswith("obstacle:"):
+        merging = self._user_net and cfg.user_net_nudge_past_merging and why.startswith("leader:")
+        if (not obs.in_junction or self._waited_s(obs) < cfg.deadlock_wait_s
+                or not (why.startswith("obstacle:") or merging)):
             return None
         blocker = next((a for a in obs.actors if a.id == why.split(":", 1)[1]), None)
         if blocker is None or blocker.speed > 0.3:
             return None
+        if why.startswith("leader:") and (blocker.lane_id == obs.lane_id or not blocker.lane_id.startswith(":")):
+            return None  # a leader on our own lane, or past the junction: a queue, not a merge
         if blocker.cls == PEDESTRIAN and self._user_net and not cfg.user_net_nudge_past_walkers:
             return None  # it waits: a walker waiting for the ego gives up (world.yielding, walker_remove_s)
         seg = np.diff(ahead, axis=0)

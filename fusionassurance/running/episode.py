@@ -140,7 +140,8 @@ RETIRED_CLASSES = {
 #: anywhere in the configuration: keep these names unique to their field)
 LATER_DEFAULTS: dict[str, object] = {"predict_motion": True, "speed_bound": False, "speed_bound_margin_mps": 0.5,
                                      "speed_bound_stand_mps": 0.05, "user_net_limit_share": 0.9,
-                                     "user_net_nudge_past_walkers": False, "user_net_link_foes": True}
+                                     "user_net_nudge_past_walkers": False, "user_net_link_foes": True,
+                                     "user_net_nudge_past_merging": True}
 
 
 def _drop_later_defaults(d):

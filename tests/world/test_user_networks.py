@@ -393,6 +393,34 @@ def test_on_a_users_network_the_expert_waits_for_a_walker_instead_of_edging_past
     assert nudge(None, PEDESTRIAN, ExpertConfig(user_net_nudge_past_walkers=True)) is not None
 
 
+def test_on_a_users_network_the_expert_edges_past_a_car_merging_in_the_junction():
+    """Both standing in a junction, a car on another junction lane whose way merges into ours 'leads' the expert,
+    while SUMO's driver in it waits for the ego as its leader: on a user's network the expert edges past after
+    ``deadlock_wait_s`` (bs_tls_rand005 stood 180 s so); a leader on its own lane stays a leader, as on the towns."""
+    from types import SimpleNamespace
+
+    from fusionassurance.agents.expert import ExpertAgent, ExpertConfig
+    from fusionassurance.world.observation import VEHICLE, Actor
+
+    ahead = np.stack([np.linspace(0.0, 24.0, 25), np.zeros(25)], axis=1)
+    s_ahead = ahead[:, 0].copy()
+
+    def nudge(town, lane, config=None):
+        expert = ExpertAgent(config)
+        expert.reset(SimpleNamespace(spec=SimpleNamespace(town=town)), 0)
+        car = Actor("b", VEHICLE, 7.0, -1.2, 0.3, 4.6, 1.8, 1.5, 0.0, lane_id=lane)
+        obs = SimpleNamespace(t=20.0, in_junction=True, actors=[car], ego=SimpleNamespace(length=4.8, width=1.9),
+                              lateral_offset_m=0.0, lane_id=":J_3_0")
+        expert._still_since = 10.0
+        expert.last = {"reason": "leader:b"}
+        return expert._nudge_for_deadlock(obs, ahead, s_ahead)
+
+    assert nudge(None, ":J_1_0") is not None  # merging from another junction lane: edge past
+    assert nudge(None, ":J_3_0") is None  # on our lane: a queue
+    assert nudge("town01", ":J_1_0") is None  # the towns: world revision 3's expert
+    assert nudge(None, ":J_1_0", ExpertConfig(user_net_nudge_past_merging=False)) is None
+
+
 def test_the_osm_city_example_converts_and_passes_the_check(tmp_path):
     """docs/examples/networks/osm_city.py writes OSM XML and converts it with netconvert: a network the testbed can
     drive, with sidewalks, crossings, signals and several speed limits."""

@@ -22,6 +22,11 @@ def route_specs(args) -> list:
                               density=1.0 if args.density is None else args.density)
         for line in notes:
             print(f"note: {line}", file=sys.stderr)
+        from .world.signals import stuck_signals
+
+        for sig in stuck_signals(args.net):
+            print(f"note: signal {sig.why()}: the world runs the program netconvert --tls.rebuild builds for it "
+                  f"([world] user_net_rebuild_stuck_signals; the record's world_log.signals_rebuilt)", file=sys.stderr)
         return specs
     return select_routes(load_routes(args.scenarios), getattr(args, "routes", "all") or "all")
 

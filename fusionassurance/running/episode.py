@@ -244,6 +244,7 @@ class Episode:
         self.contact_log: list = []
         self.walkers_removed: list = []
         self.gridlock_removed: list = []
+        self.signals_rebuilt: list[str] = []
         self.demand = "town"
         self.route_traffic: dict = {}
         self._obs: Observation | None = None
@@ -364,6 +365,7 @@ class Episode:
                 self.demand = self.world.traffic.mode
                 self.gridlock_removed = list(self.world.traffic.removed)
             self.route_traffic = self.world.route_traffic_speed()
+            self.signals_rebuilt = list(self.world.signals_rebuilt)
         except Exception:  # noqa: BLE001 - a broken event log must not lose the record
             self.event_log, self.contact_log, self.walkers_removed = [], [], []
         self.world.close()
@@ -533,7 +535,8 @@ def episode_record(ep: Episode, agent_name: str, a_cfg: dict, trace: np.ndarray,
                       "walkers_removed": [{"t": t, "person_id": pid} for t, pid in ep.walkers_removed],
                       "route_traffic": ep.route_traffic,
                       **({"gridlock_removed": [{"t": t, "vehicle_id": v, "stood_s": w} for t, v, w in ep.gridlock_removed]}
-                         if ep.demand == "trips" else {})},
+                         if ep.demand == "trips" else {}),
+                      **({"signals_rebuilt": ep.signals_rebuilt} if ep.signals_rebuilt else {})},
         "error": error,
     }
     if monitor.outcome == FAILED and not error:

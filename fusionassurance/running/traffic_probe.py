@@ -25,7 +25,7 @@ def probe_traffic(net_path: str | Path, density: float, sim_s: float = 400.0, wa
     speeds: list[float] = []
     limits: list[float] = []
     every = max(1, int(round(sample_s / WorldConfig().step_s)))
-    import traci.constants as tc
+    import traci.constants as tc  # lazy: the subscription ids, beside libsumo's own lazy load
 
     far = np.array([np.inf, np.inf])  # no ego: nothing is too close to it to spawn
     with World(setup.route, setup.network, setup.town, seed, density, WorldConfig()) as w:

@@ -8,7 +8,7 @@ user brings, one finding per need (issue 32).
   cross roads only at crossings);
 - traffic-light programs (a junction of type traffic_light without one is an
   error SUMO itself would raise; one that never gives a link green, or holds
-  a fixed phase for minutes, a warning);
+  a fixed phase for minutes, a warning: world.signals);
 - junctions without connections (roads meet there but nothing may turn);
 - dead ends (a car that reaches one can only stand);
 - speed limits, for the expert's pace.
@@ -23,6 +23,7 @@ from pathlib import Path
 
 from ..core.errors import ConfigError
 from .network import EGO_VCLASS, RoadNetwork
+from .signals import stuck_signals
 
 LEVELS = ("ok", "warning", "error")
 NAMED = 5
@@ -95,15 +96,14 @@ def check_network(net_path: str | Path) -> list[Finding]:
     if unprogrammed:
         out.append(Finding("error", "signals", f"junctions of type traffic_light without a program: "
                                                f"{_ids(unprogrammed)}", len(unprogrammed)))
-    stuck = [_stuck_signal(t) for t in programmed]
-    stuck = [x for x in stuck if x]
+    stuck = [x.why() for x in stuck_signals(net_path)]
     if stuck:
         out.append(Finding("warning", "signals", f"signals that hold links red for ever or for minutes (the program "
                                                  f"SUMO runs, its last): {'; '.join(stuck[:NAMED])}"
-                                                 f"{' ...' if len(stuck) > NAMED else ''}; vehicles there wait "
-                                                 f"until taken out of a gridlock, the ego until its route times "
-                                                 f"out. `netconvert -s {Path(net_path).name} --tls.rebuild -o "
-                                                 f"OUT.net.xml` rebuilds every program", len(stuck)))
+                                                 f"{' ...' if len(stuck) > NAMED else ''}; the world runs the "
+                                                 f"program `netconvert --tls.rebuild` builds for each instead "
+                                                 f"(`[world] user_net_rebuild_stuck_signals`; off, vehicles there "
+                                                 f"wait until their routes time out)", len(stuck)))
     if programmed:
         out.append(Finding("ok", "signals", f"{len(programmed)} traffic-light programs", len(programmed)))
     else:
@@ -132,39 +132,6 @@ def check_network(net_path: str | Path) -> list[Finding]:
     speeds = sorted({round(net.edge(e).getSpeed() * 3.6) for e in drivable})
     out.append(Finding("ok", "speeds", f"speed limits {speeds[0]}-{speeds[-1]} km/h", len(speeds)))
     return out
-
-
-MAX_PHASE_S = 300.0
-"""a fixed-time phase longer than this holds the other links red for minutes (a program meant to be switched by
-hand, as in SUMO's game networks) [s]"""
-
-
-def _stuck_signal(tls) -> str:
-    """'' for a signal whose program SUMO runs (the last loaded) gives every link it controls a green phase and
-    no fixed-time phase over MAX_PHASE_S; else what holds links red."""
-    programs = tls.getPrograms()
-    pid, prog = list(programs.items())[-1]
-    phases = prog.getPhases()
-    links = sorted({int(c[2]) for c in tls.getConnections()})
-    never = [i for i in links if not any(i < len(p.state) and p.state[i] in "Gg" for p in phases)]
-    longest = max((float(p.duration) for p in phases), default=0.0) if prog.getType() == "static" else 0.0
-    why = []
-    if never:
-        why.append(f"{len(never)} of its {len(links)} links never green ({_ranges(never)})")
-    if longest > MAX_PHASE_S:
-        why.append(f"a {longest:.0f} s phase")
-    return f"{tls.getID()} program {pid}: {', '.join(why)}" if why else ""
-
-
-def _ranges(ints: list[int]) -> str:
-    out, start = [], None
-    for i, k in enumerate(ints):
-        if start is None:
-            start = k
-        if i + 1 == len(ints) or ints[i + 1] != k + 1:
-            out.append(f"{start}" if start == k else f"{start}-{k}")
-            start = None
-    return ",".join(out)
 
 
 def worst(findings: list[Finding]) -> str:

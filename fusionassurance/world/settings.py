@@ -120,6 +120,11 @@ class WorldConfig:
     """on a network a user brings: a background vehicle that has stood this long at the front of its lane is taken
     out (SUMO's teleport, as removal; another is inserted elsewhere) unless its wait may be the ego's: the ego its
     leader, standing within 25 m of it, braking for its box [s]; 0 never"""
+    user_net_rebuild_stuck_signals: bool = True
+    """on a network a user brings: a signal whose running program never gives a link green or holds a fixed phase
+    over 300 s (a program switched by hand, as in SUMO's game networks; ``runner.py check-net`` names them) runs
+    the program ``netconvert --tls.rebuild`` builds for it instead, loaded beside the network (which is not
+    changed); the record's ``world_log.signals_rebuilt`` names them. False: as given"""
     yielding: YieldSettings = setting(YieldSettings())
     """how they yield (with traffic_yields_to_ego)"""
     contact: ContactSettings = setting(ContactSettings())

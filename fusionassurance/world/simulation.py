@@ -23,6 +23,7 @@ from .plant import EgoPlant
 from .route import PlannedRoute, route_to_map
 from .scripted_events import EventRunner
 from .settings import EGO_ID, WorldConfig, world_overrides
+from .signals import rebuilt_programs, stuck_signals
 from .town import TownInfo
 from .traffic import TrafficManager, counts_for
 from .yielding import EgoYield
@@ -115,6 +116,10 @@ class World:
         """background cars' and vans' speeds on the route's edges, sampled once a second (``route_traffic_speed``)"""
         self._by_ego: set[str] = set()
         self._started = False
+        self.signals_rebuilt: list[str] = (
+            [x.tls_id for x in stuck_signals(network.path)]
+            if town.split == "user" and config.user_net_rebuild_stuck_signals else [])
+        """signals whose stuck program runs as netconvert rebuilds it (``WorldConfig.user_net_rebuild_stuck_signals``)"""
 
     # ------------------------------------------------------------ setup
     def sumo_command(self) -> list[str]:
@@ -123,8 +128,11 @@ class World:
             "-n", str(self.net.path),
             "--seed", str(self.seed),
         ] + [part for flag, value, _why in SUMO_FLAGS for part in (flag, value.format_map(vars(self.cfg)))]
-        if self.town.additional is not None:
-            cmd += ["-a", str(self.town.additional)]
+        extra = [str(self.town.additional)] if self.town.additional is not None else []
+        if self.signals_rebuilt:
+            extra.append(str(rebuilt_programs(self.net.path, self.signals_rebuilt)))
+        if extra:
+            cmd += ["-a", ",".join(extra)]
         if self.cfg.gui:
             cmd += ["--start", "--quit-on-end", "--delay", "50"]
         return cmd

@@ -26,6 +26,7 @@ def test_the_manual_lists_every_option_with_its_value():
 def test_the_command_carries_the_table_with_the_config_filled_in(town01_net, town01_info):
     world = World.__new__(World)  # the command only: no SUMO started
     world.cfg, world.net, world.seed, world.town = WorldConfig(contact_stop_s=7.5), town01_net, 3, town01_info
+    world.signals_rebuilt = []  # a town: its signals as given
     cmd = world.sumo_command()
     assert cmd[1:5] == ["-n", str(town01_net.path), "--seed", "3"]
     pairs = dict(zip(cmd[5::2], cmd[6::2]))

@@ -89,9 +89,11 @@ def test_check_net_names_what_a_broken_network_lacks(small_net):
     assert not any(f.level == "error" for f in found.values())
 
 
-def test_check_net_finds_a_signal_that_holds_links_red(tmp_path):
+def test_check_net_finds_a_signal_that_holds_links_red_and_the_world_rebuilds_it(tmp_path, monkeypatch):
     """A signal program meant to be switched by hand (SUMO's game networks: one 1000 s phase, most links never
-    green) is a warning naming the links and the fix; the program netconvert builds is fine."""
+    green) is a warning naming the links; the program netconvert builds is fine. On a user's network the world
+    runs netconvert's rebuilt program for it instead (the network file unchanged), unless told not to."""
+    monkeypatch.setenv("FUSIONASSURANCE_CACHE", str(tmp_path / "cache"))
     import re
 
     net_path = _netconvert(tmp_path, """\
@@ -117,7 +119,28 @@ def test_check_net_finds_a_signal_that_holds_links_red(tmp_path):
     assert [f.level for f in signals] == ["warning", "ok"]
     msg = signals[0].message
     assert f"c program 0: {n_links - 2} of its {n_links} links never green (2-{n_links - 1}), a 1000 s phase" in msg
-    assert "--tls.rebuild" in msg
+    assert "--tls.rebuild" in msg and "user_net_rebuild_stuck_signals" in msg
+    route, net = _route(net_path, ("wc", "ce"))
+    before = net_path.read_bytes()
+
+    def program(town, cfg):
+        with World(route, net, town, 1, 0.0, cfg) as w:
+            w.start()
+            tl = w.sim.trafficlight
+            states = set()
+            for _ in range(int(120 / 0.05)):  # two minutes: every phase of a rebuilt program
+                w.step(Command(-4.0, 0.0))
+                states.add(tl.getRedYellowGreenState("c"))
+            green = {i for st in states for i, ch in enumerate(st) if ch in "Gg"}
+            return tl.getProgram("c"), w.signals_rebuilt, green
+
+    pid, rebuilt, green = program(_user_town(net_path, 0), WorldConfig())
+    assert pid == "fa_rebuilt" and rebuilt == ["c"] and green == set(range(n_links))
+    assert net_path.read_bytes() == before
+    pid, rebuilt, green = program(_user_town(net_path, 0), WorldConfig(user_net_rebuild_stuck_signals=False))
+    assert pid == "0" and rebuilt == [] and green == {0, 1}
+    town = TownInfo(name="tls", net_path=net_path, vehicles=0, cyclists=0, pedestrians=0)  # a town: as given
+    assert program(town, WorldConfig())[:2] == ("0", [])
 
 
 def test_check_net_errors_and_exit_codes(cli, small_net, footpath_net):

@@ -119,8 +119,14 @@ def cmd_bench(args) -> int:
     elif args.what == "sim":
         from .running.sim_bench import bench_sim
 
-        result = bench_sim(args.route, args.agent, args.density, args.sim_s, scenarios=args.scenarios,
+        result = bench_sim(args.route, args.agent or "expert", args.density, args.sim_s, scenarios=args.scenarios,
                            agent_kwargs={"runtime": args.runtime} if args.runtime else None)
+    elif args.what == "batch":
+        from .running.scaling_bench import DEFAULT_CONFIGS, DEFAULT_ROUTES, bench_batch  # lazy: the batch machinery
+
+        result = bench_batch(args.routes or DEFAULT_ROUTES, args.agent or "fusionassurance",
+                             args.configs or DEFAULT_CONFIGS, scenarios=args.scenarios,
+                             progress=lambda line: print(line, file=sys.stderr, flush=True))
     elif args.what == "mpc":
         from .control.solve_bench import run_mpc_benchmark
 
@@ -403,7 +409,7 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
     sp.set_defaults(func=cmd_build_nets)
 
     sp = sub.add_parser("bench", help="benchmarks that print JSON")
-    sp.add_argument("what", choices=["controller", "mpc", "model", "sensors", "sim"])
+    sp.add_argument("what", choices=["batch", "controller", "mpc", "model", "sensors", "sim"])
     sp.add_argument("--checkpoint", default=None, help="model: a checkpoint (default: an untrained default model)")
     sp.add_argument("--config", default=None, help="model: a model TOML, timed untrained (when no --checkpoint)")
     sp.add_argument("--json", action="store_true", help="one line of JSON")
@@ -411,7 +417,10 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
     sp.add_argument("--seed", type=int, default=0)
     sp.add_argument("--route", default="town01_01", help="sim, sensors: the route")
     sp.add_argument("--frames", type=int, default=50, help="sensors: frames per density")
-    sp.add_argument("--agent", default="expert", help="sim: the agent")
+    sp.add_argument("--agent", default=None, help="sim: the agent (default expert); batch: (default fusionassurance)")
+    sp.add_argument("--routes", default=None, help="batch: the routes (default: four of the network agent's cheapest)")
+    sp.add_argument("--configs", default=None, metavar="BACKEND:WORKERS,...",
+                    help="batch: what drives them, in turn (default local:1,local:2,ray:2)")
     sp.add_argument("--density", type=float, default=1.0, help="sim: traffic density")
     sp.add_argument("--sim-s", type=float, default=60.0, help="sim: simulated seconds")
     sp.add_argument("--runtime", choices=("onnx", "torch"), default=None,

@@ -76,6 +76,23 @@ class ExpertConfig:
     must: one inside the junction on a link that crosses or merges with ours (the ``<request>`` foes bit), one
     approaching on a lane whose links ours must wait for (the response bit); False: to any vehicle inside the
     junction or approaching it (the towns' rule: on OSM's joined junctions there nearly always is one)"""
+    user_net_steer_lat_accel_mps2: float = 2.0
+    """on a network a user brings, at most the speed at which this step's steering (pure pursuit's curvature)
+    keeps the lateral acceleration within this [m/s^2], and at least ``user_net_steer_min_mps``: in a tight
+    junction turn, or steering back to a path it swung wide of, the expert slows as a driver does instead of
+    keeping the speed of what lies ahead (osm_city_s2_rand006 swung 5 m wide of a hairpin at 4.5 m/s and drove
+    on in the oncoming lane); 0: no such cap (the towns' rule)"""
+    user_net_steer_min_mps: float = 2.0
+    user_net_curve_brake: bool = True
+    """on a network a user brings, brake for a curve ahead with the deceleration that reaches its speed there
+    (its distance, not only the speed law's lag: ``speed_gain`` alone reached a sharp junction turn at twice
+    its speed and swung wide of it, osm_city_s2_rand007); False: the speed law only (the towns' rule)"""
+    user_net_own_arc: bool = True
+    """on a network a user brings, also sweep the arc its wheels steer along now (``predict_s``' last time at
+    its speed, at least 4 m) for standing vehicles: where one lies there, a tighter arc that is clear (towards
+    the route first) replaces it, else the expert stops short of it. The route's sweep alone misses a car the ego swings into off its path
+    (osm_city_s2_rand007 cut into a car standing in the oncoming lane and stayed wedged); False: the route's
+    sweep only (the towns' rule)"""
 
 
 @dataclass
@@ -96,6 +113,9 @@ class ExpertIntent:
     """distance to the stop that binds it, when one does [m]"""
     off_route: bool
     """it steers along ``path`` rather than the route (an offset is planned or held)"""
+    brake_mps2: float = 0.0
+    """the least deceleration that reaches the curves ahead at their speeds [m/s^2] (``user_net_curve_brake``;
+    0 on the towns)"""
 
 
 @dataclass
@@ -143,7 +163,7 @@ class ExpertAgent(Agent):
     # ------------------------------------------------------------------
     def act(self, obs: Observation) -> Command:
         plan = self.intent(obs)
-        accel = self.accel_for(plan.v_des_mps, plan.stop_m, obs.ego.vx)
+        accel = self.accel_for(plan.v_des_mps, plan.stop_m, obs.ego.vx, plan.brake_mps2)
         self.last = {"v_des": round(plan.v_des_mps, 3), "reason": plan.why, "offset_m": round(self._offset_target, 2)}
         return Command(accel, plan.steer_rad)
 
@@ -159,18 +179,28 @@ class ExpertAgent(Agent):
         self._path = self._lateral_plan(obs)
         steer = self._steer(obs)
         cons = self._constraints(obs)
+        brake = 0.0
+        if self._user_net:
+            steer, more = self._steering_constraints(obs, steer)
+            cons += more
+            if self.cfg.user_net_curve_brake:
+                v = obs.ego.vx
+                brake = max([(v * v - c.target_mps ** 2) / (2.0 * max(c.distance_m, 0.5)) for c in cons
+                             if c.name == "curve" and c.target_mps < v] + [0.0])
         v_des, why, stop_d = self._binding(cons)
         return ExpertIntent(self._path, cons, steer, v_des, why, stop_d, abs(self._offset_target) + abs(
-            obs.lateral_offset_m) > 0.05)
+            obs.lateral_offset_m) > 0.05, brake)
 
-    def accel_for(self, v_des: float, stop_d: float | None, v: float) -> float:
+    def accel_for(self, v_des: float, stop_d: float | None, v: float, brake_mps2: float = 0.0) -> float:
         """The expert's longitudinal command [m/s^2] for desired speed ``v_des`` at speed ``v``, braking to stand
-        at ``stop_d`` ahead when the binding constraint is a stop."""
+        at ``stop_d`` ahead when the binding constraint is a stop, and by at least ``brake_mps2``."""
         if v_des < 0.05 and v < 0.5:
             return -4.0  # hold the brake while waiting
         accel = self.cfg.speed_gain * (v_des - v)
         if stop_d is not None and v > 0.1:  # the deceleration that stops us in time
             accel = min(accel, -v * v / (2.0 * max(stop_d, 0.2)))
+        if brake_mps2 > 0.0:
+            accel = min(accel, -brake_mps2)
         return min(max(accel, self.veh.accel_min_mps2), self.cfg.accel_max_mps2)
 
     def _waited_s(self, obs: Observation) -> float:
@@ -334,6 +364,58 @@ class ExpertAgent(Agent):
                 return _Constraint("yield", gap - cfg.follow_gap_m, 0.0, a.id)
             return None
         return None
+
+    def _steering_constraints(self, obs: Observation, steer: float) -> tuple[float, list[_Constraint]]:
+        """On a user's network: the standing vehicles on the arc it steers along (``user_net_own_arc``): where
+        one lies there, a tighter arc away from it that is clear (up to the steering limit) replaces pure
+        pursuit's (towards the route first), else the expert stops short of it; then the speed cap of the steering it keeps
+        (``user_net_steer_lat_accel_mps2``). Returns (steering, constraints)."""
+        cfg, ego = self.cfg, obs.ego
+        out: list[_Constraint] = []
+        standing = [a for a in obs.actors if a.cls == VEHICLE and a.speed <= 0.3]
+        if cfg.user_net_own_arc and standing:
+            hits = self._arc_hits(ego, steer, standing)
+            if hits:
+                limit = self.veh.steer_max_rad
+                toward = -1.0 if obs.lateral_offset_m > 0.0 else 1.0  # left of the route: steer right
+                for side in (toward, -toward):
+                    for j in range(1, 7):
+                        alt = float(np.clip(steer + side * 0.1 * j, -limit, limit))
+                        if not self._arc_hits(ego, alt, standing):
+                            steer, hits = alt, []
+                            break
+                        if abs(alt) >= limit:
+                            break
+                    if not hits:
+                        break
+            for k, a in hits:
+                out.append(_Constraint("arc_obstacle", max(0.0, k - 1.0) - cfg.stop_margin_m, 0.0, a.id))
+        kappa = math.tan(steer) / self.veh.wheelbase_m
+        if cfg.user_net_steer_lat_accel_mps2 > 0.0 and abs(kappa) > 1e-4:
+            cap = max(cfg.user_net_steer_min_mps, math.sqrt(cfg.user_net_steer_lat_accel_mps2 / abs(kappa)))
+            out.append(_Constraint("steer", 0.0, cap))
+        return steer, out
+
+    def _arc_hits(self, ego, steer: float, actors: list) -> list[tuple[float, object]]:
+        """(distance along the arc [m], actor) of each actor the ego's box meets on the arc of ``steer`` from
+        where it stands (``predict_s``' last time at its speed, at least 4 m); one it touches already is left
+        out (only a move apart helps there)."""
+        kappa = math.tan(steer) / self.veh.wheelbase_m
+        reach = max(4.0, ego.vx * self.cfg.predict_s[-1])
+        s = np.arange(0.0, reach + 0.25, 0.5)
+        if abs(kappa) > 1e-6:
+            yaw = ego.yaw + kappa * s
+            xs = ego.cx + (np.sin(yaw) - math.sin(ego.yaw)) / kappa
+            ys = ego.cy - (np.cos(yaw) - math.cos(ego.yaw)) / kappa
+        else:
+            xs, ys = ego.cx + s * math.cos(ego.yaw), ego.cy + s * math.sin(ego.yaw)
+        arc = _Sweep(np.stack([xs, ys], axis=1), ego.length, ego.width + 2 * self.cfg.standing_margin_m)
+        out = []
+        for a in actors:
+            k = arc.first_hit(a.x, a.y, a.yaw, a.length, a.width)
+            if k is not None and k > 0:
+                out.append((float(arc.s[k]), a))
+        return out
 
     # ----------------------------------------------------- lateral plan
     def _lateral_plan(self, obs: Observation) -> np.ndarray:

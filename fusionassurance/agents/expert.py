@@ -88,11 +88,13 @@ class ExpertConfig:
     (its distance, not only the speed law's lag: ``speed_gain`` alone reached a sharp junction turn at twice
     its speed and swung wide of it, osm_city_s2_rand007); False: the speed law only (the towns' rule)"""
     user_net_own_arc: bool = True
-    """on a network a user brings, also sweep the arc its wheels steer along now (``predict_s``' last time at
-    its speed, at least 4 m) for standing vehicles: where one lies there, a tighter arc that is clear (towards
-    the route first) replaces it, else the expert stops short of it. The route's sweep alone misses a car the ego swings into off its path
+    """on a network a user brings, also sweep the way pure pursuit drives from where the ego stands (a
+    kinematic rollout, ``user_net_arc_s`` at its speed, at least 4 m) for standing vehicles: where it meets one,
+    a shorter lookahead (tighter to the path) whose way is clear replaces it, else the expert stops short. The route's sweep alone misses a car the ego swings into off its path
     (osm_city_s2_rand007 cut into a car standing in the oncoming lane and stayed wedged); False: the route's
     sweep only (the towns' rule)"""
+    user_net_arc_s: float = 1.5
+    """how far ahead that way is swept, in time at the ego's speed [s]"""
 
 
 @dataclass
@@ -366,56 +368,63 @@ class ExpertAgent(Agent):
         return None
 
     def _steering_constraints(self, obs: Observation, steer: float) -> tuple[float, list[_Constraint]]:
-        """On a user's network: the standing vehicles on the arc it steers along (``user_net_own_arc``): where
-        one lies there, a tighter arc away from it that is clear (up to the steering limit) replaces pure
-        pursuit's (towards the route first), else the expert stops short of it; then the speed cap of the steering it keeps
+        """On a user's network: the standing vehicles on the way pure pursuit drives from where the ego stands
+        (``user_net_own_arc``): where it meets one, a shorter lookahead (tighter to the path) whose way is clear
+        replaces it, else the expert stops short of the car; then the speed cap of the steering it keeps
         (``user_net_steer_lat_accel_mps2``). Returns (steering, constraints)."""
         cfg, ego = self.cfg, obs.ego
         out: list[_Constraint] = []
         standing = [a for a in obs.actors if a.cls == VEHICLE and a.speed <= 0.3]
-        if cfg.user_net_own_arc and standing:
-            hits = self._arc_hits(ego, steer, standing)
+        path = self._path if self._path is not None else getattr(obs, "route_ahead", None)
+        if cfg.user_net_own_arc and standing and path is not None and len(path) >= 2:
+            ld = max(cfg.lookahead_min_m, cfg.lookahead_gain_s * ego.vx)
+            hits = self._rollout_hits(ego, path, ld, standing)[0]
             if hits:
-                limit = self.veh.steer_max_rad
-                toward = -1.0 if obs.lateral_offset_m > 0.0 else 1.0  # left of the route: steer right
-                for side in (toward, -toward):
-                    for j in range(1, 7):
-                        alt = float(np.clip(steer + side * 0.1 * j, -limit, limit))
-                        if not self._arc_hits(ego, alt, standing):
-                            steer, hits = alt, []
-                            break
-                        if abs(alt) >= limit:
-                            break
-                    if not hits:
+                for shorter in (ld - 1.0, ld - 2.0, ld - 3.0):
+                    if shorter < 1.5:
+                        break
+                    alt_hits, alt_steer = self._rollout_hits(ego, path, shorter, standing)
+                    if not alt_hits:
+                        steer, hits = alt_steer, []
                         break
             for k, a in hits:
-                out.append(_Constraint("arc_obstacle", max(0.0, k - 1.0) - cfg.stop_margin_m, 0.0, a.id))
+                # up to 0.5 m short: pure pursuit's way from a step on may turn clear
+                out.append(_Constraint("arc_obstacle", max(0.0, k - 0.5), 0.0, a.id))
         kappa = math.tan(steer) / self.veh.wheelbase_m
         if cfg.user_net_steer_lat_accel_mps2 > 0.0 and abs(kappa) > 1e-4:
             cap = max(cfg.user_net_steer_min_mps, math.sqrt(cfg.user_net_steer_lat_accel_mps2 / abs(kappa)))
             out.append(_Constraint("steer", 0.0, cap))
         return steer, out
 
-    def _arc_hits(self, ego, steer: float, actors: list) -> list[tuple[float, object]]:
-        """(distance along the arc [m], actor) of each actor the ego's box meets on the arc of ``steer`` from
-        where it stands (``predict_s``' last time at its speed, at least 4 m); one it touches already is left
-        out (only a move apart helps there)."""
-        kappa = math.tan(steer) / self.veh.wheelbase_m
-        reach = max(4.0, ego.vx * self.cfg.predict_s[-1])
-        s = np.arange(0.0, reach + 0.25, 0.5)
-        if abs(kappa) > 1e-6:
-            yaw = ego.yaw + kappa * s
-            xs = ego.cx + (np.sin(yaw) - math.sin(ego.yaw)) / kappa
-            ys = ego.cy - (np.cos(yaw) - math.cos(ego.yaw)) / kappa
-        else:
-            xs, ys = ego.cx + s * math.cos(ego.yaw), ego.cy + s * math.sin(ego.yaw)
-        arc = _Sweep(np.stack([xs, ys], axis=1), ego.length, ego.width + 2 * self.cfg.standing_margin_m)
+    def _rollout_hits(self, ego, path: np.ndarray, ld: float, actors: list) -> tuple[list, float]:
+        """Pure pursuit of ``path`` with lookahead ``ld`` on a kinematic bicycle from where the ego stands, in
+        0.5 m steps for ``user_net_arc_s`` at its speed (at least 4 m): (distance along it [m], actor) of each
+        actor the ego's box meets on the way (one it touches already is left out: only a move apart helps
+        there), and the first step's steering."""
+        veh = self.veh
+        wb, back = veh.wheelbase_m, veh.cog_to_centre_m + veh.lr_m  # rear axle -> box centre
+        s_path = geometry.polyline_length(path)
+        x, y, yaw = ego.x - veh.lr_m * math.cos(ego.yaw), ego.y - veh.lr_m * math.sin(ego.yaw), ego.yaw
+        reach = max(4.0, ego.vx * self.cfg.user_net_arc_s)
+        pts, first = [(x + back * math.cos(yaw), y + back * math.sin(yaw))], None
+        for _ in range(int(reach / 0.5 + 0.5)):
+            s_here = geometry.project(path, s_path, np.array([x, y]))[0]
+            s_t = min(s_here + ld, float(s_path[-1]))
+            tx, ty = float(np.interp(s_t, s_path, path[:, 0])), float(np.interp(s_t, s_path, path[:, 1]))
+            alpha = math.atan2(ty - y, tx - x) - yaw
+            st = math.atan2(2.0 * wb * math.sin(alpha), max(math.hypot(tx - x, ty - y), 1.0))
+            st = max(-veh.steer_max_rad, min(veh.steer_max_rad, st))
+            first = st if first is None else first
+            yaw += 0.5 * math.tan(st) / wb
+            x, y = x + 0.5 * math.cos(yaw), y + 0.5 * math.sin(yaw)
+            pts.append((x + back * math.cos(yaw), y + back * math.sin(yaw)))
+        way = _Sweep(np.array(pts), ego.length, ego.width + 2 * self.cfg.standing_margin_m)
         out = []
         for a in actors:
-            k = arc.first_hit(a.x, a.y, a.yaw, a.length, a.width)
+            k = way.first_hit(a.x, a.y, a.yaw, a.length, a.width)
             if k is not None and k > 0:
-                out.append((float(arc.s[k]), a))
-        return out
+                out.append((float(way.s[k]), a))
+        return out, 0.0 if first is None else first
 
     # ----------------------------------------------------- lateral plan
     def _lateral_plan(self, obs: Observation) -> np.ndarray:
@@ -531,7 +540,7 @@ class ExpertAgent(Agent):
         why = self.last.get("reason", "")
         merging = self._user_net and cfg.user_net_nudge_past_merging and why.startswith("leader:")
         if (not obs.in_junction or self._waited_s(obs) < cfg.deadlock_wait_s
-                or not (why.startswith("obstacle:") or merging)):
+                or not (why.startswith(("obstacle:", "arc_obstacle:")) or merging)):
             return None
         blocker = next((a for a in obs.actors if a.id == why.split(":", 1)[1]), None)
         if blocker is None or blocker.speed > 0.3:

@@ -538,36 +538,38 @@ def test_on_a_users_network_the_expert_gives_way_only_to_its_foes(t_junction):
     assert gives_way("town01", from_west) == gives_way(None, from_west) == ["west"]
 
 
-def test_on_a_users_network_the_expert_steers_clear_of_a_car_on_its_arc():
-    """Swung wide (0.8 m left of its route) with a car standing on the arc its wheels steer along, the expert on a
-    user's network steers a tighter arc towards the route that is clear; where none is clear it stops short of the
-    car; its steering caps its speed; off (``user_net_own_arc=False``) it keeps pure pursuit's arc."""
+def test_on_a_users_network_the_expert_steers_clear_of_a_car_on_its_way():
+    """0.8 m left of its route with a car standing where pure pursuit would take it, the expert on a user's network
+    takes a shorter lookahead (tighter to the route) whose way is clear; where none is (a car on the route itself)
+    it stops short of the car; a moving car is left to the route's sweep; its steering caps its speed; off
+    (``user_net_own_arc=False``) it keeps pure pursuit's steering; a curve's brake beats the speed law."""
     import math
     from types import SimpleNamespace
 
     from fusionassurance.agents.expert import ExpertAgent, ExpertConfig
     from fusionassurance.world.observation import VEHICLE, Actor
 
+    route = np.stack([np.linspace(-1.0, 40.0, 42), np.full(42, -0.8)], axis=1)  # 0.8 m to the ego's right
+
     def plan(actors, config=None, steer=0.0):
         expert = ExpertAgent(config)
         expert.reset(SimpleNamespace(spec=SimpleNamespace(town=None)), 0)
-        ego = SimpleNamespace(cx=0.0, cy=0.0, yaw=0.0, vx=4.0, length=4.8, width=1.9)
-        obs = SimpleNamespace(ego=ego, actors=actors, lateral_offset_m=0.8)
-        return expert._steering_constraints(obs, steer)
+        ego = SimpleNamespace(x=-0.3, y=0.0, cx=0.0, cy=0.0, yaw=0.0, vx=4.0, length=4.8, width=1.9)
+        obs = SimpleNamespace(ego=ego, actors=actors, lateral_offset_m=0.8, route_ahead=route)
+        steer, cons = expert._steering_constraints(obs, steer)
+        return steer, [c for c in cons if c.name == "arc_obstacle"], cons
 
-    ahead_left = Actor("c", VEHICLE, 8.0, 1.0, math.pi, 4.6, 1.8, 1.5, 0.0)
-    steer, cons = plan([ahead_left])
-    assert steer < -0.05 and not [c for c in cons if c.name == "arc_obstacle"]  # a tighter arc to the right
-    assert plan([ahead_left], ExpertConfig(user_net_own_arc=False))[0] == 0.0
-    wall = [Actor(f"w{i}", VEHICLE, 5.5, y, math.pi / 2, 4.6, 1.8, 1.5, 0.0) for i, y in enumerate((-4.0, 0.0, 4.0))]
-    steer, cons = plan(wall)
-    stops = [c for c in cons if c.name == "arc_obstacle"]
-    assert steer == 0.0 and stops and min(c.distance_m for c in stops) < 2.0  # nothing clear: stop short
-    moving = [Actor("m", VEHICLE, 8.0, 1.0, math.pi, 4.6, 1.8, 1.5, 5.0)]
-    assert plan(moving)[0] == 0.0  # a moving car is the route sweep's (it is extrapolated there)
-    _, cons = plan([], steer=0.5)
-    cap = next(c for c in cons if c.name == "steer")
+    left = Actor("c", VEHICLE, 8.0, 1.2, math.pi, 4.6, 1.8, 1.5, 0.0)  # standing, oncoming, at the lane's edge
+    steer, stops, _ = plan([left])
+    assert steer < -0.1 and not stops  # tighter to the route, clear of it
+    assert plan([left], ExpertConfig(user_net_own_arc=False))[:2] == (0.0, [])
+    assert plan([Actor("c", VEHICLE, 8.0, 0.6, math.pi, 4.6, 1.8, 1.5, 0.0)])[1]  # further in: no way is clear
+    on_route = Actor("r", VEHICLE, 7.0, -0.8, 0.0, 4.6, 1.8, 1.5, 0.0)
+    steer, stops, _ = plan([on_route])
+    assert steer == 0.0 and len(stops) == 1 and 1.0 < stops[0].distance_m < 3.0 and stops[0].target_mps == 0.0
+    assert plan([Actor("m", VEHICLE, 8.0, 1.2, math.pi, 4.6, 1.8, 1.5, 5.0)])[:2] == (0.0, [])
+    cap = next(c for c in plan([], steer=0.5)[2] if c.name == "steer")
     assert cap.target_mps == pytest.approx(math.sqrt(2.0 * ExpertAgent().veh.wheelbase_m / math.tan(0.5)))
     expert = ExpertAgent()
-    assert expert.accel_for(10.0, None, 10.0, brake_mps2=2.5) == -2.5  # a curve's brake beats the speed law
+    assert expert.accel_for(10.0, None, 10.0, brake_mps2=2.5) == -2.5
     assert expert.accel_for(10.0, None, 10.0) == 0.0

@@ -93,6 +93,11 @@ class ExpertConfig:
     a shorter lookahead (tighter to the path) whose way is clear replaces it, else the expert stops short. The route's sweep alone misses a car the ego swings into off its path
     (osm_city_s2_rand007 cut into a car standing in the oncoming lane and stayed wedged); False: the route's
     sweep only (the towns' rule)"""
+    user_net_ignore_followers: bool = True
+    """on a network a user brings, never give way to a vehicle behind the ego's rear coming its way (within 90
+    degrees of its heading) that the prediction puts in its path ahead (turning, a follower's straight-line
+    extrapolation crosses the ego's path): it is the follower's to brake; the expert braking for it was
+    rear-ended (bs_rand004) and wedged; False: the towns' rule"""
     user_net_arc_s: float = 1.5
     """how far ahead that way is swept, in time at the ego's speed [s]"""
 
@@ -354,6 +359,10 @@ class ExpertAgent(Agent):
                     want = cfg.follow_gap_m + cfg.time_gap_s * along
                     return _Constraint("leader", gap - want + along**2 / (2 * cfg.decel_mps2), 0.0, a.id, along)
                 return _Constraint("obstacle", gap - cfg.stop_margin_m, 0.0, a.id)
+            if self._user_net and cfg.user_net_ignore_followers and a.cls == VEHICLE:
+                back = (a.x - ego.cx) * math.cos(ego.yaw) + (a.y - ego.cy) * math.sin(ego.yaw)
+                if back < -ego.length / 2.0 and abs(geometry.wrap_angle(a.yaw - ego.yaw)) < math.radians(90):
+                    return None  # behind us and coming our way: it brakes for us; braking for it gets us hit
             crossing = math.radians(40) < rel < math.radians(140)
             if crossing and a.cls == VEHICLE and not minor and not a.lane_id.startswith(":"):
                 dist = max(math.hypot(px - a.x, py - a.y) - a.length / 2.0, 0.5)

@@ -76,7 +76,7 @@ class ExpertConfig:
     must: one inside the junction on a link that crosses or merges with ours (the ``<request>`` foes bit), one
     approaching on a lane whose links ours must wait for (the response bit); False: to any vehicle inside the
     junction or approaching it (the towns' rule: on OSM's joined junctions there nearly always is one)"""
-    user_net_steer_lat_accel_mps2: float = 2.0
+    user_net_steer_lat_accel_mps2: float = 3.0
     """on a network a user brings, at most the speed at which this step's steering (pure pursuit's curvature)
     keeps the lateral acceleration within this [m/s^2], and at least ``user_net_steer_min_mps``: in a tight
     junction turn, or steering back to a path it swung wide of, the expert slows as a driver does instead of
@@ -84,9 +84,13 @@ class ExpertConfig:
     on in the oncoming lane); 0: no such cap (the towns' rule)"""
     user_net_steer_min_mps: float = 2.0
     user_net_curve_brake: bool = True
-    """on a network a user brings, brake for a curve ahead with the deceleration that reaches its speed there
-    (its distance, not only the speed law's lag: ``speed_gain`` alone reached a sharp junction turn at twice
-    its speed and swung wide of it, osm_city_s2_rand007); False: the speed law only (the towns' rule)"""
+    """on a network a user brings, brake for a curve ahead with the deceleration that reaches its speed there,
+    once that deceleration is ``user_net_curve_brake_min_mps2`` or more (the speed law's lag alone reached a
+    sharp junction turn at twice its speed and swung wide of it, osm_city_s2_rand007); False: the speed law
+    only (the towns' rule)"""
+    user_net_curve_brake_min_mps2: float = 1.5
+    """below this, the speed law alone: braking gently from far off for every curve cost a third of the pace
+    on bs [m/s^2]"""
     user_net_own_arc: bool = True
     """on a network a user brings, also sweep the way pure pursuit drives from where the ego stands (a
     kinematic rollout, ``user_net_arc_s`` at its speed, at least 4 m) for standing vehicles: where it meets one,
@@ -194,6 +198,7 @@ class ExpertAgent(Agent):
                 v = obs.ego.vx
                 brake = max([(v * v - c.target_mps ** 2) / (2.0 * max(c.distance_m, 0.5)) for c in cons
                              if c.name == "curve" and c.target_mps < v] + [0.0])
+                brake = brake if brake >= self.cfg.user_net_curve_brake_min_mps2 else 0.0
         v_des, why, stop_d = self._binding(cons)
         return ExpertIntent(self._path, cons, steer, v_des, why, stop_d, abs(self._offset_target) + abs(
             obs.lateral_offset_m) > 0.05, brake)

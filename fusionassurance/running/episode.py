@@ -141,10 +141,10 @@ RETIRED_CLASSES = {
 LATER_DEFAULTS: dict[str, object] = {"predict_motion": True, "speed_bound": False, "speed_bound_margin_mps": 0.5,
                                      "speed_bound_stand_mps": 0.05, "user_net_limit_share": 0.9,
                                      "user_net_nudge_past_walkers": False, "user_net_link_foes": True,
-                                     "user_net_nudge_past_merging": True, "user_net_steer_lat_accel_mps2": 2.0,
+                                     "user_net_nudge_past_merging": True, "user_net_steer_lat_accel_mps2": 3.0,
                                      "user_net_steer_min_mps": 2.0, "user_net_own_arc": True,
                                      "user_net_curve_brake": True, "user_net_arc_s": 1.5,
-                                     "user_net_ignore_followers": True}
+                                     "user_net_ignore_followers": True, "user_net_curve_brake_min_mps2": 1.5}
 
 
 def _drop_later_defaults(d):

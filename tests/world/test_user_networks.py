@@ -569,7 +569,7 @@ def test_on_a_users_network_the_expert_steers_clear_of_a_car_on_its_way():
     assert steer == 0.0 and len(stops) == 1 and 1.0 < stops[0].distance_m < 3.0 and stops[0].target_mps == 0.0
     assert plan([Actor("m", VEHICLE, 8.0, 1.2, math.pi, 4.6, 1.8, 1.5, 5.0)])[:2] == (0.0, [])
     cap = next(c for c in plan([], steer=0.5)[2] if c.name == "steer")
-    assert cap.target_mps == pytest.approx(math.sqrt(2.0 * ExpertAgent().veh.wheelbase_m / math.tan(0.5)))
+    assert cap.target_mps == pytest.approx(math.sqrt(3.0 * ExpertAgent().veh.wheelbase_m / math.tan(0.5)))
     expert = ExpertAgent()
     assert expert.accel_for(10.0, None, 10.0, brake_mps2=2.5) == -2.5
     assert expert.accel_for(10.0, None, 10.0) == 0.0

@@ -146,9 +146,7 @@ class ExpertAgent(Agent):
         else:
             target = route.points[route.index_at(s_rear + ld)]
         d = target - rear
-        alpha = math.atan2(d[1], d[0]) - ego.yaw
-        dist = max(float(np.hypot(*d)), 1.0)
-        return float(math.atan2(2.0 * self.veh.wheelbase_m * math.sin(alpha), dist))
+        return _pursuit(float(d[0]), float(d[1]), ego.yaw, self.veh.wheelbase_m)
 
     # ------------------------------------------------------ longitudinal
     def _constraints(self, obs: Observation) -> list[_Constraint]:
@@ -300,9 +298,11 @@ class ExpertAgent(Agent):
         (``user_net_steer_lat_accel_mps2``). Returns (steering, constraints)."""
         cfg, ego = self.cfg, obs.ego
         out: list[_Constraint] = []
-        standing = [a for a in obs.actors if a.cls == VEHICLE and a.speed <= 0.3]
-        path = self._path if self._path is not None else getattr(obs, "route_ahead", None)
-        if cfg.user_net_own_arc and standing and path is not None and len(path) >= 2:
+        reach = max(4.0, ego.vx * cfg.user_net_arc_s) + ego.length + 5.0  # the rollout's and the boxes' reach
+        standing = [a for a in obs.actors if a.cls == VEHICLE and a.speed <= 0.3
+                    and math.hypot(a.x - ego.cx, a.y - ego.cy) < reach]
+        path = self._path if self._path is not None else obs.route_ahead
+        if cfg.user_net_own_arc and standing and len(path) >= 2:
             ld = max(cfg.lookahead_min_m, cfg.lookahead_gain_s * ego.vx)
             hits = self._rollout_hits(ego, path, ld, standing)[0]
             if hits:
@@ -337,9 +337,7 @@ class ExpertAgent(Agent):
             s_here = geometry.project(path, s_path, np.array([x, y]))[0]
             s_t = min(s_here + ld, float(s_path[-1]))
             tx, ty = float(np.interp(s_t, s_path, path[:, 0])), float(np.interp(s_t, s_path, path[:, 1]))
-            alpha = math.atan2(ty - y, tx - x) - yaw
-            st = math.atan2(2.0 * wb * math.sin(alpha), max(math.hypot(tx - x, ty - y), 1.0))
-            st = max(-veh.steer_max_rad, min(veh.steer_max_rad, st))
+            st = max(-veh.steer_max_rad, min(veh.steer_max_rad, _pursuit(tx - x, ty - y, yaw, wb)))
             first = st if first is None else first
             yaw += 0.5 * math.tan(st) / wb
             x, y = x + 0.5 * math.cos(yaw), y + 0.5 * math.sin(yaw)
@@ -573,6 +571,12 @@ class _Sweep:
             if geometry.boxes_overlap(mine, theirs):
                 return int(k)
         return None
+
+
+def _pursuit(dx: float, dy: float, yaw: float, wheelbase_m: float) -> float:
+    """Pure pursuit's front-wheel angle [rad] towards a target (dx, dy) from the rear axle at heading ``yaw``."""
+    alpha = math.atan2(dy, dx) - yaw
+    return float(math.atan2(2.0 * wheelbase_m * math.sin(alpha), max(math.hypot(dx, dy), 1.0)))
 
 
 def _ctrv(x: float, y: float, yaw: float, v: float, w: float, t: float) -> tuple[float, float, float]:

@@ -18,14 +18,7 @@ from fusionassurance.running.reproduce import reproduce
 from fusionassurance.core.paths import REPO_ROOT
 from fusionassurance.world.route import load_routes
 
-ROUTE = """
-id = "short"
-town = "town01"
-via_edges = ["sw_s", "s_c"]
-depart_pos_m = 120.0
-density = 0.0
-seed = 4
-"""
+from conftest import SHORT_ROUTE_TOML as ROUTE
 
 
 @pytest.fixture(scope="module")

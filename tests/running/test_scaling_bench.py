@@ -9,16 +9,6 @@ import pytest
 from fusionassurance.core.errors import ConfigError
 from fusionassurance.running.scaling_bench import bench_batch, parse_configs
 
-ROUTE = """
-id = "short"
-town = "town01"
-via_edges = ["sw_s", "s_c"]
-depart_pos_m = 120.0
-density = 0.0
-seed = 4
-"""
-
-
 def test_configs_parse_and_bad_ones_name_the_option():
     assert parse_configs("local:1, local:2,ray:2") == [("local", 1), ("local", 2), ("ray", 2)]
     for bad in ("local", "gpu:2", "local:0", "local:x", ""):
@@ -26,9 +16,8 @@ def test_configs_parse_and_bad_ones_name_the_option():
             parse_configs(bad)
 
 
-def test_two_configurations_drive_the_same_records(tmp_path):
-    (tmp_path / "short.toml").write_text(ROUTE)
-    res = bench_batch("short", "expert", "local:1,local:2", scenarios=tmp_path)
+def test_two_configurations_drive_the_same_records(short_route_dir):
+    res = bench_batch("short", "expert", "local:1,local:2", scenarios=short_route_dir)
     assert res["routes"] == ["short"]
     one, two = res["configs"]
     assert (one["backend"], one["workers"], two["workers"]) == ("local", 1, 2)

@@ -59,23 +59,3 @@ def cli():
                               capture_output=True, text=True, timeout=timeout)
 
     return run
-
-
-SHORT_ROUTE_TOML = """
-id = "short"
-town = "town01"
-via_edges = ["sw_s", "s_c"]
-depart_pos_m = 120.0
-density = 0.0
-seed = 4
-"""
-
-
-@pytest.fixture
-def short_route_dir(tmp_path) -> Path:
-    """A folder with one route file: a short drive on town01 without traffic (route id 'short')."""
-    d = tmp_path / "scen"
-    d.mkdir()
-    (d / "short.toml").write_text(SHORT_ROUTE_TOML)
-    return d
-

@@ -18,7 +18,7 @@ from fusionassurance.running.reproduce import reproduce
 from fusionassurance.core.paths import REPO_ROOT
 from fusionassurance.world.route import load_routes
 
-from conftest import SHORT_ROUTE_TOML as ROUTE
+from short_route import SHORT_ROUTE_TOML as ROUTE
 
 
 @pytest.fixture(scope="module")

@@ -8,6 +8,7 @@ import pytest
 
 from fusionassurance.core.errors import ConfigError
 from fusionassurance.running.scaling_bench import bench_batch, parse_configs
+from short_route import SHORT_ROUTE_TOML
 
 def test_configs_parse_and_bad_ones_name_the_option():
     assert parse_configs("local:1, local:2,ray:2") == [("local", 1), ("local", 2), ("ray", 2)]
@@ -16,8 +17,9 @@ def test_configs_parse_and_bad_ones_name_the_option():
             parse_configs(bad)
 
 
-def test_two_configurations_drive_the_same_records(short_route_dir):
-    res = bench_batch("short", "expert", "local:1,local:2", scenarios=short_route_dir)
+def test_two_configurations_drive_the_same_records(tmp_path):
+    (tmp_path / "short.toml").write_text(SHORT_ROUTE_TOML)
+    res = bench_batch("short", "expert", "local:1,local:2", scenarios=tmp_path)
     assert res["routes"] == ["short"]
     one, two = res["configs"]
     assert (one["backend"], one["workers"], two["workers"]) == ("local", 1, 2)

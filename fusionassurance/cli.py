@@ -19,6 +19,7 @@ import sys
 from pathlib import Path
 
 from .core.errors import ConfigError
+from .cli_data import add_data_commands
 from .cli_nets import cmd_check_net, cmd_routes, cmd_traffic, route_specs
 from .core.paths import RESULTS_DIR, ROUTES_DIR
 
@@ -140,29 +141,6 @@ def cmd_bench(args) -> int:
 
         result = run_sensor_benchmark(route_id=args.route, frames=args.frames)
     print(json.dumps(result, indent=None if args.json else 1))
-    return 0
-
-
-def cmd_collect(args) -> int:
-    from .model.dataset import merge
-    from .running.collect import collect
-
-    if args.merge:
-        index = merge(args.out, [p for p in args.merge.split(",") if p])
-        print(json.dumps({k: v for k, v in index.items() if not isinstance(v, (list, dict))}, indent=1))
-        return 0
-    index = collect(args.out, routes=args.routes_per_town, frames=args.frames, seed=args.seed,
-                    resume=not args.overwrite, frames_per_route=args.frames_per_route)
-    print(json.dumps({k: v for k, v in index.items() if not isinstance(v, (list, dict))}, indent=1))
-    return 0
-
-
-def cmd_train(args) -> int:
-    from .model.train import train
-
-    overrides = {"train": {"epochs": args.epochs}} if args.epochs else None
-    summary = train(args.config, args.data, args.out, overrides=overrides)
-    print(json.dumps(summary, indent=1, default=str))
     return 0
 
 
@@ -428,23 +406,7 @@ def parser(prog: str = "fusionassurance") -> argparse.ArgumentParser:
     sp.add_argument("--scenarios", default=str(ROUTES_DIR), help="sim: folder of route files")
     sp.set_defaults(func=cmd_bench)
 
-    sp = sub.add_parser("collect", help="record expert driving with sensors and labels for training")
-    sp.add_argument("--out", default="data/planner", help="dataset folder (shards + index.json)")
-    sp.add_argument("--routes-per-town", type=int, default=25, help="random training routes per town")
-    sp.add_argument("--frames", type=int, default=None, help="stop after this many frames in all")
-    sp.add_argument("--frames-per-route", type=int, default=None)
-    sp.add_argument("--seed", type=int, default=0)
-    sp.add_argument("--overwrite", action="store_true", help="redo finished shards (default: resume)")
-    sp.add_argument("--merge", default=None, metavar="DIR[,DIR...]",
-                    help="instead of collecting: make --out one dataset of these folders (collected in parallel)")
-    sp.set_defaults(func=cmd_collect)
-
-    sp = sub.add_parser("train", help="train the planner network on a collected dataset")
-    sp.add_argument("--data", default="data/planner")
-    sp.add_argument("--out", default="runs/planner")
-    sp.add_argument("--config", default=None, help="model/training TOML (default: fusionassurance/model/configs/default.toml)")
-    sp.add_argument("--epochs", type=int, default=None)
-    sp.set_defaults(func=cmd_train)
+    add_data_commands(sub)
 
     sp = sub.add_parser("render", help="write what the sensors see at time T of a route (PNGs)")
     sp.add_argument("--route", required=True)

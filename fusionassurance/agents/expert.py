@@ -71,6 +71,8 @@ class ExpertAgent(Agent):
         """the route lies on a network a user brings (``ExpertConfig.user_net_limit_share``)"""
         self._path: np.ndarray | None = None
         self.last: dict = {}
+        self.last_intent: ExpertIntent | None = None
+        """the plan of the last ``act`` (data collection labels a frame with it)"""
 
     def reset(self, route, seed: int) -> None:
         self._prev_yaw = {}
@@ -85,7 +87,7 @@ class ExpertAgent(Agent):
 
     # ------------------------------------------------------------------
     def act(self, obs: Observation) -> Command:
-        plan = self.intent(obs)
+        plan = self.last_intent = self.intent(obs)
         accel = self.accel_for(plan.v_des_mps, plan.stop_m, obs.ego.vx, plan.brake_mps2)
         self.last = {"v_des": round(plan.v_des_mps, 3), "reason": plan.why, "offset_m": round(self._offset_target, 2)}
         return Command(accel, plan.steer_rad)

@@ -30,7 +30,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..core.planner_output import WAYPOINT_COUNT, WAYPOINT_DT_S, PlannerOutput, Pose2D, map_to_ego
+from ..core.planner_output import (PATH_COUNT, PATH_SPACING_M, WAYPOINT_COUNT, WAYPOINT_DT_S, PlannerOutput, Pose2D,
+                                   map_to_ego, path_points)
 from ..core.schema import setting
 from ..core.vehicle import VehicleParams
 from ..sensors.labels import frame_labels
@@ -117,22 +118,62 @@ class ExpertPlanner(Planner):
 
     def _pursuit(self, path: "_PathCursor", rx: float, ry: float, yaw: float, v: float) -> float:
         """The expert's pure pursuit (``ExpertAgent._steer``) from the rear axle at (rx, ry, yaw) [rad]."""
-        cfg, veh = self.expert.cfg, self.vehicle
-        ld = max(cfg.lookahead_min_m, cfg.lookahead_gain_s * v)
-        s_rear = path.project(rx, ry)
-        s_end = path.s[-1]
-        s_t = min(s_rear + ld, s_end)
-        if s_t >= s_end - 1e-9 and s_rear + ld > s_end:  # past the path's end: straight on along it
-            (ax, ay), (bx, by) = path.pts[-2], path.pts[-1]
-            norm = max(math.hypot(bx - ax, by - ay), 1e-9)
-            over = s_rear + ld - s_end
-            tx, ty = bx + (bx - ax) / norm * over, by + (by - ay) / norm * over
-        else:
-            tx, ty = path.at(s_t)
-        dx, dy = tx - rx, ty - ry
-        alpha = math.atan2(dy, dx) - yaw
-        dist = max(math.hypot(dx, dy), 1.0)
-        return math.atan2(2.0 * veh.wheelbase_m * math.sin(alpha), dist)
+        return pursuit(self.expert.cfg, self.vehicle, path, rx, ry, yaw, v)
+
+
+def pursuit(cfg: ExpertConfig, veh: VehicleParams, path: "_PathCursor", rx: float, ry: float, yaw: float,
+            v: float) -> float:
+    """The expert's pure pursuit (``ExpertAgent._steer``) on ``path`` from the rear axle at (rx, ry, yaw), at speed
+    v: the front-wheel angle [rad]."""
+    ld = max(cfg.lookahead_min_m, cfg.lookahead_gain_s * v)
+    s_rear = path.project(rx, ry)
+    s_end = path.s[-1]
+    s_t = min(s_rear + ld, s_end)
+    if s_t >= s_end - 1e-9 and s_rear + ld > s_end:  # past the path's end: straight on along it
+        (ax, ay), (bx, by) = path.pts[-2], path.pts[-1]
+        norm = max(math.hypot(bx - ax, by - ay), 1e-9)
+        over = s_rear + ld - s_end
+        tx, ty = bx + (bx - ax) / norm * over, by + (by - ay) / norm * over
+    else:
+        tx, ty = path.at(s_t)
+    dx, dy = tx - rx, ty - ry
+    alpha = math.atan2(dy, dx) - yaw
+    dist = max(math.hypot(dx, dy), 1.0)
+    return math.atan2(2.0 * veh.wheelbase_m * math.sin(alpha), dist)
+
+
+PATH_LABEL_SPEED_MPS = 5.0
+"""the speed whose pure-pursuit lookahead the path label is rolled out with [m/s] (a fixed one: the label's
+shape does not depend on how fast the ego goes, which a network without the speed input cannot see)"""
+PATH_LABEL_STEP_M = 0.25
+"""arc-length step of the path label's rollout [m]"""
+
+
+def plan_path(obs: "Observation", intent: ExpertIntent, cfg: ExpertConfig | None = None,
+              vehicle: VehicleParams | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """The path label of a frame (TransFuser++'s checkpoints, ``planner_output.path_points``): where the expert's
+    steering law takes the ego's centre of mass from where it stands, along the path it steers by (the route, or
+    the shifted path of a pass), rolled out on the kinematic bicycle at ``PATH_LABEL_SPEED_MPS``'s lookahead
+    whatever the speed, so that from a pose off the lane (on-policy data, DAgger) it leads back to it. Ego frame:
+    (points (PATH_COUNT, 2), valid (PATH_COUNT,))."""
+    cfg, veh = cfg or ExpertConfig(), vehicle or VehicleParams()
+    raw = intent.path if intent.off_route else obs.route_ahead
+    raw = np.asarray(raw, dtype=np.float64).reshape(-1, 2)
+    ego = obs.ego
+    if len(raw) < 2:
+        return path_points(np.zeros((0, 2)))
+    path = _PathCursor(raw)
+    yaw = ego.yaw
+    rx, ry = ego.x - veh.lr_m * math.cos(yaw), ego.y - veh.lr_m * math.sin(yaw)
+    step, out = PATH_LABEL_STEP_M, []
+    for _ in range(int(round((PATH_COUNT * PATH_SPACING_M + 2.0) / step))):
+        steer = max(-veh.steer_max_rad, min(veh.steer_max_rad,
+                                            pursuit(cfg, veh, path, rx, ry, yaw, PATH_LABEL_SPEED_MPS)))
+        yaw_mid = yaw + 0.5 * step * math.tan(steer) / veh.wheelbase_m
+        rx, ry = rx + step * math.cos(yaw_mid), ry + step * math.sin(yaw_mid)
+        yaw += step * math.tan(steer) / veh.wheelbase_m
+        out.append((rx + veh.lr_m * math.cos(yaw), ry + veh.lr_m * math.sin(yaw)))
+    return path_points(map_to_ego(np.asarray(out), Pose2D(ego.x, ego.y, ego.yaw)))
 
 
 class _PathCursor:

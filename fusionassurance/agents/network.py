@@ -132,6 +132,7 @@ class NetworkPlanner(Planner):
             numerics.note_onnx()
         self.sensors = SensorSuite(seed=0)
         self.infer_ms = 0.0
+        self.last_sample: dict | None = None
         self._timings: dict[str, float] = {}
 
     def config(self) -> dict:
@@ -153,6 +154,7 @@ class NetworkPlanner(Planner):
         # the same crop (and float16 rounding) as the training frames, so the point density matches
         sample = {"cameras": np.stack([frame.cameras[k] for k in CAMERA_ORDER]), "lidar": crop_lidar(frame.lidar),
                   "speed_mps": obs.ego.vx, "target_point_m": target_point(obs, self.sensors.config.labels.target_point_m)}
+        self.last_sample = sample  # (on-policy data records what the network saw: running.dagger)
         batch = stack_samples([sample], self.cfg.max_points)
         t1 = pc()
         if self.onnx is not None and self.onnx.twins:

@@ -14,7 +14,9 @@ InterFuser):
 - optionally ``path_m``: (10, 2) points of the path ahead, ego frame, ``PATH_SPACING_M``
   = 2 m apart along it, whatever the speed (a network with a path head,
   TransFuser++'s idea); a controller that has it follows its shape and takes
-  only the speed from the waypoints.
+  only the speed from the waypoints;
+- optionally ``target_speed_mps``: the speed to drive at now (a network with a target-speed head); its
+  waypoints are then the path sampled at that speed (``speed_waypoints``).
 
 Frames (one place for the transforms, ``map_to_ego`` / ``ego_to_map``):
 the ego frame has its origin at the ego's measured position (the centre of
@@ -39,6 +41,9 @@ PATH_COUNT = 10
 """number of path points of a path head"""
 PATH_SPACING_M = 2.0
 """arc length between consecutive path points [m] (point k at 2 (k + 1) m along the path)"""
+TARGET_SPEED_BINS_MPS = (0.0, 1.0, 2.0, 3.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0)
+"""the classes of a target-speed head [m/s] (TransFuser++'s target speed, classified; a label between two bins is
+split between them, and the decoded speed is the expectation over the classes)"""
 
 BEV_CELLS_X = 20
 """rows: cells along the ego's x (forward) axis"""
@@ -265,6 +270,44 @@ def path_points(path_ego_m: np.ndarray, count: int = PATH_COUNT,
     return pts, s_k <= s[-1] + 1e-9
 
 
+def softmax(logits: np.ndarray) -> np.ndarray:
+    """Softmax over the last axis, float64."""
+    z = np.asarray(logits, dtype=np.float64)
+    e = np.exp(z - z.max(axis=-1, keepdims=True))
+    return e / e.sum(axis=-1, keepdims=True)
+
+
+def target_speed(logits: np.ndarray) -> tuple[float, float]:
+    """A target-speed head's logits over ``TARGET_SPEED_BINS_MPS`` -> (expected speed [m/s], the top class's
+    probability)."""
+    p = softmax(np.asarray(logits).reshape(-1))
+    return float(p @ np.asarray(TARGET_SPEED_BINS_MPS)), float(p.max())
+
+
+def speed_waypoints(path_ego_m: np.ndarray, speed_mps: float) -> np.ndarray:
+    """A path (ego frame, from the ego on) sampled at a constant speed into the waypoints' format: what a
+    target-speed head's plan is for every controller that reads waypoints. Past the path's end it goes on
+    straight along its last segment (a path head's 20 m are 2 s at 10 m/s; the waypoints reach 5 s)."""
+    path = np.asarray(path_ego_m, dtype=np.float64).reshape(-1, 2)
+    if len(path) >= 2:
+        d = path[-1] - path[-2]
+        d = d / max(float(np.hypot(*d)), 1e-9)
+        reach = max(speed_mps, 0.0) * WAYPOINT_COUNT * WAYPOINT_DT_S
+        path = np.vstack([path, path[-1] + d * (reach + 1.0)])
+    return waypoints_along_path(path, max(float(speed_mps), 0.0))
+
+
+def decode_plan(waypoints: np.ndarray, path: np.ndarray | None, speed_logits: np.ndarray | None, **fields) -> "PlannerOutput":
+    """One sample's decoded heads -> ``PlannerOutput``: with a target-speed head the waypoints are the path
+    (the path head's, else the waypoint head's own points) sampled at the target speed."""
+    if speed_logits is None:
+        return PlannerOutput(waypoints_m=waypoints, path_m=path, **fields)
+    v, conf = target_speed(speed_logits)
+    shape = path if path is not None else waypoints
+    return PlannerOutput(waypoints_m=speed_waypoints(shape, v), path_m=path, target_speed_mps=v,
+                         target_speed_confidence=conf, **fields)
+
+
 # ---------------------------------------------------------------- the output
 @dataclass
 class PlannerOutput:
@@ -285,6 +328,11 @@ class PlannerOutput:
     path_m: np.ndarray | None = None
     """(10, 2) points of the path ahead, ego frame [m], ``PATH_SPACING_M`` apart along it
     (a network with a path head); None: the path is the waypoints'"""
+    target_speed_mps: float | None = None
+    """the speed to drive at now [m/s] (a network with a target-speed head; its ``waypoints_m`` are
+    ``path_m`` sampled at this speed); None: the waypoints' spacing is the planned speed"""
+    target_speed_confidence: float | None = None
+    """the probability of the most likely target-speed class (a target-speed head)"""
 
     def __post_init__(self) -> None:
         self.waypoints_m = np.asarray(self.waypoints_m, dtype=np.float64).reshape(-1, 2)

@@ -11,7 +11,7 @@ from typing import Sequence
 
 import numpy as np
 
-from ..core.planner_output import BevChannel, PlannerOutput
+from ..core.planner_output import BevChannel, PlannerOutput, decode_plan
 from . import kernels
 
 
@@ -66,7 +66,7 @@ def decode_arrays(pred: dict[str, np.ndarray]) -> list[PlannerOutput]:
     bev = bev_map(pred["bev_logit"], pred["bev_reg"])
     wp = pred["waypoints"]
     red, stop, junc = (kernels.sigmoid(pred[k]) for k in ("red_light_logit", "stop_sign_logit", "junction_logit"))
-    path = pred.get("path")
-    return [PlannerOutput(waypoints_m=wp[i], bev=bev[i], p_red_light=float(red[i]), p_stop_sign=float(stop[i]),
-                          p_junction=float(junc[i]), path_m=None if path is None else path[i])
+    path, speed = pred.get("path"), pred.get("speed_logits")
+    return [decode_plan(wp[i], None if path is None else path[i], None if speed is None else speed[i], bev=bev[i],
+                        p_red_light=float(red[i]), p_stop_sign=float(stop[i]), p_junction=float(junc[i]))
             for i in range(len(wp))]

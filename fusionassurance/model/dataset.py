@@ -27,7 +27,7 @@ from typing import Sequence
 import numpy as np
 
 from ..core.errors import ConfigError
-from ..core.planner_output import WAYPOINT_COUNT
+from ..core.planner_output import PATH_COUNT, WAYPOINT_COUNT
 
 CAMERA_ORDER = ("front", "left", "right")
 """camera order along axis 1 of ``cameras.npy``"""
@@ -55,6 +55,14 @@ FRAME_ARRAYS = {
     "light_state": (np.int64, ()),
     "stop_sign": (np.float32, ()),
     "junction": (np.float32, ()),
+}
+OPTIONAL_ARRAYS = {
+    # recorded since issue 29 (a dataset collected before has none; training then derives the path from the
+    # driven poses and trains no speed head)
+    "target_speed_mps": (np.float32, ()),  # the expert's desired speed at the frame [m/s] (TransFuser++'s target speed)
+    "path_m": (np.float32, (PATH_COUNT, 2)),  # the expert's path from the frame's pose, 2 m apart, ego frame [m]
+    "path_valid": (np.bool_, (PATH_COUNT,)),  # which path points are known
+    "expert_drives": (np.bool_, ()),       # the expert drove at this frame (on-policy data: False, the network did)
 }
 
 

@@ -32,7 +32,8 @@ import torch
 import torch.nn.functional as F
 from torch import nn
 
-from ..core.planner_output import BEV_CELL_M, BEV_CELLS_X, BEV_CELLS_Y, BEV_X_MIN_M, BEV_Y_MIN_M, PATH_COUNT, WAYPOINT_COUNT, BevChannel, PlannerOutput
+from ..core.planner_output import (BEV_CELL_M, BEV_CELLS_X, BEV_CELLS_Y, BEV_X_MIN_M, BEV_Y_MIN_M, PATH_COUNT,
+                                   TARGET_SPEED_BINS_MPS, WAYPOINT_COUNT, BevChannel, PlannerOutput, decode_plan)
 from .arrays import stack_samples, subsample_points  # noqa: F401 - subsample_points re-exported
 from .points import Grid
 from .settings import ModelConfig
@@ -357,6 +358,10 @@ class PlannerNet(nn.Module):
         # the path head reads the same decoded waypoint queries (no extra decoder cost): one point per query
         assert PATH_COUNT == WAYPOINT_COUNT
         self.path = WaypointGru(d, cfg.gru_hidden) if cfg.path_head else None
+        # the target-speed head (TransFuser++): one more decoder query, an MLP to the speed classes
+        self.speed_query = nn.Parameter(torch.randn(1, d) * 0.02) if cfg.speed_head else None
+        self.speed_head = (nn.Sequential(nn.Linear(d, d), nn.ReLU(), nn.Linear(d, len(TARGET_SPEED_BINS_MPS)))
+                           if cfg.speed_head else None)
         # the BEV queries read the lidar grid at the map's cells (grid_sample coordinates)
         g = LidarGrid(cfg)
         bx, by = bev_cell_centres()
@@ -415,14 +420,18 @@ class PlannerNet(nn.Module):
             bev_q = F.avg_pool2d(bev_q, self.bev_block)
         bev_q = bev_q.flatten(2).transpose(1, 2) + self.bev_query + self.bev_pos
         nb = bev_q.shape[1]
-        queries = torch.cat([bev_q, self.traffic_query.expand(n, -1, -1), self.waypoint_query.expand(n, -1, -1)], 1)
-        out = self.decoder(queries, memory)
-        bev, traffic, wq = out[:, :nb], out[:, nb], out[:, nb + 1:]
+        q = [bev_q, self.traffic_query.expand(n, -1, -1), self.waypoint_query.expand(n, -1, -1)]
+        if self.speed_query is not None:
+            q.append(self.speed_query.expand(n, -1, -1))
+        out = self.decoder(torch.cat(q, 1), memory)
+        bev, traffic, wq = out[:, :nb], out[:, nb], out[:, nb + 1:nb + 1 + WAYPOINT_COUNT]
         blk = self.bev_block
         bev_raw = (self.bev_head(bev).view(n, self.bev_rows, self.bev_cols, blk, blk, BEV_RAW)
                    .permute(0, 1, 3, 2, 4, 5).reshape(n, BEV_CELLS_X, BEV_CELLS_Y, BEV_RAW))
         tl = self.traffic_head(traffic)
         extra = {} if self.path is None else {"path": self.path(wq, target_point.float())}
+        if self.speed_head is not None:
+            extra["speed_logits"] = self.speed_head(out[:, -1])
         return {
             **extra,
             "waypoints": self.waypoints(wq, target_point.float(), speed),
@@ -469,8 +478,9 @@ def decode_outputs(pred: dict[str, torch.Tensor]) -> list[PlannerOutput]:
     stop = torch.sigmoid(pred["stop_sign_logit"]).float().cpu().numpy()
     junc = torch.sigmoid(pred["junction_logit"]).float().cpu().numpy()
     path = pred["path"].float().cpu().numpy() if "path" in pred else None
-    return [PlannerOutput(waypoints_m=wp[i], bev=bev[i], p_red_light=float(red[i]), p_stop_sign=float(stop[i]),
-                          p_junction=float(junc[i]), path_m=None if path is None else path[i])
+    speed = pred["speed_logits"].float().cpu().numpy() if "speed_logits" in pred else None
+    return [decode_plan(wp[i], None if path is None else path[i], None if speed is None else speed[i], bev=bev[i],
+                        p_red_light=float(red[i]), p_stop_sign=float(stop[i]), p_junction=float(junc[i]))
             for i in range(len(wp))]
 
 

@@ -47,9 +47,10 @@ EXPORT_REVISION = 1
 SIDECAR_REVISION = 1
 """bumped when what is cached beside the graph (``_sidecars``) changes"""
 TOLERANCE = {"waypoints": 1e-3, "bev_logit": 1e-3, "bev_reg": 1e-3, "red_light_logit": 1e-3,
-             "stop_sign_logit": 1e-3, "junction_logit": 1e-3, "path": 1e-3}
+             "stop_sign_logit": 1e-3, "junction_logit": 1e-3, "path": 1e-3, "speed_logits": 1e-3}
 """largest absolute difference to the torch model's raw outputs accepted (waypoints in metres, logits)"""
-OUTPUTS = ("waypoints", "bev_logit", "bev_reg", "red_light_logit", "stop_sign_logit", "junction_logit", "path")
+OUTPUTS = ("waypoints", "bev_logit", "bev_reg", "red_light_logit", "stop_sign_logit", "junction_logit", "path",
+           "speed_logits")
 
 
 def runtime_signature() -> str:
@@ -118,7 +119,8 @@ def _export(model, path: Path, image_shape: tuple[int, ...]) -> None:
         logging.getLogger("torch.onnx").setLevel(logging.ERROR)
         torch.onnx.export(Dense(model).eval(), args, str(tmp), dynamo=True, verbose=False,
                           input_names=["cameras", "lidar_image", "speed", "target_point"],
-                          output_names=[k for k in OUTPUTS if k != "path" or model.path is not None])
+                          output_names=[k for k in OUTPUTS if (k != "path" or model.path is not None)
+                                        and (k != "speed_logits" or model.speed_head is not None)])
     data = tmp.with_name(tmp.name + ".data")
     if data.exists():  # weights kept beside the graph: fold them in (the file is one artefact)
         import onnx  # lazy: loads onnx

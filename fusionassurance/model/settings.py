@@ -72,6 +72,10 @@ class ModelConfig:
     waypoint queries through a second GRU; its shape does not depend on how fast the ego goes, which the
     time-spaced waypoints of a network without the speed input can only guess (the MPC then follows the
     path and takes only the speed from the waypoints)"""
+    speed_head: bool = False
+    """also predict the target speed, classified into ``planner_output.TARGET_SPEED_BINS_MPS`` (TransFuser++):
+    the expert's desired speed at the frame, which depends on the scene and not on how fast the ego goes;
+    the decoded waypoints are then the path (the path head's, else the waypoint head's) at that speed"""
     image_height_px: int = 120
     image_width_px: int = 160
     cameras: int = 3
@@ -97,6 +101,8 @@ class TrainConfig:
     """weight of the light / stop / junction BCE losses"""
     path_weight: float = 1.0
     """weight of the path L1 loss (a model with ``path_head``; labelled points only)"""
+    speed_weight: float = 0.5
+    """weight of the target-speed cross-entropy (a model with ``speed_head``)"""
     focal_gamma: float = 2.0
     focal_alpha: float = 0.75
     """focal loss weight of positive cells (objects are rare in the 400 cells)"""

@@ -30,8 +30,9 @@ import torch
 import torch.nn.functional as F
 
 from ..core.errors import CheckpointError  # (model.train.CheckpointError, as before)
-from ..core.planner_output import BEV_CHANNELS, BevChannel, PATH_SPACING_M, Pose2D, WAYPOINT_COUNT, ego_to_map, map_to_ego, path_points
-from .dataset import FRAME_ARRAYS, read_index
+from ..core.planner_output import (BEV_CHANNELS, PATH_SPACING_M, TARGET_SPEED_BINS_MPS, WAYPOINT_COUNT, BevChannel, Pose2D,
+                                   ego_to_map, map_to_ego, path_points)
+from .dataset import FRAME_ARRAYS, OPTIONAL_ARRAYS, read_index
 from .settings import ModelConfig, TrainConfig, load_config, model_config, to_dict, train_config
 from .network import PlannerNet, make_batch
 
@@ -46,6 +47,8 @@ class Shard:
     def __init__(self, folder: Path):
         self.folder = folder
         self.arrays = {k: np.load(folder / f"{k}.npy", mmap_mode="r") for k in FRAME_ARRAYS}
+        self.arrays.update({k: np.load(folder / f"{k}.npy", mmap_mode="r") for k in OPTIONAL_ARRAYS
+                            if (folder / f"{k}.npy").is_file()})
         self.cameras = np.load(folder / "cameras.npy", mmap_mode="r")
         self.lidar = np.load(folder / "lidar.npy", mmap_mode="r")
         self.offsets = np.load(folder / "lidar_offsets.npy")
@@ -59,8 +62,12 @@ class Shard:
             self.driven = np.zeros((0, 2))
 
     def path_label(self, k: int) -> tuple[np.ndarray, np.ndarray]:
-        """Frame k's path label (``planner_output.path_points`` of the path driven after it, ego frame):
-        (points (10, 2), valid (10,)); points past the end of the recording are not valid."""
+        """Frame k's path label: the one recorded with the frame (the expert's path from its pose,
+        ``expert_plan.plan_path``), else (a dataset collected before it) ``planner_output.path_points`` of the
+        path driven after it, ego frame: (points (10, 2), valid (10,)); points past the end of the recording
+        are not valid."""
+        if "path_m" in self.arrays:
+            return np.asarray(self.arrays["path_m"][k], np.float64), np.asarray(self.arrays["path_valid"][k], bool)
         pose = Pose2D(*np.asarray(self.arrays["pose"][k], np.float64))
         return path_points(map_to_ego(self.driven[k + 1:], pose))
 
@@ -117,7 +124,7 @@ class Collate:
     def __call__(self, samples: list[dict]) -> tuple[dict, dict]:
         batch = make_batch(samples, self.max_points, self.rng)
         keys = ["waypoints_m", "bev_objects", "red_light", "stop_sign", "junction", "light_state"]
-        keys += [k for k in ("path_m", "path_valid") if all(k in s for s in samples)]
+        keys += [k for k in ("path_m", "path_valid", "target_speed_mps") if all(k in s for s in samples)]
         targets = {k: torch.from_numpy(np.stack([np.asarray(s[k]) for s in samples])) for k in keys}
         return batch, targets
 
@@ -167,7 +174,25 @@ def losses(pred: dict, tgt: dict, cfg: TrainConfig) -> dict[str, torch.Tensor]:
                 else pred["path"].sum() * 0.0)
         total = total + cfg.path_weight * path
         out["path_l1"] = path
+    if "speed_logits" in pred and "target_speed_mps" in tgt:
+        speed = -(speed_classes(tgt["target_speed_mps"]) * F.log_softmax(pred["speed_logits"], -1)).sum(-1).mean()
+        total = total + cfg.speed_weight * speed
+        out["speed_ce"] = speed
     return {"total": total, **out}
+
+
+def speed_classes(speed_mps: torch.Tensor) -> torch.Tensor:
+    """(B,) target speeds [m/s] -> (B, classes) soft labels over ``TARGET_SPEED_BINS_MPS``: a speed between two
+    bins split between them in proportion (its expectation is the speed), outside the bins the end class."""
+    bins = torch.tensor(TARGET_SPEED_BINS_MPS, dtype=torch.float32, device=speed_mps.device)
+    v = speed_mps.float().clamp(bins[0], bins[-1])
+    hi = torch.searchsorted(bins, v, right=False).clamp(1, len(bins) - 1)
+    lo = hi - 1
+    w_hi = ((v - bins[lo]) / (bins[hi] - bins[lo])).clamp(0.0, 1.0)
+    out = torch.zeros(len(v), len(bins), dtype=torch.float32, device=speed_mps.device)
+    out.scatter_add_(1, lo[:, None], (1.0 - w_hi)[:, None])
+    out.scatter_add_(1, hi[:, None], w_hi[:, None])
+    return out
 
 
 # ------------------------------------------------------------------ metrics
@@ -182,6 +207,9 @@ class Metrics:
         self.correct = {"red_light": 0, "stop_sign": 0, "junction": 0}
         self.path_err = np.zeros(WAYPOINT_COUNT)
         self.path_n = np.zeros(WAYPOINT_COUNT)
+        self.speed_abs = 0.0
+        self.speed_n = 0
+        self.stop_tp = self.stop_fp = self.stop_fn = 0
         self.loss_sum: dict[str, float] = {}
         self.batches = 0
 
@@ -195,6 +223,16 @@ class Metrics:
             perr = torch.linalg.norm(pred["path"].float().cpu() - tgt["path_m"].float(), dim=-1)
             self.path_err += (perr * valid).sum(0).numpy()
             self.path_n += valid.sum(0).numpy()
+        if "speed_logits" in pred and "target_speed_mps" in tgt:  # target speed: error, and "stop" (< 0.5 m/s)
+            bins = torch.tensor(TARGET_SPEED_BINS_MPS)
+            v = torch.softmax(pred["speed_logits"].float().cpu(), -1) @ bins
+            t = tgt["target_speed_mps"].float()
+            self.speed_abs += float((v - t).abs().sum())
+            self.speed_n += len(t)
+            ps, ts = v < 0.5, t < 0.5
+            self.stop_tp += int((ps & ts).sum())
+            self.stop_fp += int((ps & ~ts).sum())
+            self.stop_fn += int((~ps & ts).sum())
         # BEV detection: a predicted object cell is a hit when a labelled object lies within one cell of it
         prob = torch.sigmoid(pred["bev_logit"].float().cpu())
         det = prob > self.threshold
@@ -222,6 +260,12 @@ class Metrics:
             for k in (0, 4, 9):
                 out[f"path_l2_{PATH_SPACING_M * (k + 1):.0f}m"] = float(pe[k])
             out["path_l2_mean"] = float(self.path_err.sum() / self.path_n.sum())
+        if self.speed_n:
+            out["speed_mae_mps"] = self.speed_abs / self.speed_n
+            sp = self.stop_tp + self.stop_fp
+            sr = self.stop_tp + self.stop_fn
+            out["stop_precision"] = self.stop_tp / sp if sp else float("nan")
+            out["stop_recall"] = self.stop_tp / sr if sr else float("nan")
         out["bev_precision"] = self.tp / (self.tp + self.fp) if self.tp + self.fp else float("nan")
         out["bev_recall"] = self.tp / (self.tp + self.fn) if self.tp + self.fn else float("nan")
         for k, c in self.correct.items():
@@ -309,13 +353,15 @@ def _log(out_dir: Path, row: dict) -> None:
 
 
 def train(config: str | Path | dict | None, data_dir: str | Path, out_dir: str | Path,
-          overrides: dict | None = None, progress: bool | Callable[[str], None] = True) -> dict:
+          overrides: dict | None = None, progress: bool | Callable[[str], None] = True,
+          init: str | Path | None = None) -> dict:
     """Train on ``data_dir`` into ``out_dir`` (``config.toml``, ``log.jsonl``,
     ``log.csv``, ``last.pt``, ``best.pt``, ``summary.json``); returns the summary.
 
     ``config``: a TOML path, a dict with ``model`` / ``train`` tables, or None
     (``configs/default.toml``); ``overrides``: ``{"model": {...}, "train": {...}}``
-    applied on top (e.g. a short run's ``epochs``)."""
+    applied on top (e.g. a short run's ``epochs``); ``init``: a checkpoint whose weights start the
+    run (a DAgger round fine-tunes the round before; heads the checkpoint lacks start fresh)."""
     mcfg, tcfg = load_config(config)
     if overrides:
         m = {**to_dict(mcfg), **overrides.get("model", {})}
@@ -342,6 +388,19 @@ def train(config: str | Path | dict | None, data_dir: str | Path, out_dir: str |
     val_loader = (torch.utils.data.DataLoader(val_set, tcfg.batch_size, collate_fn=Collate(mcfg.max_points))
                   if val_set is not None and len(val_set) else None)
     model = PlannerNet(mcfg).to(device)
+    fresh: list[str] = []
+    if init is not None:
+        start, _meta = load_checkpoint(init)
+        try:
+            fresh = list(model.load_state_dict(start.state_dict(), strict=False).missing_keys)
+        except RuntimeError as exc:
+            raise CheckpointError(init, f"its weights do not fit this model config ({str(exc).splitlines()[0][:200]})"
+                                  ) from None
+        say(f"train: weights from {init}" + (f"; new: {', '.join(sorted({k.split('.')[0] for k in fresh}))}"
+                                             if fresh else ""))
+    (out / "config.json").write_text(json.dumps({"model": to_dict(mcfg), "train": to_dict(tcfg),
+                                                 "data_dir": str(data_dir), "init": None if init is None else str(init)},
+                                                indent=1))
     opt = torch.optim.AdamW(model.parameters(), lr=tcfg.lr, weight_decay=tcfg.weight_decay)
     steps = tcfg.epochs * max(1, math.ceil(len(train_set) / tcfg.batch_size))
     sched = torch.optim.lr_scheduler.OneCycleLR(opt, tcfg.lr, total_steps=steps, pct_start=0.1)
@@ -388,6 +447,7 @@ def train(config: str | Path | dict | None, data_dir: str | Path, out_dir: str |
         say(f"epoch {epoch}/{tcfg.epochs}: train loss {row['train_total']:.3f}"
             + (f", val loss {row['val_loss_total']:.3f}, wp L2 mean {row['val_wp_l2_mean']:.2f} m, "
                + (f"path L2 mean {row['val_path_l2_mean']:.2f} m, " if "val_path_l2_mean" in row else "")
+               + (f"speed MAE {row['val_speed_mae_mps']:.2f} m/s, " if "val_speed_mae_mps" in row else "")
                + f"BEV P/R {row['val_bev_precision']:.2f}/{row['val_bev_recall']:.2f}, "
                f"light acc {row['val_red_light_accuracy']:.2f}, junction acc {row['val_junction_accuracy']:.2f}"
                if val_loader is not None else "") + f" ({row['epoch_s']} s)")
@@ -413,7 +473,9 @@ def write_log_table(run_dir: str | Path) -> Path:
             ("val_path_l2_10m", "10 m", "{:.2f}"), ("val_path_l2_20m", "20 m", "{:.2f}"),
             ("val_bev_precision", "BEV precision", "{:.2f}"),
             ("val_bev_recall", "BEV recall", "{:.2f}"), ("val_red_light_accuracy", "red light acc", "{:.3f}"),
-            ("val_stop_sign_accuracy", "stop sign acc", "{:.3f}"), ("val_junction_accuracy", "junction acc", "{:.3f}")]
+            ("val_stop_sign_accuracy", "stop sign acc", "{:.3f}"), ("val_junction_accuracy", "junction acc", "{:.3f}"),
+            ("val_speed_mae_mps", "target speed MAE [m/s]", "{:.2f}"), ("val_stop_precision", "stop precision", "{:.2f}"),
+            ("val_stop_recall", "stop recall", "{:.2f}")]
     cols = [c for c in cols if rows and c[0] in rows[0]]
     lines = ["| " + " | ".join(c[1] for c in cols) + " |", "|" + "---|" * len(cols)]
     for r in rows:

@@ -29,8 +29,8 @@ import numpy as np
 from ..core.errors import ConfigError
 from ..core.paths import SUMO_NETS_DIR
 from ..core.planner_output import WAYPOINT_COUNT, WAYPOINT_DT_S, Pose2D
-from ..model.dataset import (CAMERA_ORDER, FORMAT_VERSION, FRAME_ARRAYS, INDEX_FILE, RECORD_PERIOD_S, crop_lidar,
-                             read_index, write_json_atomic, write_shard)
+from ..model.dataset import (CAMERA_ORDER, FORMAT_VERSION, FRAME_ARRAYS, INDEX_FILE, OPTIONAL_ARRAYS, RECORD_PERIOD_S,
+                             crop_lidar, read_index, write_json_atomic, write_shard)
 from ..world.network import RoadNetwork
 from ..world.random_routes import random_routes
 from ..world.route import load_routes, plan_route, preset_names
@@ -135,7 +135,8 @@ def _with_events(spec, road, rng: np.random.Generator, cfg: CollectConfig):
 def record_route(spec, cfg: CollectConfig = CollectConfig(), max_frames: int | None = None,
                  sensor_seed: int | None = None) -> dict[str, np.ndarray]:
     """Drive ``spec`` with the expert and return the shard's arrays
-    (``cameras``, ``lidar``, ``lidar_offsets`` and ``FRAME_ARRAYS``)."""
+    (``cameras``, ``lidar``, ``lidar_offsets``, ``FRAME_ARRAYS`` and ``OPTIONAL_ARRAYS``)."""
+    from ..agents.expert import ExpertAgent  # lazy: loads the world
     from ..sensors.labels import future_waypoints  # lazy: loads cv2
     from ..sensors.suite import SensorSuite  # lazy: loads cv2
     from .drive import drive  # lazy: loads casadi, cv2, traci
@@ -147,43 +148,74 @@ def record_route(spec, cfg: CollectConfig = CollectConfig(), max_frames: int | N
     frames: list[dict] = []
     next_t = cfg.skip_start_s
     t_stop = None
-    with closing(drive(spec)) as run:
+    expert = ExpertAgent()
+    pending = None  # the frame whose obs the expert acts on after this yield: its plan is read at the next one
+    with closing(drive(spec, agent=expert)) as run:
         for obs, _world in run:
+            if pending is not None:
+                label_plan(pending, expert)
+                pending = None
             e = obs.ego
             poses.append((float(obs.t), e.x, e.y, e.yaw))
             if t_stop is not None and obs.t >= t_stop - 1e-9:
                 break
             if t_stop is None and obs.t >= next_t - 1e-9:
-                # cameras and lidar from the observation alone: heads off the route stay dark, as an agent sees them
-                sf = suite.render(obs)
-                lab = suite.labels(obs)
-                frames.append({"t": float(obs.t), "cams": np.stack([sf.cameras[k] for k in CAMERA_ORDER]),
-                               "lidar": crop_lidar(sf.lidar), "pose": (e.x, e.y, e.yaw), "lab": lab,
-                               "speed": float(e.vx)})
+                pending = record_frame(suite, obs)
+                frames.append(pending)
                 next_t += cfg.record_period_s
                 if len(frames) >= max_frames:
                     t_stop = obs.t + horizon_s  # drive on to see every recorded frame's future
+    frames = [f for f in frames if "target_speed" in f]  # (a route that ended right after a frame)
     if not frames:
         return {}
     ts = np.array([p[0] for p in poses])
     xy = np.array([p[1:3] for p in poses])
     agent_dt = float(np.median(np.diff(ts))) if len(ts) > 1 else 0.1
-    out: dict[str, list] = {k: [] for k in FRAME_ARRAYS}
     for f in frames:
         k = int(np.searchsorted(ts, f["t"] - 1e-9))
-        x, y, yaw = f["pose"]
-        wp = future_waypoints(Pose2D(x, y, yaw), xy[k + 1:], agent_dt)
+        f["waypoints"] = future_waypoints(Pose2D(*f["pose"]), xy[k + 1:], agent_dt)
+    return shard_arrays(frames)
+
+
+def record_frame(suite, obs) -> dict:
+    """One frame's sensors and labels (``sensors.labels``), as the network sees them: cameras and lidar from
+    the observation alone (heads off the route stay dark, as an agent sees them)."""
+    sf = suite.render(obs)
+    e = obs.ego
+    return {"t": float(obs.t), "cams": np.stack([sf.cameras[k] for k in CAMERA_ORDER]), "lidar": crop_lidar(sf.lidar),
+            "pose": (e.x, e.y, e.yaw), "lab": suite.labels(obs), "speed": float(e.vx), "obs": obs}
+
+
+def label_plan(frame: dict, expert, expert_drives: bool = True) -> None:
+    """Add the expert's plan at the frame (its last ``act`` was on the frame's observation): the target speed
+    and the path label (``expert_plan.plan_path``)."""
+    from ..agents.expert_plan import plan_path  # lazy: loads the world
+
+    intent = expert.last_intent
+    frame["target_speed"] = float(intent.v_des_mps)
+    frame["path"], frame["path_valid"] = plan_path(frame.pop("obs"), intent, expert.cfg, expert.veh)
+    frame["expert_drives"] = bool(expert_drives)
+
+
+def shard_arrays(frames: list[dict]) -> dict[str, np.ndarray]:
+    """Recorded frames (``record_frame`` + ``label_plan`` + ``waypoints``) -> a shard's arrays."""
+    out: dict[str, list] = {k: [] for k in (*FRAME_ARRAYS, *OPTIONAL_ARRAYS)}
+    for f in frames:
         lab = f["lab"]
         out["t_s"].append(f["t"])
         out["pose"].append(f["pose"])
         out["speed_mps"].append(f["speed"])
-        out["compass_rad"].append(yaw)
+        out["compass_rad"].append(f["pose"][2])
         out["target_point_m"].append(lab["target_point_m"])
-        out["waypoints_m"].append(wp)
+        out["waypoints_m"].append(f["waypoints"])
         for key in ("bev_objects", "red_light", "light_state", "stop_sign", "junction"):
             out[key].append(lab[key])
-    arrays = {k: np.asarray(v, dtype=FRAME_ARRAYS[k][0]).reshape((len(frames),) + FRAME_ARRAYS[k][1])
-              for k, v in out.items()}
+        out["target_speed_mps"].append(f["target_speed"])
+        out["path_m"].append(f["path"])
+        out["path_valid"].append(f["path_valid"])
+        out["expert_drives"].append(f["expert_drives"])
+    spec = {**FRAME_ARRAYS, **OPTIONAL_ARRAYS}
+    arrays = {k: np.asarray(v, dtype=spec[k][0]).reshape((len(frames),) + spec[k][1]) for k, v in out.items()}
     arrays["cameras"] = np.stack([f["cams"] for f in frames])
     lens = [len(f["lidar"]) for f in frames]
     arrays["lidar_offsets"] = np.concatenate([[0], np.cumsum(lens)]).astype(np.int64)

@@ -24,14 +24,15 @@ from ..world.simulation import World
 from .episode import setup_route
 
 
-def drive(spec, seed: int | None = None, density: float | None = None, until_s: float = 1e9) -> Iterator[tuple]:
-    """Drive ``spec`` with the expert; yield (observation, world) at every
+def drive(spec, seed: int | None = None, density: float | None = None, until_s: float = 1e9,
+          agent: ExpertAgent | None = None) -> Iterator[tuple]:
+    """Drive ``spec`` with the expert (``agent``: default a new one); yield (observation, world) at every
     agent step (10 Hz) until ``until_s`` of simulation time or the route ends.
     The world is closed when the generator finishes or is closed."""
     setup = setup_route(spec)
     seed = spec.seed if seed is None else int(seed)
     world = World(setup.route, setup.network, setup.town, seed, spec.density if density is None else density)
-    agent = ExpertAgent()
+    agent = agent or ExpertAgent()
     try:
         agent.reset(setup.route, seed)
         world.start()

@@ -75,3 +75,41 @@ def test_the_oracle_rows_are_the_expert_plan_and_the_rules_rows_keep_the_rule_ba
         OracleAgent(preset="pid", planner="expert", degrade={"drop_rate": 0.1})
     assert exc.value.source == "degrade"
 
+
+
+def test_the_path_label_leads_back_to_the_lane_from_a_pose_beside_it(short_setup):
+    """``plan_path`` (the path label of every recorded frame, on-policy frames included): from the ego's pose it
+    follows the route; from a pose 1 m to the left of it, the expert's steering law brings the path back to the
+    lane's centre within 8 m."""
+    import dataclasses
+
+    from fusionassurance.agents.expert_plan import plan_path
+    from fusionassurance.core.planner_output import PATH_COUNT, PATH_SPACING_M
+    from fusionassurance.world import geometry
+
+    ep = Episode(short_setup, 3, 0.0, max_sim_s=10.0)
+    ep.start()
+    obs = ep.observe()
+    ep.close()
+    expert = ExpertAgent()
+    expert.reset(short_setup.route, 3)
+    e = obs.ego
+    route = np.asarray(obs.route_ahead)
+    s_route = geometry.polyline_length(route)
+
+    def offsets(o):
+        path, valid = plan_path(o, expert.intent(o))
+        assert path.shape == (PATH_COUNT, 2) and valid.all()
+        steps = np.hypot(*np.diff(np.vstack([[0.0, 0.0], path]), axis=0).T)
+        np.testing.assert_allclose(steps[1:], PATH_SPACING_M, atol=0.05)  # 2 m apart along the path
+        c, s = np.cos(o.ego.yaw), np.sin(o.ego.yaw)
+        world_pts = np.stack([o.ego.x + c * path[:, 0] - s * path[:, 1], o.ego.y + s * path[:, 0] + c * path[:, 1]], 1)
+        return np.array([abs(geometry.project(route, s_route, p)[1]) for p in world_pts])
+
+    on_lane = offsets(obs)
+    assert on_lane.max() < 0.1, on_lane
+    left = dataclasses.replace(obs, ego=dataclasses.replace(e, x=e.x - np.sin(e.yaw), y=e.y + np.cos(e.yaw),
+                                                            cx=e.cx - np.sin(e.yaw), cy=e.cy + np.cos(e.yaw)))
+    back = offsets(left)
+    # back towards the centre over the first 8 m, then on it (pure pursuit's overshoot: a few centimetres)
+    assert back[0] < 1.0 and np.all(np.diff(back[:4]) < 0.0) and back[3:].max() < 0.1, np.round(back, 3)

@@ -140,12 +140,18 @@ def test_focal_loss_weighs_each_object_cell_the_same_however_many_empty_cells_su
 
 
 def test_path_labels_follow_the_path_the_expert_drove(tiny_dataset):
+    """A dataset collected before the recorded path labels (no ``path_m`` array) derives them from the path the
+    expert drove after each frame; the recorded labels (the expert's path from the frame's pose,
+    ``expert_plan.plan_path``) lie within a few centimetres of it."""
     from fusionassurance.model.dataset import read_index
     from fusionassurance.model.train import Shard
     from fusionassurance.core.planner_output import Pose2D, ego_to_map
 
     name = read_index(tiny_dataset)["shards"][0]["name"]
     sh = Shard(tiny_dataset / name)
+    recorded = [sh.sample(k) for k in range(sh.frames)]
+    for key in ("path_m", "path_valid"):
+        del sh.arrays[key]  # as a dataset collected before them
     for k in range(sh.frames):
         s = sh.sample(k)
         path, valid = s["path_m"], s["path_valid"]
@@ -158,6 +164,9 @@ def test_path_labels_follow_the_path_the_expert_drove(tiny_dataset):
             t = np.clip(np.einsum("ij,ij->i", p - seg_a, d) / np.maximum(np.einsum("ij,ij->i", d, d), 1e-12), 0, 1)
             assert np.min(np.hypot(*(seg_a + t[:, None] * d - p).T)) < 1e-3
         assert np.all(np.hypot(*np.diff(np.vstack([[0.0, 0.0], path[valid]]), axis=0).T) <= 2.0 + 1e-4)
+        rec = recorded[k]
+        both = valid & rec["path_valid"]
+        assert both[:3].all() and np.hypot(*(rec["path_m"][both] - path[both]).T).max() < 0.25
     # a frame's valid points reach as far as the recording goes (the last frame: its 5 s of waypoints)
     last = sh.sample(sh.frames - 1)
     reach = np.sum(np.hypot(*np.diff(np.vstack([[0.0, 0.0], last["waypoints_m"]]), axis=0).T))

@@ -95,6 +95,17 @@ def write_shard(out_dir: Path, name: str, arrays: dict[str, np.ndarray], meta: d
     return final
 
 
+def died_driving(index: dict) -> dict | None:
+    """The shard entry of the route a collection was driving when its process died (libsumo runs in the
+    process: a crash inside SUMO ends it), recorded as failed so that a resumed collection goes on past it;
+    None when the last run ended cleanly. ``index["driving"]`` names the route being driven."""
+    name = index.get("driving")
+    if not name or name in {s["name"] for s in index.get("shards", [])}:
+        return None
+    return {"name": name, "route_id": name, "frames": 0,
+            "error": "the collecting process died while driving this route (a crash inside SUMO); skipped on resume"}
+
+
 def read_index(data_dir: str | Path) -> dict:
     """The index of a dataset folder (``ConfigError`` naming it when missing or broken)."""
     path = Path(data_dir) / INDEX_FILE

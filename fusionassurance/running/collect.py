@@ -30,7 +30,7 @@ from ..core.errors import ConfigError
 from ..core.paths import SUMO_NETS_DIR
 from ..core.planner_output import WAYPOINT_COUNT, WAYPOINT_DT_S, Pose2D
 from ..model.dataset import (CAMERA_ORDER, FORMAT_VERSION, FRAME_ARRAYS, INDEX_FILE, OPTIONAL_ARRAYS, RECORD_PERIOD_S,
-                             crop_lidar, read_index, write_json_atomic, write_shard)
+                             crop_lidar, died_driving, read_index, write_json_atomic, write_shard)
 from ..world.network import RoadNetwork
 from ..world.random_routes import random_routes
 from ..world.route import load_routes, plan_route, preset_names
@@ -256,6 +256,7 @@ def collect(out_dir: str | Path, routes: int | Iterable | None = None, frames: i
         old = read_index(out)
         if old.get("seed") == int(seed):
             index["shards"] = [s for s in old["shards"] if s["frames"] == 0 or (out / s["name"]).is_dir()]
+            index["shards"] += [c for c in [died_driving(old)] if c]
     done = {s["name"] for s in index["shards"]}
     total = sum(s["frames"] for s in index["shards"])
     say = progress if callable(progress) else (_progress if progress else (lambda _l: None))
@@ -269,6 +270,8 @@ def collect(out_dir: str | Path, routes: int | Iterable | None = None, frames: i
             continue
         cap = cfg.frames_per_route if frames is None else min(cfg.frames_per_route, int(frames) - total)
         error = None
+        index["driving"] = name
+        write_json_atomic(out / INDEX_FILE, index)
         try:
             arrays = record_route(spec, cfg, cap, sensor_seed=seed * 100003 + i)
         except Exception as exc:  # noqa: BLE001 - a SUMO failure on one route must not lose the others
@@ -292,6 +295,7 @@ def collect(out_dir: str | Path, routes: int | Iterable | None = None, frames: i
         say(f"collect: route {i + 1}/{len(specs)} {name} ({spec.weather}/{spec.daylight}): {n} frames, "
             f"total {total}{'/' + str(frames) if frames else ''} ({rate:.1f} frames/s)")
     index["frames"] = total
+    index["driving"] = None
     write_json_atomic(out / INDEX_FILE, index)
     if progress is True:
         sys.stderr.write("\n")

@@ -37,7 +37,8 @@ from typing import Callable, Sequence
 import numpy as np
 
 from ..core.command import Command
-from ..model.dataset import CAMERA_ORDER, FORMAT_VERSION, INDEX_FILE, read_index, write_json_atomic, write_shard
+from ..model.dataset import (CAMERA_ORDER, FORMAT_VERSION, INDEX_FILE, died_driving, read_index, write_json_atomic,
+                             write_shard)
 from .collect import label_plan, shard_arrays, training_routes
 
 
@@ -189,6 +190,7 @@ def dagger(out_dir: str | Path, checkpoint: str | Path | None, routes: int | Seq
         old = read_index(out)
         if old.get("seed") == int(seed) and old.get("dagger", {}).get("checkpoint") == index["dagger"]["checkpoint"]:
             index["shards"] = [s for s in old["shards"] if s["frames"] == 0 or (out / s["name"]).is_dir()]
+            index["shards"] += [c for c in [died_driving(old)] if c]
     done = {s["name"] for s in index["shards"]}
     total = sum(s["frames"] for s in index["shards"])
     say = progress if callable(progress) else (_say if progress else (lambda _l: None))
@@ -200,6 +202,8 @@ def dagger(out_dir: str | Path, checkpoint: str | Path | None, routes: int | Seq
             continue
         cap = cfg.frames_per_route if frames is None else min(cfg.frames_per_route, int(frames) - total)
         error = None
+        index["driving"] = spec.id
+        write_json_atomic(out / INDEX_FILE, index)
         try:
             arrays, stats = record_dagger_route(spec, checkpoint, cfg, cap, rng_seed=seed * 100003 + i)
         except Exception as exc:  # noqa: BLE001 - one route's failure must not lose the others
@@ -221,6 +225,7 @@ def dagger(out_dir: str | Path, checkpoint: str | Path | None, routes: int | Seq
             f"ended by {stats.get('end', error)}; total {total} ({total / max(time.perf_counter() - t0, 1e-9):.1f} "
             f"frames/s)")
     index["dagger"]["summary"] = round_summary(index["shards"])
+    index["driving"] = None
     write_json_atomic(out / INDEX_FILE, index)
     if progress is True:
         sys.stderr.write("\n")

@@ -116,3 +116,18 @@ def test_a_failing_route_does_not_stop_the_collection(tmp_path, tiny_routes, mon
     first, second = idx["shards"]
     assert first["frames"] == 0 and "Disconnected walk" in first["error"]
     assert second["frames"] == 2 and "error" not in second and idx["frames"] == 2
+
+
+def test_a_route_whose_process_died_is_recorded_failed_and_skipped_on_resume(tmp_path, tiny_routes):
+    """libsumo runs in the collecting process: a crash inside SUMO ends it mid-route. The index names the route
+    being driven, so the resumed collection records it as failed and goes on with the next."""
+    out = tmp_path / "d"
+    collect(out, routes=tiny_routes[:1], frames_per_route=2, seed=0, progress=False)
+    index = json.loads((out / INDEX_FILE).read_text())
+    assert index["driving"] is None  # a clean end
+    index["driving"] = tiny_routes[1].id  # as a process that died driving the second route leaves it
+    (out / INDEX_FILE).write_text(json.dumps(index))
+    again = collect(out, routes=tiny_routes, frames_per_route=2, seed=0, progress=False)
+    died = [s for s in again["shards"] if s["name"] == tiny_routes[1].id]
+    assert len(died) == 1 and died[0]["frames"] == 0 and "died" in died[0]["error"]
+    assert not (out / tiny_routes[1].id).exists() and again["frames"] == 2

@@ -92,3 +92,27 @@ def test_the_command_line_names_a_missing_checkpoint(capsys, tmp_path):
     assert cli.main(["dagger", "--checkpoint", str(tmp_path / "nope.pt"), "--out", str(tmp_path / "d")]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "nope.pt" in err[0] and not (tmp_path / "d").exists()
+
+
+def test_the_speed_head_runs_on_onnx_runtime_as_in_torch(tiny_checkpoint, tiny_dataset, tmp_path, monkeypatch):
+    import torch
+
+    from fusionassurance.agents.network import _sha256
+    from fusionassurance.model.network import decode_outputs, make_batch
+    from fusionassurance.model.runtime import TOLERANCE, OnnxPlanner
+    from fusionassurance.model.train import FrameDataset, load_checkpoint
+
+    monkeypatch.setenv("FUSIONASSURANCE_CACHE", str(tmp_path / "cache"))
+    model, meta = load_checkpoint(tiny_checkpoint)
+    onnx = OnnxPlanner(model, _sha256(tiny_checkpoint), meta=meta)
+    sample = FrameDataset(tiny_dataset)[0]
+    batch = make_batch([sample], model.cfg.max_points)
+    raw = onnx.raw({k: v.numpy() for k, v in batch.items()})
+    with torch.inference_mode():
+        ref = model(batch)
+    assert "speed_logits" in raw and "path" in raw
+    for k in ("speed_logits", "path", "waypoints"):
+        assert np.abs(raw[k] - ref[k].numpy()).max() < TOLERANCE[k], k
+    got, want = decode_outputs({k: torch.from_numpy(v) for k, v in raw.items()})[0], decode_outputs(ref)[0]
+    assert abs(got.target_speed_mps - want.target_speed_mps) < 1e-3
+    np.testing.assert_allclose(got.waypoints_m, want.waypoints_m, atol=1e-2)

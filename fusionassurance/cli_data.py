@@ -24,10 +24,17 @@ def cmd_dagger(args) -> int:
     import dataclasses
 
     from .agents.network import check_checkpoint
-    from .running.dagger import DaggerConfig, dagger
+    from .running.dagger import DaggerConfig, dagger, score_round
 
     if args.checkpoint:
         check_checkpoint(args.checkpoint)  # one clear error before any simulation
+    if args.score:
+        summary = score_round(args.checkpoint, args.out, per_town=args.score, workers=args.workers)
+        for name, g in summary.get("agents", {}).items():
+            print(json.dumps({"out": args.out, "agent": name, "checkpoint": args.checkpoint,
+                              **{k: g.get(k) for k in ("routes", "driving_score", "route_completion", "infraction_score",
+                                                       "outcomes")}}, indent=1, default=str))
+        return 0
     cfg = DaggerConfig(beta=args.beta, controller=args.controller)
     if args.frames_per_route:
         cfg = dataclasses.replace(cfg, frames_per_route=args.frames_per_route)
@@ -70,6 +77,10 @@ def add_data_commands(sub) -> None:
     sp.add_argument("--beta", type=float, default=0.0, help="share of 5 s windows the expert drives (DAgger's beta)")
     sp.add_argument("--controller", default="mpc_pf", help="the controller behind the network")
     sp.add_argument("--overwrite", action="store_true", help="redo finished shards (default: resume)")
+    sp.add_argument("--score", type=int, default=0, metavar="N",
+                    help="instead of collecting: drive the checkpoint on N held-out routes per training town "
+                         "(running.dagger.validation_routes) into the batch folder --out, the round's closed-loop score")
+    sp.add_argument("--workers", type=int, default=None, help="--score: worker processes")
     sp.set_defaults(func=cmd_dagger)
 
     sp = sub.add_parser("train", help="train the planner network on a collected dataset")

@@ -39,7 +39,12 @@ import numpy as np
 from ..core.command import Command
 from ..model.dataset import (CAMERA_ORDER, FORMAT_VERSION, INDEX_FILE, died_driving, read_index, write_json_atomic,
                              write_shard)
-from .collect import label_plan, shard_arrays, training_routes
+from ..core.errors import ConfigError
+from .collect import TRAIN_TOWNS, label_plan, shard_arrays, training_routes
+
+VALIDATION_SEED = 9001
+"""the seed of the held-out training-town routes a round is scored on (``validation_routes``); no collection
+or round may use it"""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -180,6 +185,8 @@ def dagger(out_dir: str | Path, checkpoint: str | Path | None, routes: int | Seq
     labels for the state it reached. ``frames``: stop once the folder holds this many. Returns the index, whose
     ``dagger`` entry sums the round's closed-loop statistics."""
     cfg = cfg or DaggerConfig()
+    if int(seed) == VALIDATION_SEED:
+        raise ConfigError("--seed", None, f"{VALIDATION_SEED} is the seed of the held-out routes rounds are scored on")
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     specs = training_routes(int(routes), seed) if isinstance(routes, int) else list(routes)
@@ -245,3 +252,20 @@ def round_summary(shards: Sequence[dict]) -> dict:
             "network_km": round(net_m / 1000.0, 2), "expert_km": round(sum(s["expert_m"] for s in driven) / 1000.0, 2),
             "contact_routes": sum(1 for s in driven if s.get("end") == "contact"),
             "failed_routes": sum(1 for s in shards if s.get("error"))}
+
+
+def validation_routes(per_town: int = 4) -> list:
+    """The held-out routes a round's network is scored on in closed loop: random routes on the training towns
+    (``collect.TRAIN_TOWNS``; never a benchmark route), seed ``VALIDATION_SEED``, which no collection uses, and a
+    route that coincides with one of ``exclude``'s is left out by the caller (``score_round``)."""
+    return training_routes(per_town, VALIDATION_SEED, towns=TRAIN_TOWNS)
+
+
+def score_round(checkpoint: str | Path | None, out: str | Path, per_town: int = 4, workers: int | None = None,
+                agent: str = "fusionassurance") -> dict:
+    """Drive ``agent`` with ``checkpoint`` on ``validation_routes(per_town)`` into the batch folder ``out`` (as
+    ``runner.py evaluate`` does; it resumes) and return its summary: a DAgger round's closed-loop score."""
+    from ..api import evaluate  # lazy: loads the running layer
+
+    return evaluate(agent=agent, routes=validation_routes(per_town), checkpoint=None if checkpoint is None else
+                    str(checkpoint), out=out, workers=workers, resume=True)

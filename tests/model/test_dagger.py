@@ -116,3 +116,16 @@ def test_the_speed_head_runs_on_onnx_runtime_as_in_torch(tiny_checkpoint, tiny_d
     got, want = decode_outputs({k: torch.from_numpy(v) for k, v in raw.items()})[0], decode_outputs(ref)[0]
     assert abs(got.target_speed_mps - want.target_speed_mps) < 1e-3
     np.testing.assert_allclose(got.waypoints_m, want.waypoints_m, atol=1e-2)
+
+
+def test_rounds_are_scored_on_held_out_training_town_routes_no_collection_drives():
+    from fusionassurance.running.collect import TRAIN_TOWNS, training_routes
+    from fusionassurance.running.dagger import VALIDATION_SEED, validation_routes
+
+    held = validation_routes(2)
+    assert len(held) == 2 * len(TRAIN_TOWNS) and all(s.id.split("_")[0] in TRAIN_TOWNS for s in held)
+    key = lambda s: (str(s.net_path), s.via_edges[0], s.via_edges[-1])
+    used = {key(s) for seed in (0, 1, 2, 11, 12, 101, 102) for s in training_routes(2, seed, towns=TRAIN_TOWNS)}
+    assert not {key(s) for s in held} & used
+    with pytest.raises(Exception, match=str(VALIDATION_SEED)):
+        dagger("/nonexistent/never", None, 1, seed=VALIDATION_SEED, progress=False)

@@ -297,9 +297,11 @@ def speed_waypoints(path_ego_m: np.ndarray, speed_mps: float) -> np.ndarray:
     return waypoints_along_path(path, max(float(speed_mps), 0.0))
 
 
-def decode_plan(waypoints: np.ndarray, path: np.ndarray | None, speed_logits: np.ndarray | None, **fields) -> "PlannerOutput":
+def decode_plan(waypoints: np.ndarray | None, path: np.ndarray | None, speed_logits: np.ndarray | None,
+                **fields) -> "PlannerOutput":
     """One sample's decoded heads -> ``PlannerOutput``: with a target-speed head the waypoints are the path
-    (the path head's, else the waypoint head's own points) sampled at the target speed."""
+    (the path head's, else the waypoint head's own points; None where the path makes them) sampled at the
+    target speed."""
     if speed_logits is None:
         return PlannerOutput(waypoints_m=waypoints, path_m=path, **fields)
     v, conf = target_speed(speed_logits)

@@ -64,9 +64,10 @@ def bev_map(logit: np.ndarray, reg: np.ndarray) -> np.ndarray:
 def decode_arrays(pred: dict[str, np.ndarray]) -> list[PlannerOutput]:
     """Raw float32 outputs -> one ``PlannerOutput`` (ego frame) per sample, as ``network.decode_outputs``."""
     bev = bev_map(pred["bev_logit"], pred["bev_reg"])
-    wp = pred["waypoints"]
+    wp = pred.get("waypoints")  # (absent from an export whose waypoints are its path at its target speed)
     red, stop, junc = (kernels.sigmoid(pred[k]) for k in ("red_light_logit", "stop_sign_logit", "junction_logit"))
     path, speed = pred.get("path"), pred.get("speed_logits")
-    return [decode_plan(wp[i], None if path is None else path[i], None if speed is None else speed[i], bev=bev[i],
-                        p_red_light=float(red[i]), p_stop_sign=float(stop[i]), p_junction=float(junc[i]))
-            for i in range(len(wp))]
+    return [decode_plan(None if wp is None else wp[i], None if path is None else path[i],
+                        None if speed is None else speed[i], bev=bev[i], p_red_light=float(red[i]),
+                        p_stop_sign=float(stop[i]), p_junction=float(junc[i]))
+            for i in range(len(bev))]

@@ -473,15 +473,16 @@ def bev_map(logit: torch.Tensor, reg: torch.Tensor) -> torch.Tensor:
 def decode_outputs(pred: dict[str, torch.Tensor]) -> list[PlannerOutput]:
     """Raw outputs -> one ``PlannerOutput`` (ego frame) per sample."""
     bev = bev_map(pred["bev_logit"], pred["bev_reg"]).float().cpu().numpy()
-    wp = pred["waypoints"].float().cpu().numpy()
+    wp = pred["waypoints"].float().cpu().numpy() if "waypoints" in pred else None
     red = torch.sigmoid(pred["red_light_logit"]).float().cpu().numpy()
     stop = torch.sigmoid(pred["stop_sign_logit"]).float().cpu().numpy()
     junc = torch.sigmoid(pred["junction_logit"]).float().cpu().numpy()
     path = pred["path"].float().cpu().numpy() if "path" in pred else None
     speed = pred["speed_logits"].float().cpu().numpy() if "speed_logits" in pred else None
-    return [decode_plan(wp[i], None if path is None else path[i], None if speed is None else speed[i], bev=bev[i],
-                        p_red_light=float(red[i]), p_stop_sign=float(stop[i]), p_junction=float(junc[i]))
-            for i in range(len(wp))]
+    return [decode_plan(None if wp is None else wp[i], None if path is None else path[i],
+                        None if speed is None else speed[i], bev=bev[i], p_red_light=float(red[i]),
+                        p_stop_sign=float(stop[i]), p_junction=float(junc[i]))
+            for i in range(len(bev))]
 
 
 # ------------------------------------------------------------------ batching

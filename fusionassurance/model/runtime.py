@@ -53,6 +53,15 @@ OUTPUTS = ("waypoints", "bev_logit", "bev_reg", "red_light_logit", "stop_sign_lo
            "speed_logits")
 
 
+def exported_outputs(model) -> tuple[str, ...]:
+    """The raw outputs the export computes: the model's heads, less the waypoint head's where a target-speed head
+    and a path head make the decoded waypoints (``planner_output.decode_plan`` never reads it there; ONNX Runtime
+    then skips its GRU)."""
+    drop = {"path"} if model.path is None else set()
+    drop |= {"speed_logits"} if getattr(model, "speed_head", None) is None else {"waypoints"}
+    return tuple(k for k in OUTPUTS if k not in drop)
+
+
 def runtime_signature() -> str:
     """What an agent's configuration signs of the runtime (a new version drives its records again)."""
     import onnxruntime  # lazy: loads onnxruntime
@@ -107,9 +116,10 @@ def _export(model, path: Path, image_shape: tuple[int, ...]) -> None:
 
         def forward(self, cameras, lidar_image, speed, target_point):
             out = self.m.dense(cameras, lidar_image, speed, target_point)
-            return tuple(out[k] for k in OUTPUTS if k in out)
+            return tuple(out[k] for k in names)
 
     cfg = model.cfg
+    names = exported_outputs(model)
     args = (torch.zeros(1, cfg.cameras, cfg.image_height_px, cfg.image_width_px, 3, dtype=torch.uint8),
             torch.zeros(image_shape, dtype=torch.float32), torch.zeros(1), torch.zeros(1, 2))
     tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
@@ -119,8 +129,7 @@ def _export(model, path: Path, image_shape: tuple[int, ...]) -> None:
         logging.getLogger("torch.onnx").setLevel(logging.ERROR)
         torch.onnx.export(Dense(model).eval(), args, str(tmp), dynamo=True, verbose=False,
                           input_names=["cameras", "lidar_image", "speed", "target_point"],
-                          output_names=[k for k in OUTPUTS if (k != "path" or model.path is not None)
-                                        and (k != "speed_logits" or model.speed_head is not None)])
+                          output_names=list(names))
     data = tmp.with_name(tmp.name + ".data")
     if data.exists():  # weights kept beside the graph: fold them in (the file is one artefact)
         import onnx  # lazy: loads onnx

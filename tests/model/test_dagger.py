@@ -110,8 +110,9 @@ def test_the_speed_head_runs_on_onnx_runtime_as_in_torch(tiny_checkpoint, tiny_d
     raw = onnx.raw({k: v.numpy() for k, v in batch.items()})
     with torch.inference_mode():
         ref = model(batch)
-    assert "speed_logits" in raw and "path" in raw
-    for k in ("speed_logits", "path", "waypoints"):
+    # the waypoint head is not exported: the decoded waypoints are the path at the target speed
+    assert "speed_logits" in raw and "path" in raw and "waypoints" not in raw
+    for k in ("speed_logits", "path"):
         assert np.abs(raw[k] - ref[k].numpy()).max() < TOLERANCE[k], k
     got, want = decode_outputs({k: torch.from_numpy(v) for k, v in raw.items()})[0], decode_outputs(ref)[0]
     assert abs(got.target_speed_mps - want.target_speed_mps) < 1e-3

@@ -13,7 +13,7 @@ from typing import TYPE_CHECKING
 
 from ..control.base import Controller, EgoMeasurement
 from ..core.command import Command
-from ..core.planner_output import PlannerOutput
+from ..core.planner_output import PlannerOutput, Pose2D, carry_plan
 
 if TYPE_CHECKING:  # pragma: no cover
     from ..world.observation import Observation
@@ -81,9 +81,14 @@ class PlannerAgent(Agent):
     line; a command that is not finite is replaced by braking (counted in
     ``debug_info``'s ``nan_guard``)."""
 
-    def __init__(self, planner: Planner, controller: Controller):
+    def __init__(self, planner: Planner, controller: Controller, plan_period: int = 1):
         self.planner = planner
         self.controller = controller
+        self.plan_period = max(1, int(plan_period))
+        """plan every this many agent steps; in between the controller reads the last plan as it reads from
+        where the ego is then (``planner_output.carry_plan``); 1: a plan every step"""
+        self._planned: tuple | None = None  # (plan, pose, t) of the last plan made
+        self._steps = 0
         self.last_plan: PlannerOutput | None = None
         self._nan_guard = 0
         self._timings: dict[str, float] = {}
@@ -92,15 +97,24 @@ class PlannerAgent(Agent):
         self.controller.reset()
         self.planner.reset(route, seed)
         self.last_plan = None
+        self._planned, self._steps = None, 0
 
     def act(self, obs: "Observation") -> Command:
         t0 = time.perf_counter()
-        plan = self.last_plan = self.planner.plan(obs)  # sense -> plan (ego frame)
-        t1 = time.perf_counter()
         e = obs.ego
+        if self._planned is None or self._steps % self.plan_period == 0:
+            plan = self.planner.plan(obs)  # sense -> plan (ego frame)
+            self._planned = (plan, Pose2D(e.x, e.y, e.yaw), float(obs.t))
+            planner_ms = self.planner.timings_ms() or {"planner": (time.perf_counter() - t0) * 1e3}
+        else:  # the last plan, read from here
+            made, pose, t_made = self._planned
+            plan = carry_plan(made, pose, Pose2D(e.x, e.y, e.yaw), float(obs.t) - t_made)
+            planner_ms = {"carry_plan": (time.perf_counter() - t0) * 1e3}
+        self._steps += 1
+        self.last_plan = plan
+        t1 = time.perf_counter()
         cmd = self.controller.step(plan, EgoMeasurement(e.x, e.y, e.yaw, e.vx, e.vy, e.omega))  # transform -> control
-        self._timings = {**(self.planner.timings_ms() or {"planner": (t1 - t0) * 1e3}),
-                         "controller": (time.perf_counter() - t1) * 1e3}
+        self._timings = {**planner_ms, "controller": (time.perf_counter() - t1) * 1e3}
         if not isinstance(cmd, Command):  # a user's controller (plug-in) with the wrong interface
             raise TypeError(f"{type(self.controller).__name__}.step returned {type(cmd).__name__}, not a Command")
         if not (math.isfinite(cmd.accel) and math.isfinite(cmd.steer)):  # never pass a NaN on

@@ -195,7 +195,9 @@ class NetworkAgent(PlannerAgent):
     ``checkpoint``: default the shipped one of ``lidar_encoder``
     ('pointpillars' or 'histogram'); ``controller``: a preset name of
     ``control/presets``, a TOML path or a plug-in spec; ``threads``,
-    ``device``, ``runtime``: as ``NetworkPlanner``'s. The registry's network
+    ``device``, ``runtime``: as ``NetworkPlanner``'s; ``plan_period``: the
+    network plans every this many agent steps, the controller reading the last
+    plan from where the ego is in between (``PlannerAgent``). The registry's network
     rows (``fusionassurance``, ``interfuser``, the ablations) are this class
     with their controller and lidar encoder."""
 
@@ -204,18 +206,20 @@ class NetworkAgent(PlannerAgent):
 
     def __init__(self, checkpoint: str | Path | None = None, controller: str | Path | None = None, threads: int = 1,
                  device: str = "cpu", vehicle: VehicleParams | None = None, runtime: str = "onnx",
-                 lidar_encoder: str = "pointpillars"):
+                 lidar_encoder: str = "pointpillars", plan_period: int = 1):
         planner = NetworkPlanner(checkpoint or default_checkpoint(lidar_encoder), lidar_encoder, threads, device,
                                  runtime)
         self.controller_preset = str(controller or DEFAULT_CONTROLLER)
         self.vehicle = vehicle or VehicleParams()
-        super().__init__(planner, any_controller(self.controller_preset, self.vehicle))
+        super().__init__(planner, any_controller(self.controller_preset, self.vehicle), plan_period)
 
     def config(self) -> dict:
         """What defines this agent (its record's agent_config_hash): the
         checkpoint (path and content hash), the model and the controller."""
         cfg = self.planner.config()
         cfg.update({"controller_preset": self.controller_preset, "controller": settings_of(self.controller)})
+        if self.plan_period != 1:  # (absent: a plan every step, as every record before it)
+            cfg["plan_period"] = self.plan_period
         return cfg
 
     def debug_info(self) -> dict:

@@ -310,6 +310,46 @@ def decode_plan(waypoints: np.ndarray | None, path: np.ndarray | None, speed_log
                          target_speed_confidence=conf, **fields)
 
 
+CARRY_MIN_PROB = 0.1
+"""``carry_plan`` moves the BEV map's cells with P(object) above this (every controller's threshold is 0.5 by
+default; the cells below become empty)"""
+
+
+def carry_plan(plan: "PlannerOutput", planned_at: Pose2D, now: Pose2D, dt_s: float) -> "PlannerOutput":
+    """A plan made ``dt_s`` ago at pose ``planned_at``, as it reads from pose ``now`` (an agent that plans less
+    often than it controls): the waypoints are where the old plan puts the ego at 0.5 (k + 1) s from now (its
+    trajectory shifted by ``dt_s``, straight on past its end), the path its points ahead of the ego, the BEV map's
+    objects where they are predicted now (their speed along their heading), all in the ego frame of ``now``; a
+    target-speed plan keeps its speed and samples its new path at it. The probabilities stay."""
+    def move(pts: np.ndarray) -> np.ndarray:
+        return map_to_ego(ego_to_map(pts, planned_at), now)
+
+    t = np.concatenate([[0.0], plan.waypoint_dt_s * np.arange(1, len(plan.waypoints_m) + 1)])
+    traj = np.vstack([np.zeros((1, 2)), plan.waypoints_m])
+    tau = t[1:] + float(dt_s)
+    wp = np.stack([np.interp(tau, t, traj[:, 0]), np.interp(tau, t, traj[:, 1])], 1)
+    over = tau > t[-1]
+    if over.any():  # past the plan's end: on at its last interval's velocity
+        vel = (traj[-1] - traj[-2]) / max(t[-1] - t[-2], 1e-9)
+        wp[over] = traj[-1] + np.outer(tau[over] - t[-1], vel)
+    path = None
+    if plan.path_m is not None:
+        moved = move(plan.path_m)
+        ahead = moved[np.argmax(moved[:, 0] > 0.0):] if (moved[:, 0] > 0.0).any() else moved[-1:]
+        path = path_points(ahead, count=len(plan.path_m))[0]
+    objects = [Obstacle(*ego_to_map(np.array([[o.x, o.y]]), planned_at)[0], o.yaw + planned_at.yaw, o.length,
+                        o.width, o.speed, o.prob, o.cls).predicted(float(dt_s)).to_ego(now)
+               for o in decode_obstacles(plan.bev, threshold=CARRY_MIN_PROB)]
+    if plan.target_speed_mps is not None and path is not None:
+        wp = speed_waypoints(path, plan.target_speed_mps)
+    else:
+        wp = move(wp)
+    return PlannerOutput(waypoints_m=wp, bev=encode_obstacles(objects), p_red_light=plan.p_red_light,
+                         p_stop_sign=plan.p_stop_sign, p_junction=plan.p_junction, waypoint_dt_s=plan.waypoint_dt_s,
+                         path_m=path, target_speed_mps=plan.target_speed_mps,
+                         target_speed_confidence=plan.target_speed_confidence)
+
+
 # ---------------------------------------------------------------- the output
 @dataclass
 class PlannerOutput:

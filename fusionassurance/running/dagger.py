@@ -265,7 +265,10 @@ def score_round(checkpoint: str | Path | None, out: str | Path, per_town: int = 
                 agent: str = "fusionassurance") -> dict:
     """Drive ``agent`` with ``checkpoint`` on ``validation_routes(per_town)`` into the batch folder ``out`` (as
     ``runner.py evaluate`` does; it resumes) and return its summary: a DAgger round's closed-loop score."""
-    from ..api import evaluate  # lazy: loads the running layer
+    from .batch import plan_batch, run_batch  # lazy: loads the batch machinery (Ray's backend among it)
 
-    return evaluate(agent=agent, routes=validation_routes(per_town), checkpoint=None if checkpoint is None else
-                    str(checkpoint), out=out, workers=workers, resume=True)
+    ck = None if checkpoint is None else str(checkpoint)
+    specs = validation_routes(per_town)
+    tasks = plan_batch(specs, agent, Path(out), 1, checkpoint=ck)
+    command = ["runner.py", "dagger", "--score", str(per_town), "--out", str(out)] + (["--checkpoint", ck] if ck else [])
+    return run_batch(tasks, Path(out), command, workers=workers, resume=True)

@@ -8,14 +8,14 @@ import json
 
 def cmd_collect(args) -> int:
     from .model.dataset import merge
-    from .running.collect import collect
+    from .running.collect import collect, until_done
 
     if args.merge:
         index = merge(args.out, [p for p in args.merge.split(",") if p])
         print(json.dumps({k: v for k, v in index.items() if not isinstance(v, (list, dict))}, indent=1))
         return 0
-    index = collect(args.out, routes=args.routes_per_town, frames=args.frames, seed=args.seed,
-                    resume=not args.overwrite, frames_per_route=args.frames_per_route)
+    index = until_done(collect, args.out, routes=args.routes_per_town, frames=args.frames, seed=args.seed,
+                       resume=not args.overwrite, frames_per_route=args.frames_per_route)
     print(json.dumps({k: v for k, v in index.items() if not isinstance(v, (list, dict))}, indent=1))
     return 0
 
@@ -24,6 +24,7 @@ def cmd_dagger(args) -> int:
     import dataclasses
 
     from .agents.network import check_checkpoint
+    from .running.collect import until_done
     from .running.dagger import DaggerConfig, dagger, score_round
 
     if args.checkpoint:
@@ -38,8 +39,8 @@ def cmd_dagger(args) -> int:
     cfg = DaggerConfig(beta=args.beta, controller=args.controller)
     if args.frames_per_route:
         cfg = dataclasses.replace(cfg, frames_per_route=args.frames_per_route)
-    index = dagger(args.out, args.checkpoint, routes=args.routes_per_town, seed=args.seed, cfg=cfg,
-                   frames=args.frames, resume=not args.overwrite)
+    index = until_done(dagger, args.out, args.checkpoint, routes=args.routes_per_town, seed=args.seed, cfg=cfg,
+                       frames=args.frames, resume=not args.overwrite)
     print(json.dumps({"out": args.out, "frames": index["frames"], **index["dagger"]["summary"]}, indent=1))
     return 0
 

@@ -17,10 +17,17 @@ class ConfigError(ValueError):
         where = f"{self.source}: field '{field}'" if field else self.source
         super().__init__(f"{where}: {message}")
 
+    def __reduce__(self):  # picklable (a collection's child process hands it to its parent)
+        return (type(self), (self.source, self.field, self.message))
+
 
 class CheckpointError(RuntimeError):
     """A checkpoint that cannot be used; the message names the file."""
 
     def __init__(self, path: str, message: str):
         self.path = str(path)
+        self.message = message
         super().__init__(f"{path}: {message}")
+
+    def __reduce__(self):
+        return (type(self), (self.path, self.message))

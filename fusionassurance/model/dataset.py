@@ -159,7 +159,7 @@ def dataset_summary(shards: Sequence[dict]) -> dict:
         return dict(sorted(c.items()))
 
     return {"routes": len(shards), "frames": int(sum(s["frames"] for s in shards)),
-            "frames_by_town": by(lambda s: Path(s["net"]).name.split(".")[0]),
-            "frames_by_weather": by(lambda s: s["weather"]), "frames_by_daylight": by(lambda s: s["daylight"]),
-            "frames_by_density": by(lambda s: s["density"]),
+            "frames_by_town": by(lambda s: Path(s.get("net", "unknown")).name.split(".")[0]),
+            "frames_by_weather": by(lambda s: s.get("weather")), "frames_by_daylight": by(lambda s: s.get("daylight")),
+            "frames_by_density": by(lambda s: s.get("density")),
             "frames_by_event": by(lambda s: "not recorded" if "events" not in s else (",".join(sorted(s["events"])) or "none"))}

@@ -224,6 +224,49 @@ def shard_arrays(frames: list[dict]) -> dict[str, np.ndarray]:
     return arrays
 
 
+MAX_RESTARTS = 200
+"""``until_done`` gives up after this many crashed child processes"""
+
+
+def until_done(fn: Callable[..., dict], *args, restarts: int = MAX_RESTARTS,
+               say: Callable[[str], None] | None = None, **kwargs) -> dict:
+    """``fn(*args, **kwargs)`` (a resumable ``collect`` or ``dagger``) in a child process, started again whenever
+    it dies by a signal: libsumo runs inside the process, and a crash inside SUMO (a segfault) ends it mid-route.
+    The index names the route being driven (``dataset.died_driving``), so the next child records that route as
+    failed and goes on. Returns the index; an exception of ``fn`` is raised here, as ``fn`` raised it."""
+    import multiprocessing  # lazy: only the command line runs collections in a child
+
+    say = say or (lambda line: sys.stderr.write(line + "\n"))
+    ctx = multiprocessing.get_context("fork")  # the parent has not loaded libsumo, torch or ONNX Runtime
+    for attempt in range(restarts + 1):
+        parent, child = ctx.Pipe(duplex=False)
+        proc = ctx.Process(target=_child, args=(child, fn, args, kwargs))
+        proc.start()
+        child.close()
+        try:
+            result = parent.recv()
+        except EOFError:  # the child died before it could answer
+            result = None
+        proc.join()
+        if result is not None:
+            ok, value = result
+            if ok:
+                return value
+            raise value
+        say(f"the collecting process died (exit {proc.exitcode}: a crash inside SUMO); resuming past its route "
+            f"({attempt + 1} of at most {restarts} restarts)")
+    raise RuntimeError(f"the collecting process crashed {restarts + 1} times")
+
+
+def _child(conn, fn, args, kwargs) -> None:
+    try:
+        conn.send((True, fn(*args, **kwargs)))
+    except BaseException as exc:  # noqa: BLE001 - handed to the parent, which raises it
+        conn.send((False, exc))
+    finally:
+        conn.close()
+
+
 def _progress(line: str) -> None:
     sys.stderr.write("\r" + line.ljust(100))
     sys.stderr.flush()

@@ -131,3 +131,43 @@ def test_a_route_whose_process_died_is_recorded_failed_and_skipped_on_resume(tmp
     died = [s for s in again["shards"] if s["name"] == tiny_routes[1].id]
     assert len(died) == 1 and died[0]["frames"] == 0 and "died" in died[0]["error"]
     assert not (out / tiny_routes[1].id).exists() and again["frames"] == 2
+
+
+def _crash_on_second_route(out, routes, **kw):
+    """``collect``, but the process dies (as by a segfault inside libsumo) when it starts the second route the
+    first time."""
+    import os
+    import signal
+
+    from fusionassurance.running import collect as mod
+
+    real = mod.record_route
+    marker = out / "crashed-once"
+
+    def record(spec, *a, **k):
+        if spec.id == routes[1].id and not marker.exists():
+            marker.write_text("")
+            os.kill(os.getpid(), signal.SIGSEGV)
+        return real(spec, *a, **k)
+
+    mod.record_route = record
+    return collect(out, routes=routes, **kw)
+
+
+def test_a_collection_whose_process_crashes_is_started_again_past_the_route(tmp_path, tiny_routes):
+    from fusionassurance.running.collect import until_done
+
+    out = tmp_path / "d"
+    out.mkdir()
+    said = []
+    index = until_done(_crash_on_second_route, out, tiny_routes, frames_per_route=2, seed=0, progress=False,
+                       say=said.append)
+    assert len(said) == 1 and "died" in said[0]
+    assert [s["frames"] for s in index["shards"]] == [2, 0] and "died" in index["shards"][1]["error"]
+    from fusionassurance.core.errors import ConfigError
+
+    broken = tmp_path / "e"
+    broken.mkdir()
+    (broken / INDEX_FILE).write_text("{not json")
+    with pytest.raises(ConfigError, match="unreadable dataset index"):  # the collection's own error, as raised
+        until_done(collect, broken, routes=tiny_routes, frames_per_route=2, seed=0, progress=False)

@@ -52,6 +52,9 @@ _AGENTS: dict[str, tuple[str, str, dict, str]] = {
                             "the rule-based oracle planner + MPC with potential fields and ACC"),
     "fusionassurance": (NETWORK, "NetworkAgent", {"controller": "mpc_pf"},
                         "planner network (cameras + PointPillars lidar) + MPC with potential fields (the paper)"),
+    "fusionassurance-5hz": (NETWORK, "NetworkAgent", {"controller": "mpc_pf", "plan_period": 2},
+                            "the same, the network planning at 5 Hz: the MPC (10 Hz) reads the last plan in between "
+                            "from where the ego is (a throughput lever, issue 27)"),
     "interfuser": (NETWORK, "NetworkAgent", {"controller": "interfuser"},
                    "the same planner network + InterFuser's rule-based safety controller"),
     "pointpillars-pid": (NETWORK, "NetworkAgent", {"controller": "pid"},

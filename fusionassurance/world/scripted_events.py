@@ -204,7 +204,11 @@ class EventRunner:
             if entry is not None and cleared:
                 entry.setdefault("cleared", []).extend(cleared)
         if a.kind == "walker":
-            edge = world.route.edges[0]
+            # on an edge a walker may use: SUMO (1.28) adds a person to an edge without a pedestrian lane (a
+            # parking lot's access road, town05) and its first moveToXY then dereferences no lane: SIGSEGV
+            edge = next((e for e in world.route.edges if world.net.edge(e).allows("pedestrian")), None) or next(
+                (e.getID() for e in world.net.net.getEdges(withInternal=False) if e.allows("pedestrian")),
+                world.route.edges[0])
             sim.person.add(a.sumo_id, edge, 0.0, depart=-3, typeID=vtype)
             sim.person.appendWaitingStage(a.sumo_id, 3600.0)
         else:

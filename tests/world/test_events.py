@@ -116,3 +116,33 @@ def test_control_loss_perturbs_the_command(net):
         while w.t < 1.2:
             w.step(Command(0.0, 0.0))
         assert w.events.perturb(w, 0.0, 0.0) == (0.0, 0.0)
+
+
+_DASH_FROM_A_PARKING_LOT = """
+import dataclasses
+from contextlib import closing
+from fusionassurance.running.collect import training_routes
+from fusionassurance.running.drive import drive
+spec = next(s for s in training_routes(16, seed=11) if s.id == "town05_r11_0111")
+assert spec.via_edges[0] == "pk_e_lot_b", spec.via_edges[0]
+spec = dataclasses.replace(spec, events=({"type": "pedestrian_dash", "at_m": 40.0},), density=0.3)
+walkers = set()
+with closing(drive(spec, until_s=25.0)) as run:
+    for obs, world in run:
+        walkers |= {a.id for a in obs.actors if a.cls == "pedestrian" and a.id.startswith("ev")}
+print(sorted(walkers))
+"""
+
+
+def test_a_walker_is_added_where_walkers_may_go_when_the_route_starts_where_they_may_not():
+    """A route that starts on a parking lot's access road (town05's pk_e_lot_b: no pedestrian lane): SUMO added
+    the scripted walker there and its first moveToXY segfaulted (three collections died so). The walker is
+    added on an edge that allows walkers, then placed by its script; run in a child process, as a segfault
+    would end the test session."""
+    import subprocess
+    import sys
+
+    done = subprocess.run([sys.executable, "-c", _DASH_FROM_A_PARKING_LOT], capture_output=True, text=True,
+                          timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert "ev0_walker" in done.stdout

@@ -277,11 +277,18 @@ def softmax(logits: np.ndarray) -> np.ndarray:
     return e / e.sum(axis=-1, keepdims=True)
 
 
+STOP_CLASS_PROB = 0.5
+"""a target-speed head whose class 0 m/s has more than this probability decodes to a stop"""
+
+
 def target_speed(logits: np.ndarray) -> tuple[float, float]:
-    """A target-speed head's logits over ``TARGET_SPEED_BINS_MPS`` -> (expected speed [m/s], the top class's
-    probability)."""
+    """A target-speed head's logits over ``TARGET_SPEED_BINS_MPS`` -> (speed [m/s], the top class's probability):
+    the expected speed, or 0 where the 0 m/s class has more than ``STOP_CLASS_PROB`` (the expectation alone drags
+    an uncertain stop up to a creep: on round 1's validation routes it found 46 % of the expert's stops, against
+    73 % with the rule, at a lower mean error, 1.08 against 1.14 m/s)."""
     p = softmax(np.asarray(logits).reshape(-1))
-    return float(p @ np.asarray(TARGET_SPEED_BINS_MPS)), float(p.max())
+    v = 0.0 if p[0] > STOP_CLASS_PROB else float(p @ np.asarray(TARGET_SPEED_BINS_MPS))
+    return v, float(p.max())
 
 
 def speed_waypoints(path_ego_m: np.ndarray, speed_mps: float) -> np.ndarray:

@@ -22,7 +22,14 @@ def test_a_target_speed_is_split_between_its_two_bins_and_decodes_back():
     assert (p > 0).sum(1).tolist() == [1, 2, 1, 2, 2, 1, 1]  # on a bin: one class; between: two
     expect = (p @ torch.tensor(TARGET_SPEED_BINS_MPS)).numpy()
     np.testing.assert_allclose(expect, [0.0, 0.5, 2.0, 5.0, 13.0, TARGET_SPEED_BINS_MPS[-1], 0.0], atol=1e-5)
-    # the decoding is the expectation: logits that are the log of these classes give the speed back
+    # an uncertain stop is a stop: 60 % on 0 m/s and 40 % on 10 m/s is 0, not a 4 m/s creep; 40 % on it, 6 m/s
+    p_stop = np.log(np.where(np.arange(len(TARGET_SPEED_BINS_MPS)) == 0, 0.6, 0.0)
+                    + np.where(np.asarray(TARGET_SPEED_BINS_MPS) == 10.0, 0.4, 0.0) + 1e-12)
+    assert target_speed(p_stop)[0] == 0.0 and target_speed(p_stop[::-1][::-1])[1] == pytest.approx(0.6)
+    p_go = np.log(np.where(np.arange(len(TARGET_SPEED_BINS_MPS)) == 0, 0.4, 0.0)
+                  + np.where(np.asarray(TARGET_SPEED_BINS_MPS) == 10.0, 0.6, 0.0) + 1e-12)
+    assert target_speed(p_go)[0] == pytest.approx(6.0, abs=1e-6)
+    # otherwise the decoding is the expectation: logits that are the log of these classes give the speed back
     for row, want in zip(p.numpy(), expect):
         got, conf = target_speed(np.log(np.maximum(row, 1e-12)))
         assert got == pytest.approx(want, abs=1e-4) and conf == pytest.approx(row.max(), abs=1e-6)

@@ -93,3 +93,16 @@ def test_a_speed_head_trains_and_a_run_can_start_from_a_checkpoint(tiny_dataset,
     train({**cfg, "train": {**cfg["train"], "lr": 1e-12, "seed": 5}}, tiny_dataset, scratch, progress=False)
     other = load_checkpoint(scratch / "best.pt")[0].state_dict()
     assert not torch.allclose(start["speed_head.2.weight"], other["speed_head.2.weight"])
+
+
+def test_the_decodings_compared_on_validation_routes_agree_with_the_one_driven():
+    from fusionassurance.model.speed_decodings import decodings
+
+    rng = np.random.default_rng(0)
+    logits = rng.normal(0.0, 2.0, (50, len(TARGET_SPEED_BINS_MPS)))
+    probs = np.exp(logits) / np.exp(logits).sum(1, keepdims=True)
+    d = decodings(probs)
+    np.testing.assert_allclose(d["expectation, stop if P(0 m/s) > 0.5"], [target_speed(l)[0] for l in logits],
+                               atol=1e-9)
+    assert set(d["argmax"]) <= set(TARGET_SPEED_BINS_MPS)
+    assert np.all(d["median"] >= 0.0) and np.all(d["median"] <= TARGET_SPEED_BINS_MPS[-1])

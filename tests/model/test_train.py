@@ -89,7 +89,8 @@ def test_network_agents_are_registered_and_check_their_checkpoint(short_run, tmp
     assert agent_kwargs_for("fusionassurance", "x.pt") == {"checkpoint": "x.pt"}
     assert agent_kwargs_for("expert", "x.pt") == {}  # only network agents take one
     assert {n: lidar_encoder_of(n) for n in names if lidar_encoder_of(n)} == {
-        "fusionassurance": "pointpillars", "interfuser": "pointpillars", "pointpillars-pid": "pointpillars",
+        "fusionassurance": "pointpillars", "fusionassurance-5hz": "pointpillars", "interfuser": "pointpillars",
+        "pointpillars-pid": "pointpillars",
         "pointpillars-mpc": "pointpillars", "histogram-pid": "histogram", "histogram-mpc": "histogram",
         "histogram-mpc-pf": "histogram"}  # each network agent's class says its encoder; the others have none
 

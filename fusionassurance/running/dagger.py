@@ -256,8 +256,8 @@ def round_summary(shards: Sequence[dict]) -> dict:
 
 def validation_routes(per_town: int = 4) -> list:
     """The held-out routes a round's network is scored on in closed loop: random routes on the training towns
-    (``collect.TRAIN_TOWNS``; never a benchmark route), seed ``VALIDATION_SEED``, which no collection uses, and a
-    route that coincides with one of ``exclude``'s is left out by the caller (``score_round``)."""
+    (``collect.TRAIN_TOWNS``; never a benchmark route), seed ``VALIDATION_SEED``, which ``dagger`` refuses (the
+    expert's collections use other seeds; tests/model/test_dagger.py checks the seeds used so far do not meet them)."""
     return training_routes(per_town, VALIDATION_SEED, towns=TRAIN_TOWNS)
 
 
